@@ -73,7 +73,7 @@ fn main() {
             p.project(&ctx, &img).expect("warm-up");
             let mut st: Vec<StageTimes> = Vec::new();
             for _ in 0..frames {
-                st.push(p.project_timed(&ctx, &img).expect("frame").1);
+                st.push(p.project_timed(&ctx, 0, &img).expect("frame").1);
             }
             let mut e2e = Vec::new();
             for _ in 0..frames {

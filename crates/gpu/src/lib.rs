@@ -88,6 +88,14 @@ pub enum GpuError {
         /// The frame's size.
         got: (usize, usize),
     },
+    /// A frame slot that does not exist.
+    #[error("frame slot {slot} does not exist (the projector has {slots})")]
+    Slot {
+        /// The slot asked for.
+        slot: usize,
+        /// How many there are.
+        slots: usize,
+    },
     /// An image or buffer beyond the device's limits.
     #[error("too large for the GPU device: {0}")]
     TooLarge(String),

@@ -15,10 +15,12 @@
 //!
 //! # How
 //!
-//! 1. **Upload once**: [`GpuProjector::upload`] writes the frame into an
-//!    `Rgba32Float` or `Rgba16Float` texture ([`UploadFormat`]); the same
-//!    texture ([`GpuProjector::frame_texture`]) is what the renderer samples
-//!    for reflections and the backdrop.
+//! 1. **Upload once**: [`GpuProjector::upload`] writes the frame into a
+//!    slot's `Rgba32Float` or `Rgba16Float` texture ([`UploadFormat`]); the
+//!    same texture ([`GpuProjector::frame_view`]) is what the renderer
+//!    samples for reflections and the backdrop. With two slots a pipeline
+//!    uploads and projects the next frame while the current one renders
+//!    (see [`GpuProjector`]).
 //! 2. **Downsample** (`K > 1`): `shaders/downsample.wgsl`, one thread per
 //!    output pixel (area-exact taps, the disc mask as a bit per input
 //!    pixel), into an `Rgba32Float` storage texture.
@@ -29,9 +31,12 @@
 //!    4 coefficients × RGB at a time (12 KiB), writing one partial per
 //!    workgroup. `shaders/reduce.wgsl` sums the partials (one workgroup per
 //!    coefficient and channel: strided sums, then a tree).
-//! 4. The `n²` RGB coefficients stay in [`GpuProjector::coefficient_buffer`]
-//!    (`array<vec4<f32>>`, `.w = 0`) for the renderer, or are read back
-//!    ([`GpuProjector::project`]).
+//! 4. The `n²` RGB coefficients land in the slot's
+//!    [`GpuProjector::coefficient_buffer`] (`array<vec4<f32>>`, `.w = 0`)
+//!    and are copied, in the same submission, into a mapped read-back
+//!    buffer ([`GpuProjector::submit`], [`GpuProjector::read_coefficients`]):
+//!    the window and the temporal filter run on the CPU on `n² × 3` values
+//!    (one definition of each, in `probelight_sh` and `probelight_temporal`).
 //!
 //! *Why a precomputed `(ω_p, Ω_p)` table rather than directions from
 //! `mapping.wgsl`?* The exact solid angle is a quadrature (angular map) or a
@@ -73,6 +78,10 @@ use crate::{GpuContext, GpuError};
 /// Highest SH order (bands) of the GPU projector: `8² = 64` coefficients
 /// (the private basis array of the kernel).
 pub const MAX_GPU_ORDER: usize = 8;
+
+/// Most frame slots of a [`GpuProjector`] (each holds a full-resolution
+/// frame texture).
+pub const MAX_SLOTS: usize = 4;
 
 /// Texel format of the uploaded frame.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -118,12 +127,16 @@ pub struct ProjectorConfig {
     pub downsample: usize,
     /// Texel format of the upload.
     pub upload: UploadFormat,
+    /// Frame slots, `1 ..= MAX_SLOTS` ([`GpuProjector`]'s "Frame slots"):
+    /// 2 lets a pipeline upload and project frame `k + 1` while frame `k`
+    /// is rendered from its own texture.
+    pub slots: usize,
 }
 
 impl ProjectorConfig {
-    /// Defaults: default frame, no downsampling, f32 upload.
+    /// Defaults: default frame, no downsampling, f32 upload, one slot.
     pub fn new(spec: MappingSpec, width: usize, height: usize, order: usize) -> Self {
-        Self { spec, frame: Frame::Default, width, height, order, downsample: 1, upload: UploadFormat::F32 }
+        Self { spec, frame: Frame::Default, width, height, order, downsample: 1, upload: UploadFormat::F32, slots: 1 }
     }
 
     /// Size of the projected (downsampled) image: `(⌈W/K⌉, ⌈H/K⌉)`
@@ -181,30 +194,55 @@ struct DownsampleParams {
     out_height: u32,
 }
 
+/// One frame slot: its own frame texture, the bind groups that read it,
+/// its coefficient buffer and the mapped read-back of those coefficients.
+struct FrameSlot {
+    texture: wgpu::Texture,
+    view: wgpu::TextureView,
+    downsample_bind: Option<wgpu::BindGroup>,
+    project_bind: wgpu::BindGroup,
+    reduce_bind: wgpu::BindGroup,
+    coeffs: wgpu::Buffer,
+    staging: wgpu::Buffer,
+    /// A submitted projection whose read-back is being mapped.
+    pending: Option<PendingReadback>,
+}
+
+struct PendingReadback {
+    submission: wgpu::SubmissionIndex,
+    mapped: std::sync::mpsc::Receiver<Result<(), wgpu::BufferAsyncError>>,
+}
+
 struct Downsampler {
     texture: wgpu::Texture,
     pipeline: wgpu::ComputePipeline,
-    bind: wgpu::BindGroup,
     groups: (u32, u32),
 }
 
 /// The GPU SH projector for one [`ProjectorConfig`]. Build once per image
 /// size (it computes the solid-angle table on the CPU), then per frame
-/// [`upload`](Self::upload) + [`project`](Self::project) (or
-/// [`project_to_buffer`](Self::project_to_buffer)).
+/// [`upload`](Self::upload) into a slot and [`submit`](Self::submit) it,
+/// and later [`read_coefficients`](Self::read_coefficients) of that slot
+/// (or [`project`](Self::project), all three on slot 0).
+///
+/// # Frame slots
+///
+/// With [`ProjectorConfig::slots`] `= 2` a pipeline overlaps frames: frame
+/// `k + 1` is packed and uploaded into slot `(k + 1) mod 2` and projected
+/// while frame `k` is still being rendered from slot `k mod 2`'s texture
+/// (reflections, backdrop), and reading frame `k + 1`'s coefficients waits
+/// only for its own submission ([`wgpu::PollType::Wait`] on that index), not
+/// for the render queued after it. wgpu orders all work on its one queue,
+/// so a single slot is also correct, only serialised (the upload of `k + 1`
+/// must wait until frame `k`'s render has read the texture).
 pub struct GpuProjector {
     config: ProjectorConfig,
     mapping: MappingUniform,
-    frame_texture: wgpu::Texture,
-    frame_view: wgpu::TextureView,
+    slots: Vec<FrameSlot>,
     downsampler: Option<Downsampler>,
     project_pipeline: wgpu::ComputePipeline,
-    project_bind: wgpu::BindGroup,
     project_groups: (u32, u32),
     reduce_pipeline: wgpu::ComputePipeline,
-    reduce_bind: wgpu::BindGroup,
-    coeffs: wgpu::Buffer,
-    staging: wgpu::Buffer,
     packed: Vec<u8>,
 }
 
@@ -280,17 +318,33 @@ pub fn inside_mask(config: &ProjectorConfig) -> Result<Vec<u32>, GpuError> {
     Ok(bits)
 }
 
+fn texture_2d(ctx: &GpuContext, label: &str, (w, h): (usize, usize), format: wgpu::TextureFormat, usage: wgpu::TextureUsages) -> wgpu::Texture {
+    ctx.device.create_texture(&wgpu::TextureDescriptor {
+        label: Some(label),
+        size: wgpu::Extent3d { width: w as u32, height: h as u32, depth_or_array_layers: 1 },
+        mip_level_count: 1,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format,
+        usage,
+        view_formats: &[],
+    })
+}
+
 impl GpuProjector {
     /// Builds the pipelines and buffers for `config` and uploads the block
     /// solid angles. Fails on an invalid mapping (the CPU's validation), an
-    /// order outside `1 ..= 8`, a factor of 0, or sizes beyond the device's
-    /// limits.
+    /// order outside `1 ..= 8`, a factor of 0, no slot, or sizes beyond the
+    /// device's limits.
     pub fn new(ctx: &GpuContext, config: ProjectorConfig) -> Result<Self, GpuError> {
         if !(1..=MAX_GPU_ORDER).contains(&config.order) {
             return Err(GpuError::Order(config.order));
         }
         if config.downsample == 0 || config.width == 0 || config.height == 0 {
             return Err(GpuError::Downsample { factor: config.downsample, width: config.width, height: config.height });
+        }
+        if !(1..=MAX_SLOTS).contains(&config.slots) {
+            return Err(GpuError::TooLarge(format!("{} frame slots: 1 ..= {MAX_SLOTS} are supported", config.slots)));
         }
         if config.width * config.height * 16 > limits_storage(ctx) {
             return Err(GpuError::TooLarge(format!("a {}x{} frame's sample table exceeds the storage-buffer limit", config.width, config.height)));
@@ -314,54 +368,37 @@ impl GpuProjector {
             return Err(GpuError::TooLarge(format!("{partial_bytes} bytes of workgroup partials exceed the storage-buffer limit")));
         }
 
-        let frame_texture = ctx.device.create_texture(&wgpu::TextureDescriptor {
-            label: Some("probelight frame"),
-            size: wgpu::Extent3d { width: config.width as u32, height: config.height as u32, depth_or_array_layers: 1 },
-            mip_level_count: 1,
-            sample_count: 1,
-            dimension: wgpu::TextureDimension::D2,
-            format: config.upload.texture_format(),
-            usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST | wgpu::TextureUsages::COPY_SRC,
-            view_formats: &[],
-        });
-        let frame_view = frame_texture.create_view(&Default::default());
-
         let u = wgpu::BufferUsages::UNIFORM;
         let storage = wgpu::BufferUsages::STORAGE;
-        let (downsampler, projected_view) = if config.downsample > 1 {
-            let small = ctx.device.create_texture(&wgpu::TextureDescriptor {
-                label: Some("probelight downsampled frame"),
-                size: wgpu::Extent3d { width: pw as u32, height: ph as u32, depth_or_array_layers: 1 },
-                mip_level_count: 1,
-                sample_count: 1,
-                dimension: wgpu::TextureDimension::D2,
-                format: wgpu::TextureFormat::Rgba32Float,
-                usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::STORAGE_BINDING | wgpu::TextureUsages::COPY_SRC,
-                view_formats: &[],
-            });
-            let small_view = small.create_view(&Default::default());
-            let params = DownsampleParams {
-                width: config.width as u32,
-                height: config.height as u32,
-                out_width: pw as u32,
-                out_height: ph as u32,
-            };
-            let pb = buffer_init(ctx, "downsample params", bytemuck::bytes_of(&params), u);
-            let mask = buffer_init(ctx, "inside mask", bytemuck::cast_slice(&inside_mask(&config)?), storage);
-            let pipeline = pipeline(ctx, "downsample", DOWNSAMPLE_WGSL, "downsample", &[]);
-            let bind = bind_group(
+        let tex = wgpu::TextureUsages::TEXTURE_BINDING;
+        // shared by the slots: wgpu orders the passes on its queue, so one
+        // downsampled texture and one partials buffer serve every frame
+        let downsampler = if config.downsample > 1 {
+            let texture = texture_2d(
                 ctx,
-                &pipeline,
-                &[
-                    pb.as_entire_binding(),
-                    wgpu::BindingResource::TextureView(&frame_view),
-                    wgpu::BindingResource::TextureView(&small_view),
-                    mask.as_entire_binding(),
-                ],
+                "probelight downsampled frame",
+                (pw, ph),
+                wgpu::TextureFormat::Rgba32Float,
+                tex | wgpu::TextureUsages::STORAGE_BINDING | wgpu::TextureUsages::COPY_SRC,
             );
-            (Some(Downsampler { texture: small, pipeline, bind, groups: (pw.div_ceil(16) as u32, ph.div_ceil(16) as u32) }), small_view)
+            let pipeline = pipeline(ctx, "downsample", DOWNSAMPLE_WGSL, "downsample", &[]);
+            Some(Downsampler { texture, pipeline, groups: (pw.div_ceil(16) as u32, ph.div_ceil(16) as u32) })
         } else {
-            (None, frame_view.clone())
+            None
+        };
+        let downsample_inputs = match &downsampler {
+            Some(d) => {
+                let params = DownsampleParams {
+                    width: config.width as u32,
+                    height: config.height as u32,
+                    out_width: pw as u32,
+                    out_height: ph as u32,
+                };
+                let pb = buffer_init(ctx, "downsample params", bytemuck::bytes_of(&params), u);
+                let mask = buffer_init(ctx, "inside mask", bytemuck::cast_slice(&inside_mask(&config)?), storage);
+                Some((pb, mask, d.texture.create_view(&Default::default())))
+            }
+            None => None,
         };
 
         let sample_buf = buffer_init(ctx, "directions and solid angles", bytemuck::cast_slice(&samples), storage);
@@ -375,52 +412,68 @@ impl GpuProjector {
         });
         let project_pipeline =
             pipeline(ctx, "sh project", &project_module(), "project_partial", &[("ORDER", config.order as f64)]);
-        let project_bind = bind_group(
-            ctx,
-            &project_pipeline,
-            &[
-                params_buf.as_entire_binding(),
-                wgpu::BindingResource::TextureView(&projected_view),
-                sample_buf.as_entire_binding(),
-                partials.as_entire_binding(),
-            ],
-        );
-        let coeff_bytes = (n * 16) as u64;
-        let coeffs = ctx.device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("sh coefficients"),
-            size: coeff_bytes,
-            usage: storage | wgpu::BufferUsages::COPY_SRC,
-            mapped_at_creation: false,
-        });
         let rparams = ReduceParams { num_groups: num_groups as u32, _pad: [0; 3] };
         let rparams_buf = buffer_init(ctx, "reduce params", bytemuck::bytes_of(&rparams), u);
         let reduce_pipeline = pipeline(ctx, "sh reduce", REDUCE_WGSL, "reduce_partials", &[]);
-        let reduce_bind = bind_group(
-            ctx,
-            &reduce_pipeline,
-            &[rparams_buf.as_entire_binding(), partials.as_entire_binding(), coeffs.as_entire_binding()],
-        );
-        let staging = ctx.device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("sh readback"),
-            size: coeff_bytes,
-            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-            mapped_at_creation: false,
-        });
-        Ok(Self {
-            config,
-            mapping,
-            frame_texture,
-            frame_view,
-            downsampler,
-            project_pipeline,
-            project_bind,
-            project_groups,
-            reduce_pipeline,
-            reduce_bind,
-            coeffs,
-            staging,
-            packed: Vec::new(),
-        })
+        let coeff_bytes = (n * 16) as u64;
+
+        let mut slots = Vec::with_capacity(config.slots);
+        for _ in 0..config.slots {
+            let texture = texture_2d(
+                ctx,
+                "probelight frame",
+                (config.width, config.height),
+                config.upload.texture_format(),
+                tex | wgpu::TextureUsages::COPY_DST | wgpu::TextureUsages::COPY_SRC,
+            );
+            let view = texture.create_view(&Default::default());
+            let downsample_bind = match (&downsampler, &downsample_inputs) {
+                (Some(d), Some((pb, mask, small_view))) => Some(bind_group(
+                    ctx,
+                    &d.pipeline,
+                    &[
+                        pb.as_entire_binding(),
+                        wgpu::BindingResource::TextureView(&view),
+                        wgpu::BindingResource::TextureView(small_view),
+                        mask.as_entire_binding(),
+                    ],
+                )),
+                _ => None,
+            };
+            let projected_view = match &downsample_inputs {
+                Some((_, _, small_view)) => small_view.clone(),
+                None => view.clone(),
+            };
+            let project_bind = bind_group(
+                ctx,
+                &project_pipeline,
+                &[
+                    params_buf.as_entire_binding(),
+                    wgpu::BindingResource::TextureView(&projected_view),
+                    sample_buf.as_entire_binding(),
+                    partials.as_entire_binding(),
+                ],
+            );
+            let coeffs = ctx.device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("sh coefficients"),
+                size: coeff_bytes,
+                usage: storage | wgpu::BufferUsages::COPY_SRC,
+                mapped_at_creation: false,
+            });
+            let reduce_bind = bind_group(
+                ctx,
+                &reduce_pipeline,
+                &[rparams_buf.as_entire_binding(), partials.as_entire_binding(), coeffs.as_entire_binding()],
+            );
+            let staging = ctx.device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("sh readback"),
+                size: coeff_bytes,
+                usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+                mapped_at_creation: false,
+            });
+            slots.push(FrameSlot { texture, view, downsample_bind, project_bind, reduce_bind, coeffs, staging, pending: None });
+        }
+        Ok(Self { config, mapping, slots, downsampler, project_pipeline, project_groups, reduce_pipeline, packed: Vec::new() })
     }
 
     /// The configuration.
@@ -428,40 +481,55 @@ impl GpuProjector {
         &self.config
     }
 
-    /// The mapping uniform the kernels use (bind it for `mapping.wgsl`).
+    /// The number of frame slots ([`ProjectorConfig::slots`]).
+    pub fn slots(&self) -> usize {
+        self.slots.len()
+    }
+
+    /// The mapping uniform of the full-resolution frame (bind it for
+    /// `mapping.wgsl` lookups into [`frame_view`](Self::frame_view)).
     pub fn mapping_uniform(&self) -> &MappingUniform {
         &self.mapping
     }
 
-    /// The full-resolution frame texture (format per [`UploadFormat`];
-    /// `TEXTURE_BINDING | COPY_DST | COPY_SRC`): the renderer samples it for
-    /// reflections and the backdrop, so each frame is uploaded once.
-    pub fn frame_texture(&self) -> &wgpu::Texture {
-        &self.frame_texture
+    fn slot(&self, slot: usize) -> Result<&FrameSlot, GpuError> {
+        self.slots.get(slot).ok_or(GpuError::Slot { slot, slots: self.slots.len() })
+    }
+
+    /// Slot `slot`'s full-resolution frame texture (format per
+    /// [`UploadFormat`]; `TEXTURE_BINDING | COPY_DST | COPY_SRC`). Panics on
+    /// a slot `>= slots()`.
+    pub fn frame_texture(&self, slot: usize) -> &wgpu::Texture {
+        &self.slots[slot].texture
+    }
+
+    /// A default view of [`frame_texture`](Self::frame_texture)`(slot)`: what
+    /// the renderer samples for reflections and the backdrop, so that each
+    /// frame is uploaded once. Panics on a slot `>= slots()`.
+    pub fn frame_view(&self, slot: usize) -> &wgpu::TextureView {
+        &self.slots[slot].view
     }
 
     /// The downsampled frame (`Rgba32Float`, [`ProjectorConfig::projected_size`];
-    /// `None` when `K = 1`), valid after a projection has been submitted.
+    /// `None` when `K = 1`) of the last submitted projection.
     pub fn downsampled_texture(&self) -> Option<&wgpu::Texture> {
         self.downsampler.as_ref().map(|d| &d.texture)
     }
 
-    /// A default view of [`frame_texture`](Self::frame_texture).
-    pub fn frame_view(&self) -> &wgpu::TextureView {
-        &self.frame_view
+    /// Slot `slot`'s coefficient buffer: `order²` × `vec4<f32>` (RGB,
+    /// `.w = 0`) in the index order of [`probelight_sh`], radiance
+    /// coefficients `L_lm`; usage `STORAGE | COPY_SRC`. Valid after a
+    /// projection of the slot has been submitted. Panics on a slot
+    /// `>= slots()`.
+    pub fn coefficient_buffer(&self, slot: usize) -> &wgpu::Buffer {
+        &self.slots[slot].coeffs
     }
 
-    /// The coefficient buffer: `order²` × `vec4<f32>` (RGB, `.w = 0`) in
-    /// the index order of [`probelight_sh`], radiance coefficients
-    /// `L_lm`; usage `STORAGE | COPY_SRC`. Valid after a projection has been
-    /// submitted.
-    pub fn coefficient_buffer(&self) -> &wgpu::Buffer {
-        &self.coeffs
-    }
-
-    /// Packs `image` into the upload format and queues its copy into the
-    /// frame texture (executed with the next submit).
-    pub fn upload(&mut self, ctx: &GpuContext, image: &HdrImage) -> Result<(), GpuError> {
+    /// Packs `image` into the upload format (rayon over rows) and queues its
+    /// copy into slot `slot`'s frame texture (executed with the next submit,
+    /// after all work submitted before it).
+    pub fn upload(&mut self, ctx: &GpuContext, slot: usize, image: &HdrImage) -> Result<(), GpuError> {
+        self.slot(slot)?;
         let (w, h) = (self.config.width, self.config.height);
         if (image.width, image.height) != (w, h) || image.pixels.len() != w * h {
             return Err(GpuError::SizeMismatch { expected: (w, h), got: (image.width, image.height) });
@@ -471,20 +539,20 @@ impl GpuProjector {
         match self.config.upload {
             UploadFormat::F32 => {
                 let out: &mut [[f32; 4]] = bytemuck::cast_slice_mut(&mut self.packed);
-                for (o, p) in out.iter_mut().zip(&image.pixels) {
-                    *o = [p[0], p[1], p[2], 1.0];
-                }
+                out.par_chunks_mut(w).zip(image.pixels.par_chunks(w)).for_each(|(o, p)| {
+                    for (o, p) in o.iter_mut().zip(p) {
+                        *o = [p[0], p[1], p[2], 1.0];
+                    }
+                });
             }
             UploadFormat::F16 => {
                 let out: &mut [[u16; 4]] = bytemuck::cast_slice_mut(&mut self.packed);
-                for (o, p) in out.iter_mut().zip(&image.pixels) {
-                    *o = pack_f16(*p);
-                }
+                out.par_chunks_mut(w).zip(image.pixels.par_chunks(w)).for_each(|(o, p)| pack_f16_row(p, o));
             }
         }
         ctx.queue.write_texture(
             wgpu::TexelCopyTextureInfo {
-                texture: &self.frame_texture,
+                texture: &self.slots[slot].texture,
                 mip_level: 0,
                 origin: wgpu::Origin3d::ZERO,
                 aspect: wgpu::TextureAspect::All,
@@ -496,69 +564,99 @@ impl GpuProjector {
         Ok(())
     }
 
-    /// Records the downsampling pass (nothing when `K = 1`).
-    pub fn encode_downsample(&self, encoder: &mut wgpu::CommandEncoder) {
-        if let Some(d) = &self.downsampler {
+    /// Records the downsampling pass of slot `slot` (nothing when `K = 1`).
+    pub fn encode_downsample(&self, slot: usize, encoder: &mut wgpu::CommandEncoder) {
+        if let (Some(d), Some(bind)) = (&self.downsampler, &self.slots[slot].downsample_bind) {
             let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor { label: Some("downsample"), timestamp_writes: None });
             pass.set_pipeline(&d.pipeline);
-            pass.set_bind_group(0, &d.bind, &[]);
+            pass.set_bind_group(0, bind, &[]);
             pass.dispatch_workgroups(d.groups.0, d.groups.1, 1);
         }
     }
 
-    /// Records both projection passes (pass 1 per workgroup, pass 2 the
-    /// partials), leaving the result in the coefficient buffer.
-    pub fn encode_projection(&self, encoder: &mut wgpu::CommandEncoder) {
+    /// Records both projection passes of slot `slot` (pass 1 per
+    /// workgroup, pass 2 the partials), leaving the result in the slot's
+    /// coefficient buffer. Record [`encode_downsample`](Self::encode_downsample)
+    /// first when `K > 1`.
+    pub fn encode_projection(&self, slot: usize, encoder: &mut wgpu::CommandEncoder) {
+        let s = &self.slots[slot];
         let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor { label: Some("sh project"), timestamp_writes: None });
         pass.set_pipeline(&self.project_pipeline);
-        pass.set_bind_group(0, &self.project_bind, &[]);
+        pass.set_bind_group(0, &s.project_bind, &[]);
         pass.dispatch_workgroups(self.project_groups.0, self.project_groups.1, 1);
         pass.set_pipeline(&self.reduce_pipeline);
-        pass.set_bind_group(0, &self.reduce_bind, &[]);
+        pass.set_bind_group(0, &s.reduce_bind, &[]);
         pass.dispatch_workgroups((num_coeffs(self.config.order) * 3) as u32, 1, 1);
     }
 
-    /// Uploads `image`, submits downsampling and projection, and returns the
-    /// coefficient buffer without waiting: bind it in the renderer's passes
-    /// (same queue, so ordering is guaranteed).
-    pub fn project_to_buffer(&mut self, ctx: &GpuContext, image: &HdrImage) -> Result<&wgpu::Buffer, GpuError> {
-        self.upload(ctx, image)?;
-        self.submit_uploaded(ctx);
-        Ok(&self.coeffs)
-    }
-
-    /// Submits downsampling and projection of the frame already uploaded.
-    pub fn submit_uploaded(&self, ctx: &GpuContext) {
+    /// Submits downsampling, projection and the copy of the coefficients
+    /// into the slot's read-back buffer, and starts mapping it, without
+    /// waiting; [`read_coefficients`](Self::read_coefficients) collects the
+    /// result. Returns the submission (e.g. to wait for).
+    pub fn submit(&mut self, ctx: &GpuContext, slot: usize) -> Result<wgpu::SubmissionIndex, GpuError> {
+        let s = self.slot(slot)?;
+        if s.pending.is_some() {
+            return Err(GpuError::Device(format!("frame slot {slot} still has a projection whose coefficients were not read")));
+        }
         let mut enc = ctx.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("sh projection") });
-        self.encode_downsample(&mut enc);
-        self.encode_projection(&mut enc);
-        ctx.queue.submit([enc.finish()]);
+        self.encode_downsample(slot, &mut enc);
+        self.encode_projection(slot, &mut enc);
+        let s = &mut self.slots[slot];
+        enc.copy_buffer_to_buffer(&s.coeffs, 0, &s.staging, 0, s.coeffs.size());
+        let submission = ctx.queue.submit([enc.finish()]);
+        let (tx, rx) = std::sync::mpsc::channel();
+        s.staging.slice(..).map_async(wgpu::MapMode::Read, move |r| {
+            let _ = tx.send(r);
+        });
+        s.pending = Some(PendingReadback { submission: submission.clone(), mapped: rx });
+        Ok(submission)
     }
 
-    /// Uploads, projects and reads back `image`: the GPU counterpart of the
-    /// CPU projectors.
-    pub fn project(&mut self, ctx: &GpuContext, image: &HdrImage) -> Result<RadianceSh, GpuError> {
-        self.project_to_buffer(ctx, image)?;
-        self.read_coefficients(ctx)
+    /// Whether slot `slot` has a submitted projection not yet read.
+    pub fn is_pending(&self, slot: usize) -> bool {
+        self.slots.get(slot).is_some_and(|s| s.pending.is_some())
     }
 
-    /// Reads the coefficient buffer (waits for submitted work).
-    pub fn read_coefficients(&self, ctx: &GpuContext) -> Result<RadianceSh, GpuError> {
-        let mut enc = ctx.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("sh readback") });
-        enc.copy_buffer_to_buffer(&self.coeffs, 0, &self.staging, 0, self.coeffs.size());
-        ctx.queue.submit([enc.finish()]);
-        let bytes = ctx.map_read(&self.staging)?;
-        let v: &[[f32; 4]] = bytemuck::cast_slice(&bytes);
-        let coeffs = v.iter().map(|c| [c[0] as f64, c[1] as f64, c[2] as f64]).collect();
+    /// The coefficients of slot `slot`'s last [`submit`](Self::submit):
+    /// waits for that submission only (work submitted after it, such as the
+    /// render of the previous frame, may still run).
+    pub fn read_coefficients(&mut self, ctx: &GpuContext, slot: usize) -> Result<RadianceSh, GpuError> {
+        self.slot(slot)?;
+        let s = &mut self.slots[slot];
+        let Some(p) = s.pending.take() else {
+            return Err(GpuError::Device(format!("no projection was submitted in frame slot {slot}")));
+        };
+        ctx.device
+            .poll(wgpu::PollType::Wait { submission_index: Some(p.submission), timeout: None })
+            .map_err(|e| GpuError::Device(e.to_string()))?;
+        p.mapped
+            .recv()
+            .map_err(|e| GpuError::Device(format!("coefficient map callback dropped: {e}")))?
+            .map_err(|e| GpuError::Device(format!("coefficient map failed: {e}")))?;
+        let coeffs = {
+            let bytes = s.staging.slice(..).get_mapped_range().map_err(|e| GpuError::Device(format!("mapped range: {e}")))?;
+            let v: &[[f32; 4]] = bytemuck::cast_slice(&bytes);
+            v.iter().map(|c| [c[0] as f64, c[1] as f64, c[2] as f64]).collect()
+        };
+        s.staging.unmap();
         RadianceSh::from_vec(coeffs).map_err(|e| GpuError::Device(format!("coefficient readback: {e}")))
     }
 
-    /// One frame with every stage submitted and waited for separately,
-    /// timed by the wall clock (for the benchmark; see [`StageTimes`]).
-    pub fn project_timed(&mut self, ctx: &GpuContext, image: &HdrImage) -> Result<(RadianceSh, StageTimes), GpuError> {
+    /// Uploads, projects and reads back `image` in slot 0: the GPU
+    /// counterpart of the CPU projectors.
+    pub fn project(&mut self, ctx: &GpuContext, image: &HdrImage) -> Result<RadianceSh, GpuError> {
+        self.upload(ctx, 0, image)?;
+        self.submit(ctx, 0)?;
+        self.read_coefficients(ctx, 0)
+    }
+
+    /// One frame in slot `slot` with every stage submitted and waited for
+    /// separately, timed by the wall clock (for the benchmark; see
+    /// [`StageTimes`]).
+    pub fn project_timed(&mut self, ctx: &GpuContext, slot: usize, image: &HdrImage) -> Result<(RadianceSh, StageTimes), GpuError> {
         let ms = |t: Instant| t.elapsed().as_secs_f64() * 1e3;
         let t = Instant::now();
-        self.upload(ctx, image)?;
+        self.upload(ctx, slot, image)?;
         ctx.queue.submit([]);
         ctx.wait_idle()?;
         let upload_ms = ms(t);
@@ -566,29 +664,65 @@ impl GpuProjector {
         let mut downsample_ms = 0.0;
         if self.downsampler.is_some() {
             let mut enc = ctx.device.create_command_encoder(&Default::default());
-            self.encode_downsample(&mut enc);
+            self.encode_downsample(slot, &mut enc);
             ctx.queue.submit([enc.finish()]);
             ctx.wait_idle()?;
             downsample_ms = ms(t);
         }
         let t = Instant::now();
         let mut enc = ctx.device.create_command_encoder(&Default::default());
-        self.encode_projection(&mut enc);
+        self.encode_projection(slot, &mut enc);
         ctx.queue.submit([enc.finish()]);
         ctx.wait_idle()?;
         let project_ms = ms(t);
         let t = Instant::now();
-        let sh = self.read_coefficients(ctx)?;
+        let s = &mut self.slots[slot];
+        let mut enc = ctx.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("sh readback") });
+        enc.copy_buffer_to_buffer(&s.coeffs, 0, &s.staging, 0, s.coeffs.size());
+        ctx.queue.submit([enc.finish()]);
+        let bytes = ctx.map_read(&s.staging)?;
+        let v: &[[f32; 4]] = bytemuck::cast_slice(&bytes);
+        let sh = RadianceSh::from_vec(v.iter().map(|c| [c[0] as f64, c[1] as f64, c[2] as f64]).collect())
+            .map_err(|e| GpuError::Device(format!("coefficient readback: {e}")))?;
         let readback_ms = ms(t);
         Ok((sh, StageTimes { upload_ms, downsample_ms, project_ms, readback_ms }))
     }
+}
+
+/// Packs one row of RGB f32 into RGBA f16 (alpha 1), [`pack_f16`] per
+/// pixel, 4 pixels at a time through `half`'s slice conversion (F16C where
+/// the CPU has it).
+fn pack_f16_row(row: &[[f32; 3]], out: &mut [[u16; 4]]) {
+    use half::slice::HalfFloatSliceExt;
+    let mut rgba = [0.0f32; 16];
+    let mut bits = [half::f16::ZERO; 16];
+    let mut src = row.chunks_exact(4);
+    let mut dst = out.chunks_exact_mut(4);
+    for (s, d) in (&mut src).zip(&mut dst) {
+        for (k, p) in s.iter().enumerate() {
+            rgba[4 * k..4 * k + 4].copy_from_slice(&[clamp_f16(p[0]), clamp_f16(p[1]), clamp_f16(p[2]), 1.0]);
+        }
+        bits.convert_from_f32_slice(&rgba);
+        let b: &[u16] = bits.reinterpret_cast();
+        for (k, o) in d.iter_mut().enumerate() {
+            o.copy_from_slice(&b[4 * k..4 * k + 4]);
+        }
+    }
+    for (p, o) in src.remainder().iter().zip(dst.into_remainder()) {
+        *o = pack_f16(*p);
+    }
+}
+
+#[inline]
+fn clamp_f16(v: f32) -> f32 {
+    v.clamp(-65504.0, 65504.0)
 }
 
 /// RGB f32 → RGBA f16 bits (alpha 1), clamped to the finite f16 range
 /// (±65504) so that a bright sun does not become infinity.
 #[inline]
 pub fn pack_f16(p: [f32; 3]) -> [u16; 4] {
-    let h = |v: f32| half::f16::from_f32(v.clamp(-65504.0, 65504.0)).to_bits();
+    let h = |v: f32| half::f16::from_f32(clamp_f16(v)).to_bits();
     [h(p[0]), h(p[1]), h(p[2]), 0x3C00]
 }
 
@@ -600,4 +734,24 @@ pub fn round_to_f16(image: &HdrImage) -> HdrImage {
         *p = [0, 1, 2].map(|c| half::f16::from_bits(q[c]).to_f32());
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The batched row packing equals [`pack_f16`] pixel by pixel, for rows
+    /// of every length mod 4 and values at the f16 edges (subnormal,
+    /// maximum, beyond it, negative).
+    #[test]
+    fn row_packing_matches_per_pixel() {
+        let values = [0.0, 1.0, -2.5, 6.0e-8, 65504.0, 65520.0, 1e9, -1e9, 0.1, 3.14159];
+        for len in 0..11 {
+            let row: Vec<[f32; 3]> = (0..len).map(|i| [values[i % 10], values[(i + 3) % 10], values[(i + 7) % 10]]).collect();
+            let mut out = vec![[0u16; 4]; len];
+            pack_f16_row(&row, &mut out);
+            let expect: Vec<[u16; 4]> = row.iter().map(|p| pack_f16(*p)).collect();
+            assert_eq!(out, expect, "row of {len}");
+        }
+    }
 }

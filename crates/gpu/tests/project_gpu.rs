@@ -205,3 +205,38 @@ fn invalid_configurations_are_errors() {
     let mut p = GpuProjector::new(&ctx, ProjectorConfig::new(spec, 64, 32, 2)).unwrap();
     assert!(matches!(p.project(&ctx, &HdrImage::new(32, 16)), Err(GpuError::SizeMismatch { .. })));
 }
+
+/// Two slots used as a pipeline does (upload and submit frame `k + 1`
+/// before reading frame `k`) give each frame its own coefficients, equal
+/// to a one-slot projection of the same frame; misuse is an error.
+#[test]
+fn two_slots_pipeline_frames_independently() {
+    let Some(ctx) = probelight_gpu::test_context() else { return };
+    let spec = MappingSpec::new(MappingKind::MirrorBall).with_circle(BallCircle { cx: 32.0, cy: 32.0, radius: 31.0 });
+    let frames: Vec<HdrImage> = (0..4).map(|k| random_image(64, 64, 100 + k)).collect();
+    for k in [1, 2] {
+        let mut c = ProjectorConfig::new(spec, 64, 64, 3);
+        c.downsample = k;
+        let mut single = GpuProjector::new(&ctx, c.clone()).unwrap();
+        let expected: Vec<_> = frames.iter().map(|f| single.project(&ctx, f).unwrap()).collect();
+        c.slots = 2;
+        let mut p = GpuProjector::new(&ctx, c).unwrap();
+        assert_eq!(p.slots(), 2);
+        p.upload(&ctx, 0, &frames[0]).unwrap();
+        p.submit(&ctx, 0).unwrap();
+        for (i, want) in expected.iter().enumerate() {
+            if let Some(next) = frames.get(i + 1) {
+                p.upload(&ctx, (i + 1) % 2, next).unwrap();
+                p.submit(&ctx, (i + 1) % 2).unwrap();
+            }
+            assert!(p.is_pending(i % 2));
+            let got = p.read_coefficients(&ctx, i % 2).unwrap();
+            assert_eq!(got.coeffs(), want.coeffs(), "frame {i}, K={k}");
+        }
+        assert!(matches!(p.read_coefficients(&ctx, 0), Err(GpuError::Device(_))), "nothing submitted");
+        assert!(matches!(p.upload(&ctx, 2, &frames[0]), Err(GpuError::Slot { slot: 2, slots: 2 })));
+        p.upload(&ctx, 1, &frames[0]).unwrap();
+        p.submit(&ctx, 1).unwrap();
+        assert!(p.submit(&ctx, 1).is_err(), "a second submit before the read");
+    }
+}

@@ -448,7 +448,7 @@ impl LivePipeline {
         let image = frame.image;
         let sh = match &mut self.projection {
             Projection::Gpu(p) => {
-                let (sh, st) = p.project_timed(&self.ctx, &image)?;
+                let (sh, st) = p.project_timed(&self.ctx, 0, &image)?;
                 t.upload = st.upload_ms;
                 t.downsample = st.downsample_ms;
                 t.project = st.project_ms + st.readback_ms;
@@ -507,7 +507,7 @@ fn build_projection(
     frame: Frame,
     (w, h): (usize, usize),
 ) -> Result<Projection, LiveError> {
-    let config = ProjectorConfig { spec, frame, width: w, height: h, order: s.order, downsample: s.downsample, upload: UploadFormat::F32 };
+    let config = ProjectorConfig { spec, frame, width: w, height: h, order: s.order, downsample: s.downsample, upload: UploadFormat::F32, slots: 1 };
     if config.projected_size().0 < 2 || config.projected_size().1 < 1 {
         return Err(LiveError::BadSetting(format!("downsampling a {w}x{h} probe by {} leaves nothing to project", s.downsample)));
     }
