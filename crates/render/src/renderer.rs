@@ -68,7 +68,9 @@ impl Backdrop {
     }
 }
 
-/// Fixed settings of a [`Renderer`].
+/// Settings of a [`Renderer`]: the size is fixed at construction, `k_s` and
+/// the backdrop change with [`Renderer::set_specular`] and
+/// [`Renderer::set_backdrop`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RenderSettings {
     /// Output width, pixels.
@@ -147,9 +149,18 @@ pub struct Renderer {
     index_buf: wgpu::Buffer,
     num_indices: u32,
     probe_tex: wgpu::Texture,
+    /// A view of `probe_tex`, made once per texture.
+    own_probe_view: wgpu::TextureView,
+    /// The probe texture bound now: `probe_tex` or a projector's frame.
+    probe_view: wgpu::TextureView,
     plate_tex: wgpu::Texture,
     layout: wgpu::BindGroupLayout,
     bind_group: wgpu::BindGroup,
+    /// Bind groups of the probe views seen since the plate last changed
+    /// (a projector's frame slots), so switching slots builds nothing.
+    bind_cache: Vec<(wgpu::TextureView, wgpu::BindGroup)>,
+    mapping_bytes: Vec<u8>,
+    probe_uploads: u64,
     backdrop_pipeline: wgpu::RenderPipeline,
     scene_pipeline: wgpu::RenderPipeline,
     color: wgpu::Texture,
@@ -173,9 +184,7 @@ impl Renderer {
                 settings.width, settings.height
             )));
         }
-        if !(settings.specular.is_finite() && settings.specular >= 0.0) {
-            return Err(RenderError::BadOption(format!("specular weight {} must be a finite number >= 0", settings.specular)));
-        }
+        check_specular(settings.specular)?;
         let max_dim = device.limits().max_texture_dimension_2d;
         let (tw, th) = (settings.width.checked_mul(s), settings.height.checked_mul(s));
         let (tw, th) = match (tw, th) {
@@ -292,11 +301,13 @@ impl Renderer {
         globals.ground_shadows = scene.ground_shadows as u32;
         globals.viewport = [tw as f32, th as f32, 1.0, 1.0];
 
+        let own_probe_view = probe_tex.create_view(&Default::default());
+        let probe_view = own_probe_view.clone();
         let bind_group = make_bind_group(
             &device,
             &layout,
             [&globals_buf, &mapping_buf, &lighting_buf, &transfer_buf, &ground_buf],
-            &probe_tex,
+            &probe_view,
             &plate_tex,
         );
         let mut r = Self {
@@ -314,9 +325,14 @@ impl Renderer {
             vertex_buf,
             index_buf,
             probe_tex,
+            own_probe_view,
+            probe_view,
             plate_tex,
             layout,
             bind_group,
+            bind_cache: Vec::new(),
+            mapping_bytes: Vec::new(),
+            probe_uploads: 0,
             backdrop_pipeline,
             scene_pipeline,
             depth_view: depth.create_view(&Default::default()),
@@ -327,6 +343,7 @@ impl Renderer {
         };
         let black = HdrImage::new(2, 1);
         r.set_probe_frame(&black, &MappingSpec::new(MappingKind::Equirect), &Frame::Default)?;
+        r.probe_uploads = 0;
         Ok(r)
     }
 
@@ -354,19 +371,65 @@ impl Renderer {
         &self.lighting_buf
     }
 
-    /// Uploads a probe frame for reflections and the environment backdrop,
-    /// in mapping `spec` and probe frame `frame` (validated by the CPU
-    /// mapping's rules: a size that does not fit the mapping is an error).
+    /// Uploads a probe frame for reflections and the environment backdrop
+    /// into the renderer's own texture, in mapping `spec` and probe frame
+    /// `frame` (validated by the CPU mapping's rules: a size that does not
+    /// fit the mapping is an error). With a GPU projector, bind its frame
+    /// instead ([`set_probe_view`](Self::set_probe_view)): no second upload.
     pub fn set_probe_frame(&mut self, image: &HdrImage, spec: &MappingSpec, frame: &Frame) -> Result<(), RenderError> {
         let uniform = MappingUniform::new(spec, image.width, image.height, frame)?;
-        self.queue.write_buffer(&self.mapping_buf, 0, uniform.as_bytes());
         let size = self.probe_tex.size();
         if size.width as usize != image.width || size.height as usize != image.height {
             self.probe_tex = self.sized_texture("probe", image.width, image.height)?;
-            self.rebind();
+            self.own_probe_view = self.probe_tex.create_view(&Default::default());
         }
         upload_rgb(&self.queue, &self.probe_tex, image);
+        self.probe_uploads += 1;
+        self.bind_probe(self.own_probe_view.clone(), &uniform);
         Ok(())
+    }
+
+    /// Samples the probe from `view`, a frame already on the GPU (a
+    /// [`GpuProjector`](probelight_gpu::GpuProjector)'s
+    /// [`frame_view`](probelight_gpu::GpuProjector::frame_view), any float
+    /// format), laid out as `mapping` says (the projector's
+    /// [`mapping_uniform`](probelight_gpu::GpuProjector::mapping_uniform)).
+    /// So each frame is uploaded once, for projection, reflections and the
+    /// backdrop. The bind group of each view is built once and reused.
+    pub fn set_probe_view(&mut self, view: &wgpu::TextureView, mapping: &MappingUniform) {
+        self.bind_probe(view.clone(), mapping);
+    }
+
+    /// Frames uploaded by [`set_probe_frame`](Self::set_probe_frame) since
+    /// construction (0 when every frame came through
+    /// [`set_probe_view`](Self::set_probe_view)).
+    pub fn probe_uploads(&self) -> u64 {
+        self.probe_uploads
+    }
+
+    fn bind_probe(&mut self, view: wgpu::TextureView, mapping: &MappingUniform) {
+        if self.mapping_bytes != mapping.as_bytes() {
+            self.queue.write_buffer(&self.mapping_buf, 0, mapping.as_bytes());
+            self.mapping_bytes = mapping.as_bytes().to_vec();
+        }
+        if view != self.probe_view {
+            self.probe_view = view;
+            self.rebind();
+        }
+    }
+
+    /// Changes the specular weight `k_s` (eq. 3.1); a finite number ≥ 0.
+    pub fn set_specular(&mut self, specular: f32) -> Result<(), RenderError> {
+        check_specular(specular)?;
+        self.settings.specular = specular;
+        self.globals.specular = specular;
+        Ok(())
+    }
+
+    /// Changes the backdrop.
+    pub fn set_backdrop(&mut self, backdrop: Backdrop) {
+        self.settings.backdrop = backdrop;
+        self.globals.backdrop = backdrop.code();
     }
 
     /// Uploads a background plate (used with [`Backdrop::Plate`]); any size,
@@ -375,6 +438,7 @@ impl Renderer {
         let size = self.plate_tex.size();
         if size.width as usize != image.width || size.height as usize != image.height {
             self.plate_tex = self.sized_texture("plate", image.width, image.height)?;
+            self.bind_cache.clear();
             self.rebind();
         }
         upload_rgb(&self.queue, &self.plate_tex, image);
@@ -501,14 +565,36 @@ impl Renderer {
         Ok(float_texture(&self.device, label, w as u32, h as u32))
     }
 
+    /// Points the bind group at `probe_view` (cached per view; the cache
+    /// holds at most [`BIND_CACHE`] views, the oldest dropped first).
     fn rebind(&mut self) {
+        if let Some((_, bg)) = self.bind_cache.iter().find(|(v, _)| *v == self.probe_view) {
+            self.bind_group = bg.clone();
+            return;
+        }
         self.bind_group = make_bind_group(
             &self.device,
             &self.layout,
             [&self.globals_buf, &self.mapping_buf, &self.lighting_buf, &self.transfer_buf, &self.ground_buf],
-            &self.probe_tex,
+            &self.probe_view,
             &self.plate_tex,
         );
+        if self.bind_cache.len() == BIND_CACHE {
+            self.bind_cache.remove(0);
+        }
+        self.bind_cache.push((self.probe_view.clone(), self.bind_group.clone()));
+    }
+}
+
+/// Probe views whose bind groups a [`Renderer`] keeps (a projector's
+/// frame slots plus the renderer's own texture).
+const BIND_CACHE: usize = 6;
+
+fn check_specular(specular: f32) -> Result<(), RenderError> {
+    if specular.is_finite() && specular >= 0.0 {
+        Ok(())
+    } else {
+        Err(RenderError::BadOption(format!("specular weight {specular} must be a finite number >= 0")))
     }
 }
 
@@ -581,17 +667,16 @@ fn make_bind_group(
     device: &wgpu::Device,
     layout: &wgpu::BindGroupLayout,
     buffers: [&wgpu::Buffer; 5],
-    probe: &wgpu::Texture,
+    probe_view: &wgpu::TextureView,
     plate: &wgpu::Texture,
 ) -> wgpu::BindGroup {
-    let probe_view = probe.create_view(&Default::default());
     let plate_view = plate.create_view(&Default::default());
     let mut entries: Vec<wgpu::BindGroupEntry> = buffers
         .iter()
         .enumerate()
         .map(|(i, b)| wgpu::BindGroupEntry { binding: i as u32, resource: b.as_entire_binding() })
         .collect();
-    entries.push(wgpu::BindGroupEntry { binding: 5, resource: wgpu::BindingResource::TextureView(&probe_view) });
+    entries.push(wgpu::BindGroupEntry { binding: 5, resource: wgpu::BindingResource::TextureView(probe_view) });
     entries.push(wgpu::BindGroupEntry { binding: 6, resource: wgpu::BindingResource::TextureView(&plate_view) });
     device.create_bind_group(&wgpu::BindGroupDescriptor { label: Some("render"), layout, entries: &entries })
 }

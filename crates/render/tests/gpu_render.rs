@@ -180,3 +180,79 @@ fn golden_shadow_scene() {
         panic!("{e}");
     }
 }
+
+/// The probe bound straight from a GPU projector's frame slot (no second
+/// upload) renders exactly what the renderer's own upload of the same
+/// texels does: bit for bit with the f32 upload, and against the
+/// f16-rounded image with the f16 upload. The projector's two slots hold
+/// two frames at once, and switching between them reuses bind groups.
+#[test]
+fn projector_frame_is_bound_without_a_second_upload() {
+    use probelight_gpu::project::round_to_f16;
+    use probelight_gpu::{GpuProjector, ProjectorConfig, UploadFormat};
+    let Some(ctx) = gpu() else { return };
+    let scene = shadow_scene(3, 128, 8);
+    let sky = sky_probe(64);
+    let mut dim = sky.clone();
+    for p in &mut dim.pixels {
+        *p = p.map(|v| 0.25 * v + 0.01);
+    }
+    let eq = MappingSpec::new(MappingKind::Equirect);
+    let lighting = constant_sh(3, [1.0, 0.9, 0.8]);
+    let settings = RenderSettings { width: 40, height: 30, specular: 0.5, ..Default::default() };
+    let cam = "30,15".parse::<CameraSpec>().unwrap();
+    let uploaded = |image: &HdrImage| {
+        let mut r = Renderer::new(&ctx, &scene, settings).unwrap();
+        r.set_lighting(&lighting);
+        r.set_probe_frame(image, &eq, &Frame::Default).unwrap();
+        let c = r.camera(&cam);
+        r.render(&c).unwrap()
+    };
+    for format in [UploadFormat::F32, UploadFormat::F16] {
+        let mut config = ProjectorConfig::new(eq, sky.width, sky.height, 3);
+        config.upload = format;
+        config.slots = 2;
+        let mut p = GpuProjector::new(&ctx, config).unwrap();
+        p.upload(&ctx, 0, &sky).unwrap();
+        p.upload(&ctx, 1, &dim).unwrap();
+        let mut r = Renderer::new(&ctx, &scene, settings).unwrap();
+        r.set_lighting(&lighting);
+        let c = r.camera(&cam);
+        for (slot, image) in [(0, &sky), (1, &dim), (0, &sky)] {
+            r.set_probe_view(p.frame_view(slot), p.mapping_uniform());
+            let got = r.render(&c).unwrap();
+            let expect = uploaded(&if format == UploadFormat::F16 { round_to_f16(image) } else { image.clone() });
+            assert_eq!(got, expect, "{format:?} slot {slot}");
+        }
+        assert_eq!(r.probe_uploads(), 0);
+    }
+}
+
+/// `set_specular` and `set_backdrop` on a live renderer give the frame a
+/// renderer built with those settings gives; bad weights are refused.
+#[test]
+fn specular_and_backdrop_change_without_a_rebuild() {
+    let Some(ctx) = gpu() else { return };
+    let scene = shadow_scene(3, 128, 8);
+    let sky = sky_probe(32);
+    let eq = MappingSpec::new(MappingKind::Equirect);
+    let lighting = constant_sh(3, [1.0, 1.0, 1.0]);
+    let render = |r: &mut Renderer| {
+        r.set_lighting(&lighting);
+        r.set_probe_frame(&sky, &eq, &Frame::Default).unwrap();
+        let c = r.camera(&CameraSpec::default());
+        r.render(&c).unwrap()
+    };
+    let base = RenderSettings { width: 32, height: 24, ..Default::default() };
+    let mut live = Renderer::new(&ctx, &scene, base).unwrap();
+    let first = render(&mut live);
+    for (ks, backdrop) in [(0.7, Backdrop::Transparent), (0.0, Backdrop::Environment), (2.0, Backdrop::Environment)] {
+        live.set_specular(ks).unwrap();
+        live.set_backdrop(backdrop);
+        let fresh = render(&mut Renderer::new(&ctx, &scene, RenderSettings { specular: ks, backdrop, ..base }).unwrap());
+        assert_eq!(render(&mut live), fresh, "k_s {ks}, {backdrop:?}");
+        assert_eq!(live.settings().specular, ks);
+    }
+    assert_ne!(render(&mut live), first, "k_s = 2 changes the frame");
+    assert!(live.set_specular(f32::NAN).is_err() && live.set_specular(-1.0).is_err());
+}
