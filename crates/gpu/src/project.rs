@@ -745,7 +745,7 @@ mod tests {
     /// maximum, beyond it, negative).
     #[test]
     fn row_packing_matches_per_pixel() {
-        let values = [0.0, 1.0, -2.5, 6.0e-8, 65504.0, 65520.0, 1e9, -1e9, 0.1, 2.7182];
+        let values = [0.0, 1.0, -2.5, 6.0e-8, 65504.0, 65520.0, 1e9, -1e9, 0.1, 1234.567];
         for len in 0..11 {
             let row: Vec<[f32; 3]> = (0..len).map(|i| [values[i % 10], values[(i + 3) % 10], values[(i + 7) % 10]]).collect();
             let mut out = vec![[0u16; 4]; len];
