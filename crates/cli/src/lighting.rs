@@ -8,16 +8,17 @@
 //! frame of another size mid-sequence is an error (the sequence reader
 //! already rejects it for files).
 
-use anyhow::{bail, Context, Result};
-use probelight_probe::downsample::{box_2x2_iterated, downsample, output_size};
-use probelight_probe::mapping::{Equirect, Frame, Mapping, MappingKind, MappingSpec};
+use anyhow::{Context, Result};
+use probelight_probe::downsample::{downsample, output_size};
+use probelight_probe::mapping::{Frame, MappingKind, MappingSpec};
 use probelight_probe::HdrImage;
-use probelight_project::Projector;
+use probelight_project::stage::{self, resampled_mapping, ProjectionStage};
 use probelight_sh::window::Window;
 use probelight_sh::RadianceSh;
 use probelight_temporal::{ChangeDetector, FilterSpec, TemporalFilter};
 
-/// Downsampling algorithm (see [`probelight_probe::downsample`]).
+/// Downsampling algorithm (see [`probelight_probe::downsample`]): the
+/// command-line spelling of [`stage::DownsampleMode`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
 pub enum DownsampleMode {
     /// Area-exact reduction by any integer factor, in one step.
@@ -25,6 +26,15 @@ pub enum DownsampleMode {
     Area,
     /// The thesis' iterated 2×2 box (factor must be a power of two).
     Pyramid,
+}
+
+impl From<DownsampleMode> for stage::DownsampleMode {
+    fn from(m: DownsampleMode) -> Self {
+        match m {
+            DownsampleMode::Area => stage::DownsampleMode::Area,
+            DownsampleMode::Pyramid => stage::DownsampleMode::Pyramid,
+        }
+    }
 }
 
 /// What the pipeline does to every frame.
@@ -60,15 +70,11 @@ pub struct FrameLighting {
 }
 
 struct SizeState {
-    input_size: (usize, usize),
-    kind: MappingKind,
-    /// Input pixels outside the mapped region, zeroed before downsampling.
-    outside: Vec<usize>,
-    projector: Projector,
-    /// The projector's output, reused across frames.
-    coeffs: RadianceSh,
+    /// Mask, downsample, project.
+    stage: ProjectionStage,
+    /// The change detector and its thumbnail's factor relative to the
+    /// projected image.
     detector: Option<(ChangeDetector, usize)>,
-    scratch: HdrImage,
 }
 
 /// The pipeline; see the module docs.
@@ -83,19 +89,14 @@ impl LightingPipeline {
     /// Validates the settings.
     pub fn new(settings: LightingSettings) -> Result<Self> {
         probelight_sh::check_order(settings.order)?;
-        if settings.downsample == 0 {
-            bail!("--downsample must be at least 1");
-        }
-        if settings.downsample_mode == DownsampleMode::Pyramid && !settings.downsample.is_power_of_two() {
-            bail!("--downsample-mode pyramid needs a power-of-two factor, got {}", settings.downsample);
-        }
+        stage::DownsampleMode::from(settings.downsample_mode).check_factor(settings.downsample).context("--downsample")?;
         let filter = if settings.filter.is_streaming() { Some(settings.filter.streaming()?) } else { None };
         Ok(Self { settings, state: None, filter, last_windowed: None })
     }
 
     /// The mapping in use (known after the first frame).
     pub fn mapping_kind(&self) -> Option<MappingKind> {
-        self.state.as_ref().map(|s| s.kind)
+        self.state.as_ref().map(|s| s.stage.spec().kind)
     }
 
     /// Processes one frame taken at time `t` seconds.
@@ -104,54 +105,23 @@ impl LightingPipeline {
             self.state = Some(self.build(image.width, image.height)?);
         }
         let st = self.state.as_mut().expect("built above");
-        if (image.width, image.height) != st.input_size {
-            bail!(
-                "frame is {}x{} but the sequence started with {}x{} frames",
-                image.width,
-                image.height,
-                st.input_size.0,
-                st.input_size.1
-            );
-        }
-        let k = self.settings.downsample;
-        // the projector already ignores pixels outside the disc (zero solid
-        // angle); only a downsampled rim pixel would mix in the background
-        let needs_mask = k > 1 && !st.outside.is_empty();
-        let small: std::borrow::Cow<HdrImage> = if k == 1 && !needs_mask {
-            std::borrow::Cow::Borrowed(image)
-        } else {
-            let src = if needs_mask {
-                st.scratch.pixels.clone_from(&image.pixels);
-                for &i in &st.outside {
-                    st.scratch.pixels[i] = [0.0; 3];
-                }
-                &st.scratch
-            } else {
-                image
-            };
-            std::borrow::Cow::Owned(match (k, self.settings.downsample_mode) {
-                (1, _) => src.clone(),
-                (_, DownsampleMode::Area) => downsample(src, k)?,
-                (_, DownsampleMode::Pyramid) => box_2x2_iterated(src, k.trailing_zeros() as usize)?,
-            })
-        };
-
+        let prepared = st.stage.prepare(image).context("all frames of a sequence must share one size")?;
         let mut reuse = false;
         if let Some((det, tk)) = st.detector.as_mut() {
-            let thumb = if *tk == 1 { small.pixels.clone() } else { downsample(&small, *tk)?.pixels };
+            let small = prepared.image();
+            let thumb = if *tk == 1 { small.pixels.clone() } else { downsample(small, *tk)?.pixels };
             reuse = !det.observe(&thumb)?.reproject && self.last_windowed.is_some();
         }
         let windowed = if reuse {
             self.last_windowed.clone().expect("checked above")
         } else {
-            st.projector.project_into(&small, &mut st.coeffs)?;
-            let w = self.settings.window.apply(&st.coeffs);
+            let w = self.settings.window.apply(prepared.project()?);
             self.last_windowed = Some(w.clone());
             w
         };
         let filtered = match self.filter.as_mut() {
             Some(f) => RadianceSh::from_vec(f.push(t, windowed.coeffs()).to_vec())?,
-            None => windowed.clone(),
+            None => windowed,
         };
         Ok(FrameLighting { filtered, reused: reuse })
     }
@@ -164,47 +134,20 @@ impl LightingPipeline {
                 format!("cannot guess the mapping of a {w}x{h} probe: pass --mapping")
             })?),
         };
-        let full = spec.build(w, h, &s.frame)?;
-        let outside: Vec<usize> = match spec.kind {
-            MappingKind::MirrorBall | MappingKind::Angular => (0..h)
-                .flat_map(|j| (0..w).map(move |i| (i, j)))
-                .filter(|&(i, j)| full.solid_angle(i, j) == 0.0)
-                .map(|(i, j)| j * w + i)
-                .collect(),
-            _ => Vec::new(),
-        };
-        let (sw, sh) = output_size(w, h, s.downsample);
-        let small_spec = spec.resampled((w, h), (sw, sh));
-        let projector = if spec.kind == MappingKind::Equirect {
-            let eq = Equirect::new(sw, sh, s.frame.world_from_probe()?)?;
-            Projector::equirect(&eq, s.order)?
-        } else {
-            let m = small_spec.build(sw, sh, &s.frame).with_context(|| {
-                format!("the {} mapping at the downsampled size {sw}x{sh} (factor {})", spec.kind, s.downsample)
-            })?;
-            Projector::new(m.as_ref(), s.order)?
-        };
+        let stage = ProjectionStage::new(spec, &s.frame, w, h, s.order, s.downsample, s.downsample_mode.into())?;
         let detector = match s.skip_threshold {
             None => None,
             Some(th) => {
                 // thumbnail of about 8 cells per band across: fine enough that
                 // the detector's bound (probelight_temporal::ChangeDetector) is tight
+                let (sw, sh) = stage.projected_size();
                 let target = (8 * s.order).max(16);
                 let tk = (sw / target).max(1);
                 let (tw, thh) = output_size(sw, sh, tk);
-                let tspec = spec.resampled((w, h), (tw, thh));
-                let tm: Box<dyn Mapping> = tspec.build(tw, thh, &s.frame)?;
+                let tm = resampled_mapping(spec, &s.frame, (w, h), (tw, thh))?;
                 Some((ChangeDetector::new(th, tm.solid_angles())?, tk))
             }
         };
-        Ok(SizeState {
-            input_size: (w, h),
-            kind: spec.kind,
-            scratch: if outside.is_empty() { HdrImage::new(0, 0) } else { HdrImage::new(w, h) },
-            outside,
-            projector,
-            coeffs: RadianceSh::zeros(s.order),
-            detector,
-        })
+        Ok(SizeState { stage, detector })
     }
 }

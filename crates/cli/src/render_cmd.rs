@@ -1,8 +1,10 @@
 //! `probelight render`: the real-time pipeline, headless. For each probe
 //! frame (files given with `--probe`, or the built-in synthetic sequence of
 //! `probelight_probe::synth` as a lat-long when `--probe` is omitted): read,
-//! sanitise, project onto SH (CPU projector, the scene's order), render the
-//! `.prt` scene on the GPU (crate `probelight_render`), write the frame.
+//! sanitise, project onto SH (the CPU
+//! [`ProjectionStage`](probelight_project::stage::ProjectionStage), the
+//! scene's order), render the `.prt` scene on the GPU (crate
+//! `probelight_render`), write the frame.
 //!
 //! Output by extension: `.exr` holds linear radiance and alpha (object
 //! coverage; no exposure, no tone curve), `.png` 8-bit sRGB after
@@ -17,7 +19,7 @@ use clap::{Args, ValueEnum};
 use probelight_probe::mapping::{guess, Frame, MappingSpec};
 use probelight_probe::synth::SynthParams;
 use probelight_probe::HdrImage;
-use probelight_project::Projector;
+use probelight_project::stage::{DownsampleMode, ProjectionStage};
 use probelight_render::output::{write_exr_rgba, write_png};
 use probelight_render::{Backdrop, CameraSpec, DisplayTransform, RenderSettings, Renderer, ToneCurve};
 use probelight_transfer::PrtScene;
@@ -216,8 +218,9 @@ pub fn render(a: RenderArgs) -> anyhow::Result<()> {
             format!("cannot guess the mapping of a {pw}x{ph} probe ({}): pass --mapping", source.name(0))
         })?),
     };
-    let mapping = spec.build(pw, ph, &frame).with_context(|| format!("probe {} as {}", source.name(0), spec.kind))?;
-    let mut projector = Projector::new(mapping.as_ref(), order).context("building the SH projector")?;
+    // the CPU lighting stage at full resolution (the separable path for a lat-long)
+    let mut projection = ProjectionStage::new(spec, &frame, pw, ph, order, 1, DownsampleMode::Area)
+        .with_context(|| format!("probe {} as {}", source.name(0), spec.kind))?;
 
     let ctx = probelight_gpu::GpuContext::new_headless().context("the renderer needs a GPU adapter")?;
     let settings = RenderSettings { width, height, supersample: a.supersample, specular: a.specular, backdrop };
@@ -246,8 +249,8 @@ pub fn render(a: RenderArgs) -> anyhow::Result<()> {
                 source.name(0)
             );
         }
-        let sh = projector.project(&probe).with_context(|| format!("projecting {}", source.name(i)))?;
-        renderer.set_lighting(&sh);
+        let sh = projection.project(&probe).with_context(|| format!("projecting {}", source.name(i)))?;
+        renderer.set_lighting(sh);
         renderer.set_probe_frame(&probe, &spec, &frame)?;
         if !a.plate.is_empty() {
             let k = if a.plate.len() == 1 { 0 } else { i };

@@ -31,6 +31,9 @@
 //!   ([`Isa`]) results do not depend on the thread count. Instruction sets
 //!   differ in lane width and FMA use, so their results agree to ~10⁻⁷ of
 //!   `L00`, not bit for bit.
+//! * [`ProjectionStage`] — the per-frame CPU lighting stage built on them:
+//!   mask outside a disc mapping, downsample, project with the fastest
+//!   projector for the mapping ([`mod@stage`]).
 
 #![deny(rustdoc::broken_intra_doc_links)]
 
@@ -40,10 +43,12 @@ pub mod latlong;
 mod projector;
 pub mod reference;
 mod simd;
+pub mod stage;
 
 pub use lanes::{Isa, MAX_SIMD_ORDER};
 pub use projector::{ProjectionPath, Projector, Threads};
 pub use reference::{pixel_sample, project_reference};
+pub use stage::{DownsampleMode, ProjectionStage, StageError};
 
 #[doc(no_inline)]
 pub use probelight_probe::{HdrImage, Mapping};

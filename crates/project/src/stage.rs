@@ -1,0 +1,321 @@
+//! [`ProjectionStage`]: the CPU lighting stage of a probe sequence, built
+//! once per frame size and reused for every frame:
+//!
+//! ```text
+//! frame (W × H) → zero the pixels outside a disc mapping (only if K > 1)
+//!               → downsample by K (area-exact or the thesis' 2×2 pyramid)
+//!               → L_lm = Σ_p L_p · Y_lm(ω_p) · Ω_p   over the W' × H' pixels
+//! ```
+//!
+//! with `W' × H' = ⌈W/K⌉ × ⌈H/K⌉` ([`output_size`]), `ω_p` and `Ω_p` the
+//! direction and exact solid angle of pixel `p` of the mapping rebuilt for
+//! the downsampled image ([`MappingSpec::resampled`]; see
+//! [`probelight_probe::downsample`] for why projecting the downsampled image
+//! with those weights is consistent), and the fastest [`Projector`]:
+//! [`Projector::equirect`]'s separable path for lat-long probes,
+//! [`Projector::new`] otherwise.
+//!
+//! # Why the mask?
+//!
+//! A mirror ball or angular map covers only a disc of its square image;
+//! the corners hold whatever the camera saw around the ball (the room, the
+//! ball's mount). Those pixels have zero solid angle (`Ω_p = 0`) and the
+//! projector ignores them at full resolution, but an output pixel of the
+//! downsampling on the disc's rim is an area mean over input pixels both
+//! inside and outside the disc: without the mask the background would leak
+//! into the rim's radiance. The stage therefore zeroes the input pixels of
+//! zero solid angle before downsampling (`K > 1` only; at `K = 1` the frame
+//! is projected as is, without a copy).
+//!
+//! *Known bias at the rim.* A masked rim pixel holds the disc's mean
+//! radiance times its coverage `f` (the fraction of its area inside the
+//! disc) and is weighted by its partial exact solid angle `Ω'` (already
+//! `∝ f`), so the rim counts `f` times too little: measured on constant
+//! radiance, `L00` comes out low by about `0.17 / r` for a disc of radius
+//! `r` output pixels (−1.4 % at `r = 12`, −0.29 % at `r = 60`, −0.09 % for a
+//! 2400×1700 frame's `r = 850` ball at `K = 4`). Dividing rim pixels by `f`
+//! would remove it; the GPU projector (`probelight_gpu`) computes the same
+//! masked mean, and the two are kept equal.
+//!
+//! ```
+//! use probelight_probe::mapping::{Frame, MappingKind, MappingSpec};
+//! use probelight_probe::HdrImage;
+//! use probelight_project::stage::{DownsampleMode, ProjectionStage};
+//!
+//! let spec = MappingSpec::new(MappingKind::MirrorBall);
+//! let mut stage = ProjectionStage::new(spec, &Frame::Default, 96, 96, 3, 4, DownsampleMode::Area).unwrap();
+//! assert_eq!(stage.projected_size(), (24, 24));
+//! let mut img = HdrImage::new(96, 96);
+//! img.pixels.iter_mut().for_each(|p| *p = [1.0; 3]);
+//! let sh = stage.project(&img).unwrap();
+//! // constant radiance 1 over the sphere: L00 = 2√π, less the rim bias
+//! // (−1.4 % for this r = 12 disc, see above); the corners are masked
+//! let rel = sh.coeffs()[0][0] / (2.0 * std::f64::consts::PI.sqrt()) - 1.0;
+//! assert!(rel < 0.0 && rel > -0.02, "{rel}");
+//! ```
+
+use probelight_probe::downsample::{box_2x2_iterated, downsample, output_size, DownsampleError};
+use probelight_probe::mapping::{Equirect, Frame, Mapping, MappingError, MappingKind, MappingSpec};
+use probelight_probe::HdrImage;
+use probelight_sh::RadianceSh;
+
+use crate::{ProjectError, Projector};
+
+/// Downsampling algorithm (see [`probelight_probe::downsample`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum DownsampleMode {
+    /// Area-exact reduction by any integer factor, in one step.
+    #[default]
+    Area,
+    /// The thesis' iterated 2×2 box (factor must be a power of two).
+    Pyramid,
+}
+
+impl DownsampleMode {
+    /// Checks that `factor` is valid for this mode: at least 1, and a power
+    /// of two for [`DownsampleMode::Pyramid`].
+    pub fn check_factor(self, factor: usize) -> Result<(), StageError> {
+        match self {
+            _ if factor == 0 => Err(StageError::Downsample(DownsampleError::ZeroFactor)),
+            DownsampleMode::Pyramid if !factor.is_power_of_two() => Err(StageError::PyramidFactor(factor)),
+            _ => Ok(()),
+        }
+    }
+
+    /// Reduces `image` by `factor` (already checked by [`check_factor`](Self::check_factor)).
+    fn apply(self, image: &HdrImage, factor: usize) -> Result<HdrImage, DownsampleError> {
+        match self {
+            DownsampleMode::Area => downsample(image, factor),
+            DownsampleMode::Pyramid => box_2x2_iterated(image, factor.trailing_zeros() as usize),
+        }
+    }
+}
+
+/// Errors of the [`ProjectionStage`].
+#[derive(Debug, thiserror::Error, PartialEq)]
+pub enum StageError {
+    /// A frame of another size than the stage was built for.
+    #[error("frame is {}x{}, but the projection stage was built for {}x{} frames", got.0, got.1, expected.0, expected.1)]
+    FrameSize {
+        /// The stage's frame size (width, height).
+        expected: (usize, usize),
+        /// The frame's size.
+        got: (usize, usize),
+    },
+    /// A pyramid factor that is not a power of two.
+    #[error("pyramid downsampling needs a power-of-two factor, got {0}")]
+    PyramidFactor(usize),
+    /// The mapping does not fit the full-size frame.
+    #[error(transparent)]
+    Mapping(#[from] MappingError),
+    /// The mapping does not fit the downsampled frame (a cube map whose face
+    /// size `K` does not divide, say).
+    #[error("the {kind} mapping at the downsampled size {width}x{height} (factor {factor}): {source}")]
+    DownsampledMapping {
+        /// The mapping.
+        kind: MappingKind,
+        /// Downsampled width.
+        width: usize,
+        /// Downsampled height.
+        height: usize,
+        /// The downsampling factor.
+        factor: usize,
+        /// Why it does not fit.
+        source: MappingError,
+    },
+    /// Invalid downsampling (a factor of 0).
+    #[error(transparent)]
+    Downsample(#[from] DownsampleError),
+    /// Invalid order (from the projector).
+    #[error(transparent)]
+    Project(#[from] ProjectError),
+}
+
+/// The CPU projection stage (module docs): mask, downsample, project, with
+/// everything that depends on the frame size precomputed.
+///
+/// Per frame it allocates only the downsampled image (`K > 1`); the
+/// coefficients are written into a buffer it owns.
+#[derive(Debug, Clone)]
+pub struct ProjectionStage {
+    spec: MappingSpec,
+    frame: Frame,
+    input_size: (usize, usize),
+    factor: usize,
+    mode: DownsampleMode,
+    /// Input pixels of zero solid angle (outside a disc), zeroed before
+    /// downsampling; empty for other mappings and for `K = 1`.
+    outside: Vec<usize>,
+    /// The masked copy of the frame (empty unless `outside` is non-empty).
+    scratch: HdrImage,
+    projector: Projector,
+    coeffs: RadianceSh,
+}
+
+/// A frame masked and downsampled by [`ProjectionStage::prepare`], ready to
+/// be projected (or inspected first, e.g. by a change detector).
+#[derive(Debug)]
+pub struct Prepared<'s, 'i> {
+    image: std::borrow::Cow<'i, HdrImage>,
+    projector: &'s mut Projector,
+    coeffs: &'s mut RadianceSh,
+}
+
+impl<'s> Prepared<'s, '_> {
+    /// The image that will be projected: `projected_size()` pixels.
+    pub fn image(&self) -> &HdrImage {
+        &self.image
+    }
+
+    /// Projects it into the stage's coefficients.
+    pub fn project(self) -> Result<&'s RadianceSh, StageError> {
+        self.projector.project_into(&self.image, self.coeffs)?;
+        Ok(self.coeffs)
+    }
+}
+
+impl ProjectionStage {
+    /// A stage for `width × height` frames in mapping `spec` (axes remapped
+    /// by `frame`), projected to `order` bands after downsampling by
+    /// `factor` (`1` = none) with `mode`.
+    ///
+    /// Fails on a mapping that does not fit the frame or the downsampled
+    /// frame, an invalid factor for the mode, or an invalid order. Costs one
+    /// evaluation of the mapping per pixel (the projector's weights, and the
+    /// full-size solid angles for a disc mapping's mask).
+    pub fn new(
+        spec: MappingSpec,
+        frame: &Frame,
+        width: usize,
+        height: usize,
+        order: usize,
+        factor: usize,
+        mode: DownsampleMode,
+    ) -> Result<Self, StageError> {
+        probelight_sh::check_order(order).map_err(ProjectError::from)?;
+        mode.check_factor(factor)?;
+        let full = spec.build(width, height, frame)?;
+        let outside: Vec<usize> = if factor > 1 && matches!(spec.kind, MappingKind::MirrorBall | MappingKind::Angular) {
+            full.solid_angles().iter().enumerate().filter(|(_, &w)| w == 0.0).map(|(k, _)| k).collect()
+        } else {
+            Vec::new()
+        };
+        let (pw, ph) = output_size(width, height, factor);
+        let projector = if spec.kind == MappingKind::Equirect {
+            Projector::equirect(&Equirect::new(pw, ph, frame.world_from_probe()?)?, order)?
+        } else {
+            Projector::new(projected_mapping(spec, frame, (width, height), factor)?.as_ref(), order)?
+        };
+        Ok(Self {
+            spec,
+            frame: *frame,
+            input_size: (width, height),
+            factor,
+            mode,
+            scratch: if outside.is_empty() { HdrImage::new(0, 0) } else { HdrImage::new(width, height) },
+            outside,
+            projector,
+            coeffs: RadianceSh::zeros(order),
+        })
+    }
+
+    /// Size `(width, height)` of the frames the stage accepts.
+    pub fn input_size(&self) -> (usize, usize) {
+        self.input_size
+    }
+
+    /// Size `(⌈W/K⌉, ⌈H/K⌉)` of the projected (downsampled) image.
+    pub fn projected_size(&self) -> (usize, usize) {
+        output_size(self.input_size.0, self.input_size.1, self.factor)
+    }
+
+    /// The mapping spec of the full-size frames.
+    pub fn spec(&self) -> MappingSpec {
+        self.spec
+    }
+
+    /// The mapping spec of the downsampled image ([`MappingSpec::resampled`]:
+    /// a ball's explicit circle scaled with the image).
+    pub fn projected_spec(&self) -> MappingSpec {
+        self.spec.resampled(self.input_size, self.projected_size())
+    }
+
+    /// The mapping of the downsampled image, whose exact solid angles weight
+    /// the projection ([`resampled_mapping`]).
+    pub fn projected_mapping(&self) -> Result<Box<dyn Mapping>, StageError> {
+        projected_mapping(self.spec, &self.frame, self.input_size, self.factor)
+    }
+
+    /// The probe's frame (axis remap).
+    pub fn frame(&self) -> Frame {
+        self.frame
+    }
+
+    /// SH order (bands) of the output.
+    pub fn order(&self) -> usize {
+        self.projector.order()
+    }
+
+    /// Downsampling factor `K` and mode.
+    pub fn downsampling(&self) -> (usize, DownsampleMode) {
+        (self.factor, self.mode)
+    }
+
+    /// The projector (to choose its instruction set or threads).
+    pub fn projector_mut(&mut self) -> &mut Projector {
+        &mut self.projector
+    }
+
+    /// Masks and downsamples `image` (see the module docs); the result is
+    /// projected by [`Prepared::project`]. Fails on a frame of another size.
+    pub fn prepare<'s, 'i>(&'s mut self, image: &'i HdrImage) -> Result<Prepared<'s, 'i>, StageError> {
+        let got = (image.width, image.height);
+        if got != self.input_size || image.pixels.len() != got.0 * got.1 {
+            return Err(StageError::FrameSize { expected: self.input_size, got });
+        }
+        let image = if self.factor == 1 {
+            std::borrow::Cow::Borrowed(image)
+        } else {
+            let src = if self.outside.is_empty() {
+                image
+            } else {
+                self.scratch.pixels.copy_from_slice(&image.pixels);
+                for &i in &self.outside {
+                    self.scratch.pixels[i] = [0.0; 3];
+                }
+                &self.scratch
+            };
+            std::borrow::Cow::Owned(self.mode.apply(src, self.factor)?)
+        };
+        Ok(Prepared { image, projector: &mut self.projector, coeffs: &mut self.coeffs })
+    }
+
+    /// Masks, downsamples and projects one frame: `L_lm`, radiance
+    /// coefficients in the stage's buffer. Fails on a frame of another size.
+    pub fn project(&mut self, image: &HdrImage) -> Result<&RadianceSh, StageError> {
+        self.prepare(image)?.project()
+    }
+}
+
+/// The mapping of a frame in `spec` resampled from `from` to `to` pixels
+/// (downsampling): [`MappingSpec::resampled`] built at the new size, except
+/// that a lat-long is built with [`Equirect::new`], which accepts the
+/// not-quite-2:1 sizes `⌈2H/K⌉ × ⌈H/K⌉` of a downsampled lat-long.
+pub fn resampled_mapping(spec: MappingSpec, frame: &Frame, from: (usize, usize), to: (usize, usize)) -> Result<Box<dyn Mapping>, MappingError> {
+    if spec.kind == MappingKind::Equirect {
+        return Ok(Box::new(Equirect::new(to.0, to.1, frame.world_from_probe()?)?));
+    }
+    spec.resampled(from, to).build(to.0, to.1, frame)
+}
+
+/// [`ProjectionStage::projected_mapping`] before the stage exists.
+fn projected_mapping(spec: MappingSpec, frame: &Frame, input: (usize, usize), factor: usize) -> Result<Box<dyn Mapping>, StageError> {
+    let (width, height) = output_size(input.0, input.1, factor);
+    resampled_mapping(spec, frame, input, (width, height)).map_err(|source| StageError::DownsampledMapping {
+        kind: spec.kind,
+        width,
+        height,
+        factor,
+        source,
+    })
+}
