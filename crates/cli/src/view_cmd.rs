@@ -18,7 +18,7 @@ use std::sync::Arc;
 use anyhow::{bail, Context, Result};
 use clap::Args;
 use probelight_live::render::{Backdrop, CameraSpec};
-use probelight_live::{LivePipeline, LiveSettings, LiveSource, Pacing, ProjectionBackend, SourceSpec};
+use probelight_live::{LivePipeline, LiveSettings, LiveSource, Pacing, ProjectionBackend, Scheduling, SourceSpec, UploadFormat};
 use probelight_probe::io::raw::RawFormat;
 use probelight_probe::mapping::{Frame, MappingKind, MappingSpec};
 use probelight_probe::synth::SynthParams;
@@ -78,6 +78,14 @@ pub struct ViewArgs {
     /// Project on the CPU instead of the GPU.
     #[arg(long)]
     pub cpu: bool,
+    /// Texel format of the frame upload to the GPU: f32 (exact) or f16 (half the bytes per frame;
+    /// 11 significant bits, clamped at 65504).
+    #[arg(long, default_value = "f32", value_parser = parse_upload)]
+    pub upload: UploadFormat,
+    /// Run every stage in turn and wait for it (per-stage times add up) instead of uploading and
+    /// projecting the next frame while the current one renders.
+    #[arg(long)]
+    pub serial: bool,
     /// Window size WIDTHxHEIGHT (logical pixels).
     #[arg(long, default_value = "1280x720")]
     pub size: Size,
@@ -90,6 +98,15 @@ pub struct ViewArgs {
     /// Close after this many displayed frames (for scripted runs).
     #[arg(long, hide = true)]
     pub exit_after: Option<u64>,
+}
+
+/// Parses `--upload f32|f16`.
+pub fn parse_upload(s: &str) -> Result<UploadFormat, String> {
+    match s.to_ascii_lowercase().as_str() {
+        "f32" | "float" => Ok(UploadFormat::F32),
+        "f16" | "half" => Ok(UploadFormat::F16),
+        _ => Err(format!("{s:?}: expected f32 or f16")),
+    }
 }
 
 /// Where `view` gets its frames, resolved from the arguments.
@@ -147,6 +164,8 @@ pub fn view(a: ViewArgs) -> Result<()> {
         backdrop: if a.no_backdrop { Backdrop::Transparent } else { Backdrop::Environment },
         backend: if a.cpu { ProjectionBackend::Cpu } else { ProjectionBackend::Gpu },
         transfer: 0,
+        scheduling: if a.serial { Scheduling::Serial } else { Scheduling::Overlapped },
+        upload: a.upload,
     };
     let camera: CameraSpec = match &a.camera {
         Some(c) => c.parse().context("--camera")?,

@@ -173,19 +173,7 @@ fn main() -> Result<()> {
                 p.read_back()?;
             }
             if f > 0 {
-                let t = p.timings();
-                for (s, v) in [
-                    (&mut sum.decode, t.decode),
-                    (&mut sum.wait, t.wait),
-                    (&mut sum.upload, t.upload),
-                    (&mut sum.downsample, t.downsample),
-                    (&mut sum.project, t.project),
-                    (&mut sum.filter, t.filter),
-                    (&mut sum.render, t.render),
-                    (&mut sum.readback, t.readback),
-                ] {
-                    *s += v / a.frames as f64;
-                }
+                sum.add_scaled(p.timings(), 1.0 / a.frames as f64);
             }
         }
         let (pw, ph) = probelight_probe::downsample::output_size(2400, 1700, k);

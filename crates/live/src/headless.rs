@@ -61,7 +61,7 @@ pub fn render_sequence(
         let step = pipeline.step(now, &camera)?;
         debug_assert_eq!(step.tick.index, k);
         let image = pipeline.read_back()?;
-        add(&mut sum, pipeline.timings());
+        sum.add_scaled(pipeline.timings(), 1.0);
         let png = frame_file(out, k, "png");
         write_png(&png, &image, &display, transparent)?;
         summary.files.push(png);
@@ -73,32 +73,8 @@ pub fn render_sequence(
         on_frame(k, &image);
         summary.frames += 1;
     }
-    summary.mean = scale(&sum, 1.0 / summary.frames.max(1) as f64);
+    summary.mean.add_scaled(&sum, 1.0 / summary.frames.max(1) as f64);
     Ok(summary)
-}
-
-fn add(a: &mut StageTimings, b: &StageTimings) {
-    a.decode += b.decode;
-    a.wait += b.wait;
-    a.upload += b.upload;
-    a.downsample += b.downsample;
-    a.project += b.project;
-    a.filter += b.filter;
-    a.render += b.render;
-    a.readback += b.readback;
-}
-
-fn scale(a: &StageTimings, s: f64) -> StageTimings {
-    StageTimings {
-        decode: a.decode * s,
-        wait: a.wait * s,
-        upload: a.upload * s,
-        downsample: a.downsample * s,
-        project: a.project * s,
-        filter: a.filter * s,
-        render: a.render * s,
-        readback: a.readback * s,
-    }
 }
 
 /// Fraction of pixels with coverage alpha > 0.5 (the object, not the

@@ -36,7 +36,8 @@ pub use pacer::{Pacer, Pacing, Tick};
 pub use probelight_gpu as gpu;
 /// The renderer crate (re-exported: cameras, backdrops, tone curves).
 pub use probelight_render as render;
-pub use pipeline::{LivePipeline, LiveSettings, ProjectionBackend, Rebuilds, StageTimings, StepOutcome};
+pub use pipeline::{LivePipeline, LiveSettings, ProjectionBackend, Rebuilds, Scheduling, StageTimings, StepOutcome};
+pub use probelight_gpu::UploadFormat;
 pub use source::{LiveSource, SourceFrame, SourceSpec};
 
 use std::path::PathBuf;

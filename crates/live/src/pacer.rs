@@ -175,11 +175,36 @@ impl Pacer {
         Some(Duration::from_secs_f64((next - tau).max(0.0)))
     }
 
+    /// How frames are scheduled.
+    pub fn pacing(&self) -> Pacing {
+        self.pacing
+    }
+
+    /// The frame most likely due at the next fresh tick, to prepare ahead:
+    /// the one after the last tick's (wrapped when looping). `None` before
+    /// the first tick, while paused, and after the last frame of a
+    /// sequence that does not loop.
+    pub fn next_index(&self) -> Option<usize> {
+        let next = self.last? + 1;
+        if self.paused {
+            return None;
+        }
+        match self.len {
+            Some(0) => None,
+            Some(n) if self.looping => Some((next % n as u64) as usize),
+            Some(n) if next >= n as u64 => None,
+            _ => Some(next as usize),
+        }
+    }
+
     /// The frame due at `now` (module docs).
     pub fn tick(&mut self, now: Duration) -> Tick {
         let raw: u64 = match self.pacing {
             Pacing::RealTime => (self.media_time(now) * self.fps + FRAME_EPSILON).floor().max(0.0) as u64,
-            Pacing::EveryFrame => self.last.map_or(0, |l| l + if self.paused { 0 } else { 1 }),
+            // from the seek position (0 at the start), then one frame per tick
+            Pacing::EveryFrame => self
+                .last
+                .map_or((self.anchor_media * self.fps + FRAME_EPSILON).floor().max(0.0) as u64, |l| l + if self.paused { 0 } else { 1 }),
         };
         let (index, finished, raw) = match self.len {
             Some(0) => (0, true, 0),
@@ -301,5 +326,31 @@ mod tests {
         let got: Vec<(usize, bool)> = (0..6).map(|k| p.tick(ms(1000 * k))).map(|t| (t.index, t.finished)).collect();
         assert_eq!(got, [(0, false), (1, false), (2, false), (3, false), (3, true), (3, true)]);
         assert_eq!(p.counters().0, 0);
+        // a seek continues from the frame sought, whatever the clock
+        p.seek(1, ms(9000));
+        let got: Vec<usize> = (0..3).map(|k| p.tick(ms(k)).index).collect();
+        assert_eq!(got, [1, 2, 3]);
+    }
+
+    /// `next_index` predicts the next fresh tick's frame in order, wraps
+    /// when looping, and says nothing before the first tick, at the end
+    /// and while paused.
+    #[test]
+    fn next_index_predicts_the_following_frame() {
+        let mut p = Pacer::new(10.0, Some(3), Pacing::EveryFrame, ms(0));
+        assert_eq!(p.next_index(), None);
+        for k in 0..3 {
+            let t = p.tick(ms(0));
+            assert_eq!(t.index, k);
+            assert_eq!(p.next_index(), if k < 2 { Some(k + 1) } else { None });
+        }
+        p.set_looping(true);
+        assert_eq!(p.next_index(), Some(0));
+        assert_eq!(p.tick(ms(0)).index, 0);
+        p.pause(ms(0));
+        assert_eq!(p.next_index(), None);
+        let mut rt = Pacer::new(10.0, None, Pacing::RealTime, ms(0));
+        rt.tick(ms(250));
+        assert_eq!(rt.next_index(), Some(3));
     }
 }

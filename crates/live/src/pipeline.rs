@@ -21,19 +21,40 @@
 //! Repeated frames (pipeline ahead of the probe) skip 1–3 and only render
 //! when the camera or a setting changed.
 //!
+//! # Scheduling
+//!
+//! With the GPU backend each frame is uploaded **once**, into a
+//! [`GpuProjector`] frame slot that the projection reads and the renderer
+//! binds for reflections and the backdrop ([`Renderer::set_probe_view`]).
+//! [`Scheduling::Overlapped`] (the default) gives the projector two slots
+//! and works one frame ahead: right after frame `k`'s render is submitted
+//! (not waited for), frame `k + 1` ([`Pacer::next_index`]) is fetched,
+//! packed, uploaded into the other slot and its projection submitted, so
+//! the CPU's packing overlaps the GPU's rendering and the GPU always has
+//! the next frame queued; lighting frame `k + 1` then waits only for its
+//! own projection. A frame the pacer skips is discarded. In real time the
+//! next frame is taken only if the decode thread has it already
+//! ([`LiveSource::try_fetch`]), so a slow source never stalls the display.
+//! [`Scheduling::Serial`] waits for every stage in turn, so that
+//! [`StageTimings`] are the stages' wall-clock times and add up (the
+//! benchmark's per-stage table); overlapped, they are the CPU-side costs
+//! and the stalls (module [`StageTimings`]).
+//!
 //! # Live settings
 //!
 //! [`LivePipeline::set_settings`] compares the new [`LiveSettings`] with
 //! the applied ones and rebuilds only what depends on the change
-//! ([`Rebuilds`] counts it): the projector for order, downsampling factor or
-//! backend; the temporal filter (its state reset) for the filter; the
-//! renderer for `k_s`, backdrop or transfer (the renderer's settings are
-//! fixed at construction); nothing for the window or exposure. The current
-//! frame is then re-lit, so a change shows while paused.
+//! ([`Rebuilds`] counts it): the projector for order, downsampling factor,
+//! backend, scheduling or upload format; the temporal filter (its state reset) for the
+//! filter; the renderer for the transfer; nothing for the window, `k_s`,
+//! the backdrop or the exposure. A change of the lighting re-lights the
+//! current frame, any change redraws it, so it shows while paused.
 //!
 //! *Why read the coefficients back?* The temporal filter and the window run
-//! on the CPU (`n² × 3` values, microseconds), and the renderer takes its
-//! lighting in its own buffer layout; the read-back is 16 `n²` bytes.
+//! on the CPU (`n² × 3` values, microseconds; one definition of each, in
+//! `probelight_sh` and `probelight_temporal`), and the renderer takes its
+//! lighting in its own buffer layout; the read-back is 16 `n²` bytes,
+//! mapped asynchronously in the projection's own submission.
 
 use std::sync::Arc;
 use std::time::{Duration, Instant};
@@ -84,6 +105,25 @@ pub struct LiveSettings {
     pub exposure: f32,
     /// Projection backend.
     pub backend: ProjectionBackend,
+    /// How consecutive frames are scheduled (module docs).
+    pub scheduling: Scheduling,
+    /// Texel format of the frame upload (GPU backend): f32 is exact, f16
+    /// halves the bytes per frame (texels rounded to 11 significant bits,
+    /// clamped at ±65504; [`UploadFormat`]).
+    pub upload: UploadFormat,
+}
+
+/// How the stages of consecutive frames are scheduled (module docs,
+/// "Scheduling").
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Scheduling {
+    /// One frame ahead on the GPU backend: frame `k + 1` is uploaded and
+    /// projected while frame `k` renders; nothing is waited for but the
+    /// coefficients.
+    #[default]
+    Overlapped,
+    /// Every stage submitted and waited for in turn (per-stage timings).
+    Serial,
 }
 
 impl Default for LiveSettings {
@@ -98,22 +138,32 @@ impl Default for LiveSettings {
             backdrop: Backdrop::Environment,
             exposure: 0.0,
             backend: ProjectionBackend::Gpu,
+            scheduling: Scheduling::Overlapped,
+            upload: UploadFormat::F32,
         }
     }
 }
 
-/// Milliseconds of each stage of the last processed frame (wall clock, each
-/// stage waited for, so they add up; `decode` ran on the decode thread,
-/// overlapped with the previous frame, and `wait` is how long the pipeline
-/// stalled for it).
+/// Milliseconds of each stage of the last processed frame. `decode` ran on
+/// the decode thread, overlapped with earlier frames, and `wait` is how
+/// long the pipeline stalled for it.
+///
+/// [`Scheduling::Serial`]: wall clock with each stage waited for, so they
+/// add up to the frame time. [`Scheduling::Overlapped`] (`overlapped`
+/// set): what the pipeline's thread spent — `upload` packing and queueing
+/// the frame, `project` waiting for its coefficients, `render` recording
+/// and submitting the draw — while the GPU works in parallel; frames per
+/// second are then measured over many frames, not summed.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct StageTimings {
+    /// Whether the frame ran overlapped (see the type docs).
+    pub overlapped: bool,
     /// Decoding the frame (decode thread).
     pub decode: f64,
     /// Waiting for the decode thread.
     pub wait: f64,
-    /// Frame to the GPU: the projector's texture (GPU backend) and the
-    /// renderer's probe texture.
+    /// Frame to the GPU, once: the projector's slot (GPU backend) or the
+    /// renderer's probe texture (CPU backend).
     pub upload: f64,
     /// Downsampling (GPU pass or CPU).
     pub downsample: f64,
@@ -131,6 +181,24 @@ impl StageTimings {
     /// Sum of the stages on the pipeline's thread (all but `decode`).
     pub fn total(&self) -> f64 {
         self.wait + self.upload + self.downsample + self.project + self.filter + self.render + self.readback
+    }
+
+    /// Adds `s ×` each stage of `other` (sums and means over frames);
+    /// `overlapped` if either is.
+    pub fn add_scaled(&mut self, other: &StageTimings, s: f64) {
+        self.overlapped |= other.overlapped;
+        for (a, b) in [
+            (&mut self.decode, other.decode),
+            (&mut self.wait, other.wait),
+            (&mut self.upload, other.upload),
+            (&mut self.downsample, other.downsample),
+            (&mut self.project, other.project),
+            (&mut self.filter, other.filter),
+            (&mut self.render, other.render),
+            (&mut self.readback, other.readback),
+        ] {
+            *a += s * b;
+        }
     }
 
     /// `(name, ms)` pairs in pipeline order, for display.
@@ -152,11 +220,11 @@ impl StageTimings {
 /// viewer's status line).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct Rebuilds {
-    /// Projector (order, downsampling, backend).
+    /// Projector (order, downsampling, backend, scheduling, upload format).
     pub projector: u32,
     /// Temporal filter.
     pub filter: u32,
-    /// Renderer (`k_s`, backdrop, transfer, size).
+    /// Renderer (transfer, size).
     pub renderer: u32,
 }
 
@@ -220,6 +288,23 @@ enum Projection {
     Cpu(Box<CpuProjection>),
 }
 
+/// A frame handed to the projection: its coefficients are ready (CPU,
+/// serial) or being computed in its GPU slot.
+struct InFlight {
+    index: usize,
+    image: HdrImage,
+    slot: usize,
+    timings: StageTimings,
+    ready: Option<RadianceSh>,
+}
+
+/// The frame lit now, and the projector slot holding its texture.
+struct Current {
+    index: usize,
+    image: HdrImage,
+    slot: usize,
+}
+
 /// The live pipeline (module docs).
 pub struct LivePipeline {
     ctx: Arc<GpuContext>,
@@ -233,11 +318,15 @@ pub struct LivePipeline {
     filter: Box<dyn TemporalFilter>,
     renderer: Renderer,
     size: (u32, u32, u32),
-    current: Option<(usize, HdrImage)>,
+    current: Option<Current>,
+    inflight: Option<InFlight>,
     lighting: RadianceSh,
     timings: StageTimings,
     rebuilds: Rebuilds,
-    dirty: bool,
+    /// The lighting must be recomputed for the current frame.
+    relight: bool,
+    /// The current frame must be drawn again.
+    redraw: bool,
     last_camera: Option<Camera>,
     epoch: Instant,
 }
@@ -288,9 +377,11 @@ impl LivePipeline {
             renderer,
             size: (width, height, supersample),
             current: None,
+            inflight: None,
             timings: StageTimings::default(),
             rebuilds: Rebuilds::default(),
-            dirty: true,
+            relight: false,
+            redraw: true,
             last_camera: None,
             epoch,
         })
@@ -348,7 +439,13 @@ impl LivePipeline {
 
     /// The index of the frame currently lit.
     pub fn current_index(&self) -> Option<usize> {
-        self.current.as_ref().map(|c| c.0)
+        self.current.as_ref().map(|c| c.index)
+    }
+
+    /// The frame being projected ahead of the current one (overlapped
+    /// scheduling), if any.
+    pub fn prepared_index(&self) -> Option<usize> {
+        self.inflight.as_ref().map(|f| f.index)
     }
 
     /// The renderer (its target texture is the rendered frame).
@@ -362,27 +459,36 @@ impl LivePipeline {
     }
 
     /// Applies new settings, rebuilding only what depends on the change
-    /// (module docs); the current frame is re-lit on the next step.
+    /// (module docs); the current frame is re-lit or redrawn on the next
+    /// step.
     pub fn set_settings(&mut self, new: LiveSettings) -> Result<(), LiveError> {
         check(&new, self.scenes.len())?;
-        let old = &self.settings;
-        if (new.order, new.downsample, new.backend) != (old.order, old.downsample, old.backend) {
+        let old = self.settings.clone();
+        let projector_key = |s: &LiveSettings| (s.order, s.downsample, s.backend, s.scheduling, s.upload);
+        if projector_key(&new) != projector_key(&old) {
             self.projection = build_projection(&self.ctx, &new, self.spec, self.probe_frame, self.source.size())?;
             self.rebuilds.projector += 1;
+            // its slots went with the old projector
+            self.inflight = None;
+            self.relight = true;
         }
         if new.filter != old.filter {
             self.filter = new.filter.streaming()?;
             self.rebuilds.filter += 1;
+            self.relight = true;
         }
-        if (new.transfer, new.specular, new.backdrop) != (old.transfer, old.specular, old.backdrop) {
+        if new.window != old.window {
+            self.relight = true;
+        }
+        if new.transfer != old.transfer {
             self.renderer = build_renderer(&self.ctx, &self.scenes[new.transfer], &new, self.size)?;
             self.rebuilds.renderer += 1;
-            if let Some((_, img)) = &self.current {
-                self.renderer.set_probe_frame(img, &self.spec, &self.probe_frame)?;
-            }
+            self.restore_renderer()?;
         }
-        if new != self.settings {
-            self.dirty = true;
+        self.renderer.set_specular(new.specular)?;
+        self.renderer.set_backdrop(new.backdrop);
+        if new != old {
+            self.redraw = true;
         }
         self.settings = new;
         Ok(())
@@ -394,43 +500,76 @@ impl LivePipeline {
             self.size = (width, height, supersample);
             self.renderer = build_renderer(&self.ctx, &self.scenes[self.settings.transfer], &self.settings, self.size)?;
             self.rebuilds.renderer += 1;
-            if let Some((_, img)) = &self.current {
-                self.renderer.set_probe_frame(img, &self.spec, &self.probe_frame)?;
+            self.restore_renderer()?;
+            self.redraw = true;
+        }
+        Ok(())
+    }
+
+    /// Gives a new renderer the current lighting and probe.
+    fn restore_renderer(&mut self) -> Result<(), LiveError> {
+        self.renderer.set_lighting(&self.lighting);
+        if let Some(c) = &self.current {
+            match &self.projection {
+                Projection::Gpu(p) if c.slot < p.slots() => self.renderer.set_probe_view(p.frame_view(c.slot), p.mapping_uniform()),
+                // the projector was rebuilt too: re-lit before the next draw
+                Projection::Gpu(_) => self.relight = true,
+                Projection::Cpu(_) => self.renderer.set_probe_frame(&c.image, &self.spec, &self.probe_frame)?,
             }
-            self.dirty = true;
         }
         Ok(())
     }
 
     /// One iteration at wall time `now` ([`now`](Self::now)): asks the pacer
-    /// which frame is due, lights it if it is new (or a setting changed) and
-    /// draws the scene with `camera` if anything changed. The image stays
-    /// in [`Renderer::target`]; [`read_back`](Self::read_back) copies it.
+    /// which frame is due, lights it if it is new (or the lighting settings
+    /// changed), draws the scene with `camera` if anything changed, and
+    /// (overlapped) starts the next frame. The image stays in
+    /// [`Renderer::target`]; [`read_back`](Self::read_back) copies it.
     pub fn step(&mut self, now: Duration, camera: &Camera) -> Result<StepOutcome, LiveError> {
         let tick = self.pacer.tick(now);
         let mut lit = false;
-        let due = self.current.as_ref().map(|c| c.0) != Some(tick.index);
-        if due {
-            let looping = self.pacer.looping();
-            let frame = self.source.fetch(tick.index, looping)?;
-            self.light(frame)?;
+        if self.current.as_ref().map(|c| c.index) != Some(tick.index) {
+            let frame = match self.inflight.take() {
+                Some(f) if f.index == tick.index => f,
+                stale => {
+                    if let Some(f) = stale {
+                        self.discard(f)?;
+                    }
+                    let looping = self.pacer.looping();
+                    let frame = self.source.fetch(tick.index, looping)?;
+                    let slot = self.free_slot();
+                    self.start(frame, slot)?
+                }
+            };
+            self.finish(frame)?;
             lit = true;
-        } else if self.dirty {
-            if let Some((index, image)) = self.current.take() {
-                let frame = SourceFrame { index, name: String::new(), image, decode_ms: 0.0, wait_ms: 0.0 };
-                self.light(frame)?;
+        } else if self.relight {
+            if let Some(c) = self.current.take() {
+                let slot = match &self.projection {
+                    Projection::Gpu(p) => c.slot.min(p.slots() - 1),
+                    Projection::Cpu(_) => 0,
+                };
+                let frame = SourceFrame { index: c.index, name: String::new(), image: c.image, decode_ms: 0.0, wait_ms: 0.0 };
+                let f = self.start(frame, slot)?;
+                self.finish(f)?;
                 lit = true;
             }
         }
-        let rendered = lit || self.dirty || self.last_camera.as_ref() != Some(camera);
+        self.relight = false;
+        let rendered = lit || self.redraw || self.last_camera.as_ref() != Some(camera);
         if rendered {
             let t = Instant::now();
             self.renderer.render_to_texture(camera);
-            self.ctx.wait_idle()?;
+            if !self.overlapped() {
+                self.ctx.wait_idle()?;
+            }
             self.timings.render = ms(t.elapsed());
             self.last_camera = Some(*camera);
         }
-        self.dirty = false;
+        self.redraw = false;
+        if self.overlapped() && self.inflight.is_none() {
+            self.prepare_next()?;
+        }
         Ok(StepOutcome { tick, lit, rendered })
     }
 
@@ -442,37 +581,106 @@ impl LivePipeline {
         Ok(img)
     }
 
-    /// Lights one frame: project, window, filter, upload to the renderer.
-    fn light(&mut self, frame: SourceFrame) -> Result<(), LiveError> {
-        let mut t = StageTimings { decode: frame.decode_ms, wait: frame.wait_ms, ..StageTimings::default() };
+    fn overlapped(&self) -> bool {
+        self.settings.scheduling == Scheduling::Overlapped && matches!(self.projection, Projection::Gpu(_))
+    }
+
+    /// A projector slot not holding the current frame.
+    fn free_slot(&self) -> usize {
+        match (&self.projection, &self.current) {
+            (Projection::Gpu(p), Some(c)) => (c.slot + 1) % p.slots(),
+            _ => 0,
+        }
+    }
+
+    /// Starts the frame the pacer will most likely ask for next, if the
+    /// source has it (blocking only when every frame is processed).
+    fn prepare_next(&mut self) -> Result<(), LiveError> {
+        let Some(next) = self.pacer.next_index() else { return Ok(()) };
+        let looping = self.pacer.looping();
+        let frame = match self.pacer.pacing() {
+            // a bad or missing frame is reported when it is due, not ahead
+            Pacing::EveryFrame => self.source.fetch(next, looping).ok(),
+            Pacing::RealTime => self.source.try_fetch(next, looping).and_then(Result::ok),
+        };
+        if let Some(frame) = frame {
+            let slot = self.free_slot();
+            self.inflight = Some(self.start(frame, slot)?);
+        }
+        Ok(())
+    }
+
+    /// Drops a frame the pacer skipped (collecting its coefficients so
+    /// that its slot is free again).
+    fn discard(&mut self, f: InFlight) -> Result<(), LiveError> {
+        if let (Projection::Gpu(p), None) = (&mut self.projection, &f.ready) {
+            p.read_coefficients(&self.ctx, f.slot)?;
+        }
+        Ok(())
+    }
+
+    /// Hands `frame` to the projection in `slot`: overlapped, uploaded and
+    /// submitted; otherwise projected at once.
+    fn start(&mut self, frame: SourceFrame, slot: usize) -> Result<InFlight, LiveError> {
+        let overlapped = self.overlapped();
+        let mut t = StageTimings { overlapped, decode: frame.decode_ms, wait: frame.wait_ms, ..StageTimings::default() };
         let image = frame.image;
-        let sh = match &mut self.projection {
+        let ready = match &mut self.projection {
+            Projection::Gpu(p) if overlapped => {
+                let t0 = Instant::now();
+                p.upload(&self.ctx, slot, &image)?;
+                p.submit(&self.ctx, slot)?;
+                t.upload = ms(t0.elapsed());
+                None
+            }
             Projection::Gpu(p) => {
-                let (sh, st) = p.project_timed(&self.ctx, 0, &image)?;
+                let (sh, st) = p.project_timed(&self.ctx, slot, &image)?;
                 t.upload = st.upload_ms;
                 t.downsample = st.downsample_ms;
                 t.project = st.project_ms + st.readback_ms;
-                sh
+                Some(sh)
             }
             Projection::Cpu(p) => {
                 let (sh, d, pr) = p.project(&image)?;
                 t.downsample = d;
                 t.project = pr;
+                Some(sh)
+            }
+        };
+        Ok(InFlight { index: frame.index, image, slot, timings: t, ready })
+    }
+
+    /// Lights a started frame: its coefficients (waiting for its own
+    /// projection only), window, filter, lighting and probe to the renderer.
+    fn finish(&mut self, f: InFlight) -> Result<(), LiveError> {
+        let mut t = f.timings;
+        let sh = match (f.ready, &mut self.projection) {
+            (Some(sh), _) => sh,
+            (None, Projection::Gpu(p)) => {
+                let t0 = Instant::now();
+                let sh = p.read_coefficients(&self.ctx, f.slot)?;
+                t.project = ms(t0.elapsed());
                 sh
             }
+            (None, Projection::Cpu(_)) => unreachable!("the CPU projection finishes in start"),
         };
         let t0 = Instant::now();
         let windowed = self.settings.window.apply(&sh);
-        let time = frame.index as f64 / self.source.fps();
+        let time = f.index as f64 / self.source.fps();
         let filtered = RadianceSh::from_vec(self.filter.push(time, windowed.coeffs()).to_vec())?;
         t.filter = ms(t0.elapsed());
         let t1 = Instant::now();
         self.renderer.set_lighting(&filtered);
-        self.renderer.set_probe_frame(&image, &self.spec, &self.probe_frame)?;
-        self.ctx.wait_idle()?;
-        t.upload += ms(t1.elapsed());
+        match &self.projection {
+            Projection::Gpu(p) => self.renderer.set_probe_view(p.frame_view(f.slot), p.mapping_uniform()),
+            Projection::Cpu(_) => {
+                self.renderer.set_probe_frame(&f.image, &self.spec, &self.probe_frame)?;
+                self.ctx.wait_idle()?;
+                t.upload += ms(t1.elapsed());
+            }
+        }
         self.lighting = filtered;
-        self.current = Some((frame.index, image));
+        self.current = Some(Current { index: f.index, image: f.image, slot: f.slot });
         self.timings = t;
         Ok(())
     }
@@ -507,7 +715,8 @@ fn build_projection(
     frame: Frame,
     (w, h): (usize, usize),
 ) -> Result<Projection, LiveError> {
-    let config = ProjectorConfig { spec, frame, width: w, height: h, order: s.order, downsample: s.downsample, upload: UploadFormat::F32, slots: 1 };
+    let slots = if s.scheduling == Scheduling::Overlapped { 2 } else { 1 };
+    let config = ProjectorConfig { spec, frame, width: w, height: h, order: s.order, downsample: s.downsample, upload: s.upload, slots };
     if config.projected_size().0 < 2 || config.projected_size().1 < 1 {
         return Err(LiveError::BadSetting(format!("downsampling a {w}x{h} probe by {} leaves nothing to project", s.downsample)));
     }

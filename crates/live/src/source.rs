@@ -191,8 +191,25 @@ impl AheadDecoder {
             }
             s = cv.wait(s).expect("decode state");
         };
-        // start on the next frames at once
+        drop(s);
+        self.taken(index, looping, slot, t0)
+    }
+
+    /// Frame `index` if it is decoded already, without waiting.
+    fn try_get(&self, index: usize, looping: bool) -> Option<Result<SourceFrame, LiveError>> {
+        let t0 = Instant::now();
+        let (lock, _) = &*self.shared;
+        let slot = lock.lock().expect("decode state").done.remove(&index)?;
+        Some(self.taken(index, looping, slot, t0))
+    }
+
+    /// Moves the window past `index` (decoding the next frames at once) and
+    /// unpacks its slot.
+    fn taken(&self, index: usize, looping: bool, slot: Slot, t0: Instant) -> Result<SourceFrame, LiveError> {
+        let (lock, cv) = &*self.shared;
+        let mut s = lock.lock().expect("decode state");
         s.want = if looping { (index + 1) % self.len } else { (index + 1).min(self.len - 1) };
+        s.looping = looping;
         cv.notify_all();
         drop(s);
         let (name, image, decode_ms) = slot?;
@@ -369,6 +386,21 @@ impl LiveSource {
     }
 }
 
+impl LiveSource {
+    /// Frame `index` if it can be had without waiting: decoded ahead
+    /// already (files, synthetic). `None` when it is not ready yet, and
+    /// always for streams (their next frame may be a frame time away).
+    pub fn try_fetch(&mut self, index: usize, looping: bool) -> Option<Result<SourceFrame, LiveError>> {
+        if self.first.as_ref().is_some_and(|f| f.index == index) {
+            return self.first.take().map(Ok);
+        }
+        match &self.inner {
+            Inner::Random(d) => d.try_get(index, looping),
+            Inner::Stream { .. } => None,
+        }
+    }
+}
+
 fn check_fps(fps: f64) -> Result<(), LiveError> {
     if fps.is_finite() && fps > 0.0 {
         Ok(())
@@ -406,6 +438,27 @@ mod tests {
             assert_eq!(f.index, i);
             assert_eq!(f.image.pixels, params.render_frame(m.as_ref(), i).pixels, "frame {i}");
         }
+    }
+
+    /// `try_fetch` never waits: it returns a frame the decode thread has
+    /// finished (the one after a fetched frame, once decoded) and `None`
+    /// for one outside the decode-ahead window.
+    #[test]
+    fn try_fetch_returns_only_decoded_frames() {
+        let mut s = synth(10);
+        assert_eq!(s.fetch(0, false).unwrap().index, 0);
+        assert!(s.try_fetch(8, false).is_none(), "frame 8 is beyond the window");
+        let t0 = Instant::now();
+        let next = loop {
+            if let Some(f) = s.try_fetch(1, false) {
+                break f.unwrap();
+            }
+            assert!(t0.elapsed().as_secs() < 20, "frame 1 never decoded");
+            std::thread::sleep(std::time::Duration::from_millis(1));
+        };
+        assert_eq!(next.index, 1);
+        // the window moved on: frame 2 comes next, by either call
+        assert_eq!(s.fetch(2, false).unwrap().index, 2);
     }
 
     #[test]

@@ -7,7 +7,7 @@ use std::sync::Arc;
 use probelight_gpu::test_context;
 use probelight_live::demo::DemoScene;
 use probelight_live::headless::{coverage, render_sequence, OutputSpec};
-use probelight_live::{LivePipeline, LiveSettings, LiveSource, Pacing, ProjectionBackend, SourceSpec};
+use probelight_live::{LivePipeline, Rebuilds as LiveRebuilds, LiveSettings, LiveSource, Pacing, ProjectionBackend, Scheduling, SourceSpec, UploadFormat};
 use probelight_probe::mapping::{Frame, MappingKind, MappingSpec};
 use probelight_probe::synth::SynthParams;
 use probelight_render::{Backdrop, CameraSpec, ToneCurve};
@@ -150,11 +150,18 @@ fn settings_changes_rebuild_only_what_depends_on_them() {
     s.filter = FilterSpec::Ema { tau: 0.5 };
     p.set_settings(s.clone()).unwrap();
     assert_eq!((p.rebuilds().filter, p.rebuilds().renderer), (base.filter + 1, base.renderer));
+    assert!(p.step(p.now(), &cam).unwrap().lit, "a new filter re-lights");
 
-    s.transfer = 1;
+    s.specular = 0.5;
     s.backdrop = Backdrop::Transparent;
     p.set_settings(s.clone()).unwrap();
-    assert_eq!(p.rebuilds().renderer, base.renderer + 1, "one rebuild for both renderer settings");
+    assert_eq!(p.rebuilds(), LiveRebuilds { filter: base.filter + 1, projector: base.projector + 1, ..base }, "k_s and the backdrop rebuild nothing");
+    let step = p.step(p.now(), &cam).unwrap();
+    assert!(!step.lit && step.rendered, "redrawn, not re-lit");
+
+    s.transfer = 1;
+    p.set_settings(s.clone()).unwrap();
+    assert_eq!(p.rebuilds().renderer, base.renderer + 1, "a new transfer rebuilds the renderer");
     p.step(p.now(), &cam).unwrap();
     let image1 = p.read_back().unwrap();
     assert_ne!(image0.pixels, image1.pixels, "shadowed transfer over a transparent backdrop looks different");
@@ -172,4 +179,74 @@ fn settings_changes_rebuild_only_what_depends_on_them() {
         assert!(p.set_settings(bad).is_err());
         assert_eq!(p.settings(), &before);
     }
+}
+
+/// Overlapped scheduling (frame k+1 uploaded and projected while frame k
+/// renders, two projector slots) renders exactly the frames serial
+/// scheduling renders, with the same lighting, for every frame of a
+/// sequence, with and without downsampling and with the f16 upload; each
+/// frame is uploaded once (the renderer binds the projector's slot and
+/// uploads nothing itself). After each frame the next one is already in
+/// flight; a seek discards it and lights the frame asked for.
+#[test]
+fn overlapped_scheduling_renders_what_serial_renders() {
+    let Some(ctx) = test_context() else { return };
+    let ctx = Arc::new(ctx);
+    let cache = tempfile::tempdir().unwrap();
+    let scene = demo_scene(cache.path(), TransferKind::Shadowed);
+    let frames = 4;
+    for (k, upload) in [(1, UploadFormat::F32), (2, UploadFormat::F32), (1, UploadFormat::F16)] {
+        let mut runs = Vec::new();
+        for scheduling in [Scheduling::Serial, Scheduling::Overlapped] {
+            let settings = LiveSettings { downsample: k, scheduling, upload, specular: 0.3, ..LiveSettings::default() };
+            let mut p = pipeline(&ctx, vec![scene.clone()], settings, frames);
+            let cam = p.camera(&CameraSpec::default());
+            let mut out = Vec::new();
+            for f in 0..frames {
+                let step = p.step(p.now(), &cam).unwrap();
+                assert!(step.lit && step.tick.index == f);
+                let expect_next = (scheduling == Scheduling::Overlapped && f + 1 < frames).then_some(f + 1);
+                assert_eq!(p.prepared_index(), expect_next, "{scheduling:?} after frame {f}");
+                assert_eq!(p.timings().overlapped, scheduling == Scheduling::Overlapped);
+                out.push((p.lighting().clone(), p.read_back().unwrap()));
+            }
+            assert_eq!(p.renderer().probe_uploads(), 0, "{scheduling:?}: the renderer uploaded a probe itself");
+            runs.push(out);
+        }
+        for (f, ((ls, is), (lo, io))) in runs[0].iter().zip(&runs[1]).enumerate() {
+            assert_eq!(ls.coeffs(), lo.coeffs(), "K={k} {upload:?} frame {f}: lighting");
+            assert!(is.pixels == io.pixels, "K={k} {upload:?} frame {f}: image");
+        }
+    }
+
+    // a seek while frame 1 is in flight: frame 3 is lit, equal to its serial lighting
+    let mut p = pipeline(&ctx, vec![scene.clone()], LiveSettings::default(), frames);
+    let cam = p.camera(&CameraSpec::default());
+    p.step(p.now(), &cam).unwrap();
+    assert_eq!(p.prepared_index(), Some(1));
+    let now = p.now();
+    p.pacer_mut().seek(3, now);
+    let step = p.step(p.now(), &cam).unwrap();
+    assert_eq!((step.tick.index, p.current_index()), (3, Some(3)));
+    let mut serial = pipeline(&ctx, vec![scene], LiveSettings { scheduling: Scheduling::Serial, ..LiveSettings::default() }, frames);
+    let now = serial.now();
+    serial.pacer_mut().seek(3, now);
+    serial.step(serial.now(), &cam).unwrap();
+    assert_eq!(p.lighting().coeffs(), serial.lighting().coeffs());
+}
+
+/// The CPU backend uploads each frame once, into the renderer.
+#[test]
+fn cpu_backend_uploads_each_frame_once() {
+    let Some(ctx) = test_context() else { return };
+    let ctx = Arc::new(ctx);
+    let cache = tempfile::tempdir().unwrap();
+    let scene = demo_scene(cache.path(), TransferKind::Unshadowed);
+    let mut p = pipeline(&ctx, vec![scene], LiveSettings { backend: ProjectionBackend::Cpu, ..LiveSettings::default() }, 3);
+    let cam = p.camera(&CameraSpec::default());
+    for _ in 0..3 {
+        p.step(p.now(), &cam).unwrap();
+    }
+    assert_eq!(p.renderer().probe_uploads(), 3);
+    assert_eq!(p.prepared_index(), None, "the CPU backend does not work ahead");
 }

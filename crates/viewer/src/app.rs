@@ -4,7 +4,7 @@ use std::sync::Arc;
 use std::time::Instant;
 
 use probelight_gpu::GpuContext;
-use probelight_live::{LivePipeline, LiveSettings, ProjectionBackend};
+use probelight_live::{LivePipeline, LiveSettings, ProjectionBackend, Scheduling, UploadFormat};
 use probelight_render::{Backdrop, ToneCurve};
 use probelight_sh::Window as ShWindow;
 use probelight_temporal::FilterSpec;
@@ -402,6 +402,18 @@ fn controls(ui: &mut egui::Ui, pipeline: &mut LivePipeline, s: &mut UiState) {
                 ui.radio_value(&mut s.edit.backend, ProjectionBackend::Gpu, "GPU");
                 ui.radio_value(&mut s.edit.backend, ProjectionBackend::Cpu, "CPU");
             });
+            if s.edit.backend == ProjectionBackend::Gpu {
+                ui.horizontal(|ui| {
+                    let mut overlap = s.edit.scheduling == Scheduling::Overlapped;
+                    if ui.checkbox(&mut overlap, "overlap frames").on_hover_text("upload and project the next frame while this one renders; off: every stage waited for, the stage times add up").changed() {
+                        s.edit.scheduling = if overlap { Scheduling::Overlapped } else { Scheduling::Serial };
+                    }
+                    let mut half = s.edit.upload == UploadFormat::F16;
+                    if ui.checkbox(&mut half, "f16 upload").on_hover_text("half the bytes per frame; texels rounded to 11 bits").changed() {
+                        s.edit.upload = if half { UploadFormat::F16 } else { UploadFormat::F32 };
+                    }
+                });
+            }
             ui.separator();
 
             // shading
@@ -440,10 +452,13 @@ fn controls(ui: &mut egui::Ui, pipeline: &mut LivePipeline, s: &mut UiState) {
                     ui.label(format!("{ms:7.2} ms"));
                     ui.end_row();
                 }
-                ui.label("total");
+                ui.label(if t.overlapped { "total (CPU side)" } else { "total" });
                 ui.label(format!("{:7.2} ms", t.total()));
                 ui.end_row();
             });
+            if t.overlapped {
+                ui.label("overlapped: upload = packing, project = wait for the coefficients").on_hover_text("turn off 'overlap frames' for wall-clock stage times");
+            }
             let r = pipeline.rebuilds();
             ui.label(format!("rebuilt: projector {}, filter {}, renderer {}", r.projector, r.filter, r.renderer));
             ui.label(pipeline.context().describe());
