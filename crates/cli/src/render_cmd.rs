@@ -24,6 +24,8 @@ use probelight_render::output::{write_exr_rgba, write_png};
 use probelight_render::{Backdrop, CameraSpec, DisplayTransform, RenderSettings, Renderer, ToneCurve};
 use probelight_transfer::PrtScene;
 
+use crate::util::Size;
+
 /// Backdrop on the command line.
 #[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
 pub enum BackdropArg {
@@ -49,7 +51,7 @@ pub struct RenderArgs {
     pub frames: usize,
     /// Without --probe: size of the synthetic lat-long probe, WIDTHxHEIGHT (width = 2·height).
     #[arg(long, default_value = "256x128")]
-    pub synth_size: String,
+    pub synth_size: Size,
     /// Probe mapping: mirror-ball, angular, equirect (latlong), cube-cross, cube-strip.
     /// Default: guessed from the first frame's aspect (2:1 equirect, 4:3 cube cross, 1:6 strip,
     /// 1:1 mirror ball).
@@ -60,7 +62,7 @@ pub struct RenderArgs {
     pub probe_frame: String,
     /// Output size WIDTHxHEIGHT in pixels.
     #[arg(long, default_value = "640x480")]
-    pub size: String,
+    pub size: Size,
     /// Camera: AZ,EL[,DIST] orbiting the scene's bounding sphere (degrees; default 30,15 at the
     /// framing distance), or eye=X,Y,Z:target=X,Y,Z[:up=X,Y,Z]; either may end in :fov=DEGREES.
     #[arg(long)]
@@ -90,16 +92,6 @@ pub struct RenderArgs {
     /// No progress bar.
     #[arg(long, short)]
     pub quiet: bool,
-}
-
-/// Parses `WIDTHxHEIGHT`.
-pub fn parse_size(s: &str) -> anyhow::Result<(u32, u32)> {
-    let (w, h) = s.trim().split_once(['x', 'X']).with_context(|| format!("--size {s:?}: expected WIDTHxHEIGHT, e.g. 640x480"))?;
-    let p = |v: &str| v.trim().parse::<u32>().ok().filter(|&v| (1..=16384).contains(&v));
-    match (p(w), p(h)) {
-        (Some(w), Some(h)) => Ok((w, h)),
-        _ => bail!("--size {s:?}: width and height must be whole numbers in 1..=16384"),
-    }
 }
 
 /// The output path of frame `i`: the first `%d` / `%0Nd` replaced.
@@ -168,12 +160,12 @@ pub fn render(a: RenderArgs) -> anyhow::Result<()> {
         _ => bail!("output {}: the extension must be .exr (linear HDR + alpha) or .png (tone-mapped sRGB)", a.output.display()),
     };
     let source = if a.probe.is_empty() {
-        let (w, h) = parse_size(&a.synth_size).context("--synth-size")?;
+        let Size(w, h) = a.synth_size;
         if a.frames == 0 {
             bail!("--frames must be at least 1");
         }
         let mapping = MappingSpec::new(probelight_probe::mapping::MappingKind::Equirect)
-            .build(w as usize, h as usize, &Frame::Default)
+            .build(w, h, &Frame::Default)
             .context("--synth-size")?;
         Source::Synthetic { params: SynthParams { frames: a.frames, ..SynthParams::default() }, mapping }
     } else {
@@ -192,7 +184,7 @@ pub fn render(a: RenderArgs) -> anyhow::Result<()> {
         (BackdropArg::Env, true) => Backdrop::Environment,
         (BackdropArg::None, _) => Backdrop::Transparent,
     };
-    let (width, height) = parse_size(&a.size)?;
+    let (width, height) = a.size.to_u32();
     let camera_spec: CameraSpec = match &a.camera {
         Some(c) => c.parse()?,
         None => CameraSpec::default(),
@@ -288,14 +280,5 @@ mod tests {
         assert_eq!(frame_path(Path::new("single.exr"), 3), PathBuf::from("single.exr"));
         assert!(!has_pattern(Path::new("100%.png")));
         assert!(has_pattern(Path::new("a_%3d.png")));
-    }
-
-    #[test]
-    fn sizes() {
-        assert_eq!(parse_size("640x480").unwrap(), (640, 480));
-        assert_eq!(parse_size(" 32X16 ").unwrap(), (32, 16));
-        for bad in ["640", "0x10", "ax3", "10x-1", "99999x2"] {
-            assert!(parse_size(bad).is_err(), "{bad}");
-        }
     }
 }

@@ -7,18 +7,30 @@ use std::str::FromStr;
 use anyhow::{Context, Result};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
-/// `WIDTHxHEIGHT`, e.g. `2400x1700`.
+/// `WIDTHxHEIGHT`, e.g. `2400x1700`: whole numbers in `1 ..= MAX_SIDE`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Size(pub usize, pub usize);
+
+impl Size {
+    /// Largest width or height accepted (16384): GPU textures go no further
+    /// on most devices, and a 16384² RGB float frame is already 3 GiB, so a
+    /// larger size on the command line is a typo, not a request.
+    pub const MAX_SIDE: usize = 16384;
+
+    /// `(width, height)` as `u32` (lossless: both are at most [`Size::MAX_SIDE`]).
+    pub fn to_u32(self) -> (u32, u32) {
+        (self.0 as u32, self.1 as u32)
+    }
+}
 
 impl FromStr for Size {
     type Err = String;
     fn from_str(s: &str) -> Result<Self, Self::Err> {
-        let (w, h) = s.split_once(['x', 'X']).ok_or_else(|| format!("expected WIDTHxHEIGHT, got {s:?}"))?;
-        let p = |v: &str| v.trim().parse::<usize>().ok().filter(|&v| v > 0);
+        let (w, h) = s.split_once(['x', 'X']).ok_or_else(|| format!("expected WIDTHxHEIGHT, e.g. 640x480, got {s:?}"))?;
+        let p = |v: &str| v.trim().parse::<usize>().ok().filter(|v| (1..=Self::MAX_SIDE).contains(v));
         match (p(w), p(h)) {
             (Some(w), Some(h)) => Ok(Size(w, h)),
-            _ => Err(format!("expected WIDTHxHEIGHT with positive integers, got {s:?}")),
+            _ => Err(format!("expected WIDTHxHEIGHT with whole numbers in 1..={}, got {s:?}", Self::MAX_SIDE)),
         }
     }
 }
@@ -160,4 +172,20 @@ pub fn write_frame(path: &Path, img: &probelight_probe::HdrImage, exr: &ExrArgs)
         probelight_probe::io::write_image(path, img)
     }
     .with_context(|| format!("writing {}", path.display()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sizes() {
+        assert_eq!("640x480".parse::<Size>().unwrap(), Size(640, 480));
+        assert_eq!(" 32X16 ".parse::<Size>().unwrap(), Size(32, 16));
+        assert_eq!("16384x1".parse::<Size>().unwrap(), Size(Size::MAX_SIDE, 1));
+        for bad in ["640", "0x10", "ax3", "10x-1", "99999x2", "16385x16", "x", ""] {
+            let e = bad.parse::<Size>().unwrap_err();
+            assert!(e.contains("WIDTHxHEIGHT"), "{bad}: {e}");
+        }
+    }
 }
