@@ -1,7 +1,11 @@
 #!/usr/bin/env bash
-# GPU SH projection benchmark on a real GPU (an H100 through the device tool),
-# gpu/project/mirror-ball/o4/2400x1700/ds{1,2,4,8,16,32}, f32 and f16 uploads:
-# upload / downsample / project / readback ms and end-to-end fps. < 5 minutes.
+# Real-GPU benchmarks (an H100 through the device tool), < 5 minutes:
+#  1. gpu_project: SH projection alone, mirror-ball/o4/2400x1700/ds{1..32},
+#     f32 and f16 uploads: upload / downsample / project / readback ms, fps;
+#  2. live_bench: the live pipeline end to end (issue 4's target: >= 500 fps
+#     at full resolution), 1280x720 render of the bunny on a ground plane
+#     (bench/bin/bunny.prt, baked here), frames preloaded in memory, f16
+#     upload, serial and overlapped scheduling, K = 1..32.
 #
 # The device machine has no network (no crates.io), so the release binary is
 # built here and carried:
@@ -14,7 +18,7 @@
 #               carry ["bench/bin"], timeout_s 300
 #               -> table on stdout and in $OUT/gpu_bench.txt
 #
-# Env: FRAMES (default 30 per point), FACTORS (default 1,2,4,8,16,32),
+# Env: FRAMES (default 30 per point), LIVE_FRAMES (default 300), FACTORS (default 1,2,4,8,16,32),
 # ORDER (default 4), WGPU_BACKEND (default vulkan).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -32,7 +36,14 @@ for l in sys.stdin:
         print(m["executable"])' | tail -1)
     [ -n "$exe" ] || { echo "bench binary not found (build failed?)" >&2; exit 1; }
     cp "$exe" "$BIN_DIR/gpu_project"
-    strip "$BIN_DIR/gpu_project" 2>/dev/null || true
+    cargo build --release -p probelight-live --example live_bench
+    cp "$CARGO_TARGET_DIR/release/examples/live_bench" "$BIN_DIR/live_bench"
+    strip "$BIN_DIR/gpu_project" "$BIN_DIR/live_bench" 2>/dev/null || true
+    # the scene: live_bench bakes the shared bunny once (the device has no shared data)
+    if [ ! -f "$BIN_DIR/bunny.prt" ]; then
+        "$BIN_DIR/live_bench" --frames 1 --factors 32 --scheduling serial >/dev/null
+        cp "${TMPDIR:-/tmp}/probelight-live-bench-bunny-shadowed-o4.prt" "$BIN_DIR/bunny.prt"
+    fi
     # Vulkan/EGL loaders for the bare device image (amd64 packages)
     if ! ls "$BIN_DIR"/gl/*.deb >/dev/null 2>&1; then
         o='-oAPT::Architecture=amd64 -oAPT::Architectures=amd64 -oDir::State::Lists=/tmp/amd64'
@@ -60,7 +71,9 @@ run)
     export PROBELIGHT_BENCH_ORDER="${ORDER:-4}"
     nvidia-smi -L 2>/dev/null || true
     out="${OUT:-/tmp}/gpu_bench.txt"
-    timeout 280 "$BIN_DIR/gpu_project" --bench | tee "$out"
+    timeout 120 "$BIN_DIR/gpu_project" --bench | tee "$out"
+    timeout 150 "$BIN_DIR/live_bench" --prt "$BIN_DIR/bunny.prt" --memory --upload f16 \
+        --frames "${LIVE_FRAMES:-300}" --distinct 8 --factors "${FACTORS:-1,2,4,8,16,32}" | tee -a "$out"
     ;;
 *)
     echo "usage: $0 build|run" >&2

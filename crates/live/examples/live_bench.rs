@@ -12,20 +12,32 @@
 //! sequence and stored as uncompressed f32 EXR files so that decoding is
 //! real; downsampling factors 1, 2, 4, 8, 16, 32. Each factor runs
 //! `--frames` frames (after one warm-up frame) with every frame processed
-//! ([`Pacing::EveryFrame`]) and reports the mean of each stage. `fps` is
-//! `1000 / Σ stages on the pipeline thread` (decode overlaps on its own
-//! thread; `wait` is the stall when it does not keep up).
+//! ([`Pacing::EveryFrame`]), once per scheduling, and reports the mean of
+//! each stage and the wall-clock frames per second (frames / time from the
+//! end of the warm-up frame until the GPU is idle after the last).
+//! `serial`: every stage waited for, so the stages add up to the frame
+//! time (`Σ ms`). `overlapped`: frame k+1 uploaded and projected in the
+//! other projector slot while frame k renders; the stages are then the
+//! pipeline thread's own costs and stalls (`upload` = packing and queueing,
+//! `project` = waiting for the coefficients). Decoding runs ahead on its
+//! own thread either way (`wait` is the stall when it does not keep up);
+//! `--memory` preloads the frames (a memory source, no copy per frame) to
+//! measure the GPU pipeline without the decoder.
 //!
 //! Options: `--prt FILE` (default: bake the Stanford bunny from the shared
 //! data with a ground plane, shadowed, order 4, cached in the temp dir),
 //! `--mesh PLY`, `--frames N` (default 10), `--size WxH` (default
 //! 1280x720), `--backend gpu|cpu`, `--factors 1,2,4`, `--readback` (also
-//! copy every rendered image back, as headless output does).
+//! copy every rendered image back, as headless output does),
+//! `--scheduling serial|overlapped|both` (default both), `--upload f32|f16`,
+//! `--memory`, `--distinct N` (write only N probe frames and loop over
+//! them: long runs on a fast GPU without gigabytes of frames).
 
 use std::path::PathBuf;
 use std::sync::Arc;
 
-use probelight_live::{LivePipeline, LiveSettings, LiveSource, Pacing, ProjectionBackend, SourceSpec, StageTimings};
+use probelight_live::{LivePipeline, LiveSettings, LiveSource, Pacing, ProjectionBackend, Scheduling, SourceSpec, StageTimings, UploadFormat};
+use probelight_probe::HdrImage;
 use probelight_probe::io::exr::{ExrWriteOptions, WriteCompression, WriteSample};
 use probelight_probe::mapping::{BallCircle, Frame, MappingKind, MappingSpec};
 use probelight_probe::synth::SynthParams;
@@ -42,6 +54,10 @@ struct Args {
     backend: ProjectionBackend,
     factors: Vec<usize>,
     readback: bool,
+    scheduling: Vec<Scheduling>,
+    upload: UploadFormat,
+    memory: bool,
+    distinct: Option<usize>,
 }
 
 fn parse_args() -> Result<Args> {
@@ -53,6 +69,10 @@ fn parse_args() -> Result<Args> {
         backend: ProjectionBackend::Gpu,
         factors: vec![1, 2, 4, 8, 16, 32],
         readback: false,
+        scheduling: vec![Scheduling::Serial, Scheduling::Overlapped],
+        upload: UploadFormat::F32,
+        memory: false,
+        distinct: None,
     };
     let mut it = std::env::args().skip(1);
     while let Some(arg) = it.next() {
@@ -75,8 +95,28 @@ fn parse_args() -> Result<Args> {
             }
             "--factors" => a.factors = val()?.split(',').map(str::parse).collect::<std::result::Result<_, _>>()?,
             "--readback" => a.readback = true,
+            "--memory" => a.memory = true,
+            "--distinct" => a.distinct = Some(val()?.parse()?),
+            "--upload" => {
+                a.upload = match val()?.as_str() {
+                    "f32" => UploadFormat::F32,
+                    "f16" => UploadFormat::F16,
+                    other => return Err(format!("--upload {other}: f32 or f16").into()),
+                }
+            }
+            "--scheduling" => {
+                a.scheduling = match val()?.as_str() {
+                    "serial" => vec![Scheduling::Serial],
+                    "overlapped" => vec![Scheduling::Overlapped],
+                    "both" => vec![Scheduling::Serial, Scheduling::Overlapped],
+                    other => return Err(format!("--scheduling {other}: serial, overlapped or both").into()),
+                }
+            }
             "--help" | "-h" => {
-                println!("live_bench [--prt FILE | --mesh PLY] [--frames N] [--size WxH] [--backend gpu|cpu] [--factors 1,2,4] [--readback]");
+                println!(
+                    "live_bench [--prt FILE | --mesh PLY] [--frames N] [--size WxH] [--backend gpu|cpu] [--factors 1,2,4] [--readback] \\
+                     [--scheduling serial|overlapped|both] [--upload f32|f16] [--memory] [--distinct N]"
+                );
                 std::process::exit(0);
             }
             other => return Err(format!("unknown argument {other}").into()),
@@ -137,60 +177,88 @@ fn main() -> Result<()> {
     let scene = bunny_scene(&a)?;
     eprintln!("scene: {} vertices, {} triangles, order {}", scene.num_vertices(), scene.triangles.len(), scene.transfer.order);
     let n = a.frames + 1;
-    eprintln!("writing {n} synthetic 2400x1700 mirror-ball frames …");
-    let (_dir, paths, spec) = probe_frames(n)?;
+    let distinct = a.distinct.unwrap_or(n).clamp(1, n);
+    eprintln!("writing {distinct} synthetic 2400x1700 mirror-ball frames …");
+    let (_dir, paths, spec) = probe_frames(distinct)?;
     println!("adapter: {}", ctx.describe());
     println!(
-        "render {}x{}, probe 2400x1700 mirror ball, {} projection, order 4, {} frames per factor{}",
+        "render {}x{}, probe 2400x1700 mirror ball, {} projection, order 4, {:?} upload, {} frames per factor{}{}",
         a.size.0,
         a.size.1,
         if a.backend == ProjectionBackend::Gpu { "GPU" } else { "CPU" },
+        a.upload,
         a.frames,
-        if a.readback { ", image read back" } else { "" }
+        if a.readback { ", image read back" } else { "" },
+        if a.memory { ", frames preloaded in memory (no decoding)" } else { "" }
     );
     println!();
-    println!("| K | projected | decode | wait | upload | downsample | project | filter | render | readback | total ms | fps |");
-    println!("|---|---|---|---|---|---|---|---|---|---|---|---|");
-    for &k in &a.factors {
-        let source = LiveSource::open(SourceSpec::Files { paths: paths.clone(), fps: 30.0 })?;
-        let settings = LiveSettings { order: 4, downsample: k, backend: a.backend, ..LiveSettings::default() };
-        let mut p = LivePipeline::new(
-            Arc::clone(&ctx),
-            vec![scene.clone()],
-            source,
-            spec,
-            Frame::Default,
-            settings,
-            Pacing::EveryFrame,
-            (a.size.0, a.size.1, 1),
-        )?;
-        let camera = p.camera(&CameraSpec::default());
-        let mut sum = StageTimings::default();
-        for f in 0..n {
-            let now = p.now();
-            p.step(now, &camera)?;
-            if a.readback {
-                p.read_back()?;
-            }
-            if f > 0 {
-                sum.add_scaled(p.timings(), 1.0 / a.frames as f64);
-            }
+    println!("| K | projected | mode | decode | wait | upload | downsample | project | filter | render | readback | Σ ms | fps |");
+    println!("|---|---|---|---|---|---|---|---|---|---|---|---|---|");
+    let memory: Option<Vec<Arc<HdrImage>>> = if a.memory {
+        let mut reader = probelight_probe::io::ImageReader::new();
+        let mut frames = Vec::new();
+        for p in &paths {
+            let mut img = HdrImage::new(0, 0);
+            reader.read_into(p, &mut img)?;
+            frames.push(Arc::new(img));
         }
-        let (pw, ph) = probelight_probe::downsample::output_size(2400, 1700, k);
-        let total = sum.total();
-        println!(
-            "| {k} | {pw}x{ph} | {:.1} | {:.1} | {:.1} | {:.1} | {:.1} | {:.2} | {:.1} | {:.1} | {:.1} | {:.1} |",
-            sum.decode,
-            sum.wait,
-            sum.upload,
-            sum.downsample,
-            sum.project,
-            sum.filter,
-            sum.render,
-            sum.readback,
-            total,
-            1000.0 / total
-        );
+        Some(frames)
+    } else {
+        None
+    };
+    for &k in &a.factors {
+        for &scheduling in &a.scheduling {
+            let source = match &memory {
+                Some(frames) => LiveSource::open(SourceSpec::Memory { frames: frames.clone(), fps: 30.0, name: "preloaded".into() })?,
+                None => LiveSource::open(SourceSpec::Files { paths: paths.clone(), fps: 30.0 })?,
+            };
+            let settings = LiveSettings { order: 4, downsample: k, backend: a.backend, scheduling, upload: a.upload, ..LiveSettings::default() };
+            let mut p = LivePipeline::new(
+                Arc::clone(&ctx),
+                vec![scene.clone()],
+                source,
+                spec,
+                Frame::Default,
+                settings,
+                Pacing::EveryFrame,
+                (a.size.0, a.size.1, 1),
+            )?;
+            p.pacer_mut().set_looping(distinct < n);
+            let camera = p.camera(&CameraSpec::default());
+            let mut sum = StageTimings::default();
+            let mut t0 = std::time::Instant::now();
+            for f in 0..n {
+                let now = p.now();
+                p.step(now, &camera)?;
+                if a.readback {
+                    p.read_back()?;
+                }
+                if f == 0 {
+                    // warm-up done: pipelines compiled, first frame in place
+                    ctx.wait_idle()?;
+                    t0 = std::time::Instant::now();
+                } else {
+                    sum.add_scaled(p.timings(), 1.0 / a.frames as f64);
+                }
+            }
+            ctx.wait_idle()?;
+            let wall_fps = a.frames as f64 / t0.elapsed().as_secs_f64();
+            let (pw, ph) = probelight_probe::downsample::output_size(2400, 1700, k);
+            println!(
+                "| {k} | {pw}x{ph} | {} | {:.1} | {:.1} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.1} | {:.1} | {:.1} |",
+                if scheduling == Scheduling::Serial { "serial" } else { "overlapped" },
+                sum.decode,
+                sum.wait,
+                sum.upload,
+                sum.downsample,
+                sum.project,
+                sum.filter,
+                sum.render,
+                sum.readback,
+                sum.total(),
+                wall_fps
+            );
+        }
     }
     Ok(())
 }

@@ -86,6 +86,16 @@ pub enum LiveError {
     /// A setting out of range or inconsistent with the scene or source.
     #[error("{0}")]
     BadSetting(String),
+    /// A frame whose size differs from the sequence's first frame.
+    #[error("{name}: the frame is {got:?} (width, height) but the sequence started with {expected:?} frames")]
+    FrameSize {
+        /// The frame (file path, `synthetic #k`, `stdin#k`).
+        name: String,
+        /// Its size.
+        got: (usize, usize),
+        /// The sequence's size.
+        expected: (usize, usize),
+    },
     /// A raw stream ended.
     #[error("the frame stream {0} ended")]
     EndOfStream(String),

@@ -292,7 +292,7 @@ enum Projection {
 /// serial) or being computed in its GPU slot.
 struct InFlight {
     index: usize,
-    image: HdrImage,
+    image: Arc<HdrImage>,
     slot: usize,
     timings: StageTimings,
     ready: Option<RadianceSh>,
@@ -301,7 +301,7 @@ struct InFlight {
 /// The frame lit now, and the projector slot holding its texture.
 struct Current {
     index: usize,
-    image: HdrImage,
+    image: Arc<HdrImage>,
     slot: usize,
 }
 
@@ -604,6 +604,10 @@ impl LivePipeline {
             Pacing::RealTime => self.source.try_fetch(next, looping).and_then(Result::ok),
         };
         if let Some(frame) = frame {
+            if (frame.image.width, frame.image.height) != self.source.size() {
+                // reported by `start` when the frame is due, not ahead
+                return Ok(());
+            }
             let slot = self.free_slot();
             self.inflight = Some(self.start(frame, slot)?);
         }
@@ -622,6 +626,10 @@ impl LivePipeline {
     /// Hands `frame` to the projection in `slot`: overlapped, uploaded and
     /// submitted; otherwise projected at once.
     fn start(&mut self, frame: SourceFrame, slot: usize) -> Result<InFlight, LiveError> {
+        let (got, expected) = ((frame.image.width, frame.image.height), self.source.size());
+        if got != expected {
+            return Err(LiveError::FrameSize { name: frame.name, got, expected });
+        }
         let overlapped = self.overlapped();
         let mut t = StageTimings { overlapped, decode: frame.decode_ms, wait: frame.wait_ms, ..StageTimings::default() };
         let image = frame.image;

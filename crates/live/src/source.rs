@@ -4,6 +4,9 @@
 //!   access: the pipeline may skip or revisit frames);
 //! * [`SourceSpec::Synthetic`] — the built-in synthetic probe sequence of
 //!   [`probelight_probe::synth`], rendered on the fly (random access);
+//! * [`SourceSpec::Memory`] — frames already in memory (shared, never
+//!   copied: an application's own frames, or a benchmark that must not be
+//!   bound by decoding; random access);
 //! * [`SourceSpec::Stream`] — raw `f32` frames from a reader such as stdin
 //!   (sequential: frames can be skipped by reading past them, never revisited),
 //!   through [`probelight_probe::sequence::FrameSource::prefetch`].
@@ -48,6 +51,16 @@ pub enum SourceSpec {
         /// Lat-long height.
         height: usize,
     },
+    /// Frames in memory, all of one size (handed out as shared
+    /// references: no copy per frame).
+    Memory {
+        /// The frames (at least one).
+        frames: Vec<Arc<HdrImage>>,
+        /// Frames per second of the sequence.
+        fps: f64,
+        /// What they are, for messages.
+        name: String,
+    },
     /// Raw frames from a reader (e.g. stdin).
     Stream {
         /// The reader.
@@ -70,6 +83,7 @@ impl std::fmt::Debug for SourceSpec {
         match self {
             SourceSpec::Files { paths, fps } => write!(f, "Files({} files @ {fps} fps)", paths.len()),
             SourceSpec::Synthetic { params, width, height } => write!(f, "Synthetic({width}x{height}, {} frames)", params.frames),
+            SourceSpec::Memory { frames, name, .. } => write!(f, "Memory({name}, {} frames)", frames.len()),
             SourceSpec::Stream { name, width, height, .. } => write!(f, "Stream({name}, {width}x{height})"),
         }
     }
@@ -82,8 +96,8 @@ pub struct SourceFrame {
     pub index: usize,
     /// Its name (file path, `"synthetic #k"`, `"stdin#k"`).
     pub name: String,
-    /// The sanitised pixels.
-    pub image: HdrImage,
+    /// The sanitised pixels (shared: a memory source hands out its own).
+    pub image: Arc<HdrImage>,
     /// Milliseconds the decode itself took (on the decode thread).
     pub decode_ms: f64,
     /// Milliseconds the caller waited for it (0 when it was decoded ahead).
@@ -213,7 +227,7 @@ impl AheadDecoder {
         cv.notify_all();
         drop(s);
         let (name, image, decode_ms) = slot?;
-        Ok(SourceFrame { index, name, image, decode_ms, wait_ms: ms_since(t0) })
+        Ok(SourceFrame { index, name, image: Arc::new(image), decode_ms, wait_ms: ms_since(t0) })
     }
 }
 
@@ -242,6 +256,7 @@ fn ms_since(t0: Instant) -> f64 {
 
 enum Inner {
     Random(AheadDecoder),
+    Memory { frames: Vec<Arc<HdrImage>>, name: String },
     Stream { frames: Prefetch, next: usize, name: String },
 }
 
@@ -286,6 +301,22 @@ impl LiveSource {
                 let d = format!("synthetic probe sequence ({width}x{height} lat-long, {n} frames)");
                 let loader = SynthLoader { params, mapping };
                 (Inner::Random(AheadDecoder::new(Box::new(loader), n, DECODE_AHEAD)), Some(n), fps, Some(spec), d)
+            }
+            SourceSpec::Memory { frames, fps, name } => {
+                check_fps(fps)?;
+                let Some(first) = frames.first() else {
+                    return Err(LiveError::BadSetting(format!("{name}: a memory source needs at least one frame")));
+                };
+                let size = (first.width, first.height);
+                if let Some((k, f)) = frames.iter().enumerate().find(|(_, f)| (f.width, f.height) != size || f.pixels.len() != size.0 * size.1) {
+                    return Err(LiveError::BadSetting(format!(
+                        "{name}: frame {k} is {}x{} but frame 0 is {}x{}",
+                        f.width, f.height, size.0, size.1
+                    )));
+                }
+                let n = frames.len();
+                let d = format!("{n} frames of {}x{} in memory ({name})", size.0, size.1);
+                (Inner::Memory { frames, name }, Some(n), fps, None, d)
             }
             SourceSpec::Stream { reader, name, width, height, format, fps } => {
                 check_fps(fps)?;
@@ -348,7 +379,7 @@ impl LiveSource {
 
     /// Whether frames can be revisited (scrubbing).
     pub fn seekable(&self) -> bool {
-        matches!(self.inner, Inner::Random(_))
+        matches!(self.inner, Inner::Random(_) | Inner::Memory { .. })
     }
 
     /// Frame `index` (blocking until decoded). Streams return the next
@@ -362,6 +393,7 @@ impl LiveSource {
         }
         match &mut self.inner {
             Inner::Random(d) => d.get(index, looping),
+            Inner::Memory { frames, name } => memory_frame(frames, name, index),
             Inner::Stream { frames, next, name } => {
                 let t0 = Instant::now();
                 loop {
@@ -374,7 +406,7 @@ impl LiveSource {
                         return Ok(SourceFrame {
                             index: frame.index,
                             name: frame.source,
-                            image: frame.image,
+                            image: Arc::new(frame.image),
                             decode_ms: 0.0,
                             wait_ms: ms_since(t0),
                         });
@@ -396,9 +428,15 @@ impl LiveSource {
         }
         match &self.inner {
             Inner::Random(d) => d.try_get(index, looping),
+            Inner::Memory { frames, name } => Some(memory_frame(frames, name, index)),
             Inner::Stream { .. } => None,
         }
     }
+}
+
+fn memory_frame(frames: &[Arc<HdrImage>], name: &str, index: usize) -> Result<SourceFrame, LiveError> {
+    let image = frames.get(index).ok_or_else(|| LiveError::BadSetting(format!("{name}: no frame {index} (of {})", frames.len())))?;
+    Ok(SourceFrame { index, name: format!("{name} #{index}"), image: Arc::clone(image), decode_ms: 0.0, wait_ms: 0.0 })
 }
 
 fn check_fps(fps: f64) -> Result<(), LiveError> {
@@ -459,6 +497,26 @@ mod tests {
         assert_eq!(next.index, 1);
         // the window moved on: frame 2 comes next, by either call
         assert_eq!(s.fetch(2, false).unwrap().index, 2);
+    }
+
+    /// A memory source hands out its own frames (the same allocation),
+    /// in any order, and refuses empty or mixed-size frame lists.
+    #[test]
+    fn memory_source_shares_its_frames() {
+        let frames: Vec<Arc<HdrImage>> = (0..3).map(|k| Arc::new(HdrImage { width: 2, height: 1, pixels: vec![[k as f32; 3]; 2] })).collect();
+        let mut s = LiveSource::open(SourceSpec::Memory { frames: frames.clone(), fps: 25.0, name: "test".into() }).unwrap();
+        assert_eq!((s.len(), s.size(), s.seekable()), (Some(3), (2, 1), true));
+        for i in [2, 0, 1, 1] {
+            let f = s.fetch(i, false).unwrap();
+            assert!(Arc::ptr_eq(&f.image, &frames[i]), "frame {i} was copied");
+        }
+        assert!(Arc::ptr_eq(&s.try_fetch(2, false).unwrap().unwrap().image, &frames[2]));
+        assert!(s.fetch(3, false).is_err());
+        let e = LiveSource::open(SourceSpec::Memory { frames: vec![], fps: 25.0, name: "empty".into() }).err().unwrap();
+        assert!(e.to_string().contains("at least one frame"), "{e}");
+        let mixed = vec![Arc::clone(&frames[0]), Arc::new(HdrImage::new(4, 2))];
+        let e = LiveSource::open(SourceSpec::Memory { frames: mixed, fps: 25.0, name: "mixed".into() }).err().unwrap();
+        assert!(e.to_string().contains("frame 1 is 4x2"), "{e}");
     }
 
     #[test]

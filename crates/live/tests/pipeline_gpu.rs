@@ -250,3 +250,40 @@ fn cpu_backend_uploads_each_frame_once() {
     assert_eq!(p.renderer().probe_uploads(), 3);
     assert_eq!(p.prepared_index(), None, "the CPU backend does not work ahead");
 }
+
+/// A probe file of another size mid-sequence stops the pipeline when that
+/// frame is due (not ahead, while the frame before it is shown) with an
+/// error naming the file, in both schedulings.
+#[test]
+fn wrong_size_frame_mid_sequence_names_the_file() {
+    let Some(ctx) = test_context() else { return };
+    let ctx = Arc::new(ctx);
+    let cache = tempfile::tempdir().unwrap();
+    let scene = demo_scene(cache.path(), TransferKind::Unshadowed);
+    let dir = tempfile::tempdir().unwrap();
+    let mut paths = Vec::new();
+    for (k, (w, h)) in [(64, 32), (64, 32), (32, 16)].into_iter().enumerate() {
+        let p = dir.path().join(format!("f{k}.pfm"));
+        probelight_probe::io::pfm::write(&p, &probelight_probe::HdrImage::new(w, h)).unwrap();
+        paths.push(p);
+    }
+    for scheduling in [Scheduling::Serial, Scheduling::Overlapped] {
+        let source = LiveSource::open(SourceSpec::Files { paths: paths.clone(), fps: 30.0 }).unwrap();
+        let mut p = LivePipeline::new(
+            Arc::clone(&ctx),
+            vec![scene.clone()],
+            source,
+            MappingSpec::new(MappingKind::Equirect),
+            Frame::Default,
+            LiveSettings { scheduling, ..LiveSettings::default() },
+            Pacing::EveryFrame,
+            (32, 24, 1),
+        )
+        .unwrap();
+        let cam = p.camera(&CameraSpec::default());
+        p.step(p.now(), &cam).unwrap();
+        p.step(p.now(), &cam).unwrap();
+        let e = p.step(p.now(), &cam).err().expect("frame 2 has another size").to_string();
+        assert!(e.contains("f2.pfm") && e.contains("(32, 16)") && e.contains("(64, 32)"), "{scheduling:?}: {e}");
+    }
+}
