@@ -283,7 +283,7 @@ fn wrong_size_frame_mid_sequence_names_the_file() {
         let cam = p.camera(&CameraSpec::default());
         p.step(p.now(), &cam).unwrap();
         p.step(p.now(), &cam).unwrap();
-        let e = p.step(p.now(), &cam).err().expect("frame 2 has another size").to_string();
+        let e = p.step(p.now(), &cam).expect_err("frame 2 has another size").to_string();
         assert!(e.contains("f2.pfm") && e.contains("(32, 16)") && e.contains("(64, 32)"), "{scheduling:?}: {e}");
     }
 }
