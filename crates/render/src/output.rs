@@ -12,12 +12,12 @@
 //! opaque backdrop (environment or plate) the colour already holds the full
 //! composite and `A` is a holdout matte of the object alone.
 //!
-//! # Why is the EXR writer here and not in `probelight_probe::io`?
+//! # Files
 //!
-//! The probe crate's writer stores RGB only; renders need the alpha channel.
-//! This module writes through the probe crate's atomic
-//! [`write_atomic`](probelight_probe::io::write_atomic) so the file
-//! semantics are the same (temporary file, fsync, rename).
+//! The codecs live in the probe crate: EXR through
+//! [`probelight_probe::io::exr::write_rgba`] / [`read_rgba`](probelight_probe::io::exr::read_rgba),
+//! PNG through [`write_atomic`](probelight_probe::io::write_atomic), so
+//! every file is written the same way (temporary file, fsync, rename).
 
 use std::path::Path;
 
@@ -93,37 +93,21 @@ impl RgbaImage {
 }
 
 /// Writes linear RGBA as a 32-bit float, ZIP-compressed scan-line OpenEXR
-/// file (channels `A`, `B`, `G`, `R`), atomically. No exposure, no tone
-/// curve: the values are the rendered radiance.
+/// file (channels `A`, `B`, `G`, `R`), atomically
+/// ([`probelight_probe::io::exr::write_rgba`]). No exposure, no tone curve:
+/// the values are the rendered radiance.
 pub fn write_exr_rgba(path: &Path, image: &RgbaImage) -> Result<(), RenderError> {
-    use exr::prelude::{Blocks, Compression, Encoding, Image, Layer, LayerAttributes, LineOrder, SpecificChannels, Vec2, WritableImage};
     check_size(path, image)?;
-    let encoding = Encoding { compression: Compression::ZIP16, blocks: Blocks::ScanLines, line_order: LineOrder::Increasing };
-    let channels = SpecificChannels::rgba(|p: Vec2<usize>| {
-        let [r, g, b, a] = image.pixels[p.1 * image.width + p.0];
-        (r, g, b, a)
-    });
-    let layer = Layer::new((image.width, image.height), LayerAttributes::default(), encoding, channels);
-    probelight_probe::io::write_atomic(path, |w| {
-        Image::from_layer(layer).write().to_buffered(w).map_err(|e| match e {
-            exr::error::Error::Io(io) => ProbeError::io(path, io),
-            e => ProbeError::Write { path: path.to_path_buf(), reason: e.to_string() },
-        })
-    })?;
+    probelight_probe::io::exr::write_rgba(path, image.width, image.height, &image.pixels)?;
     Ok(())
 }
 
 /// Reads the first RGBA layer of an OpenEXR file (missing alpha reads as 1),
-/// e.g. to check a rendered frame or to load a plate with a matte.
+/// e.g. to check a rendered frame or to load a plate with a matte
+/// ([`probelight_probe::io::exr::read_rgba`]).
 pub fn read_exr_rgba(path: &Path) -> Result<RgbaImage, RenderError> {
-    let img = exr::prelude::read_first_rgba_layer_from_file(
-        path,
-        |res, _| (res.width(), vec![[0.0f32; 4]; res.width() * res.height()]),
-        |(w, v): &mut (usize, Vec<[f32; 4]>), pos, (r, g, b, a): (f32, f32, f32, f32)| v[pos.y() * *w + pos.x()] = [r, g, b, a],
-    )
-    .map_err(|e| RenderError::Image { path: path.to_path_buf(), reason: e.to_string() })?;
-    let size = img.layer_data.size;
-    Ok(RgbaImage { width: size.width(), height: size.height(), pixels: img.layer_data.channel_data.pixels.1 })
+    let (width, height, pixels) = probelight_probe::io::exr::read_rgba(path)?;
+    Ok(RgbaImage { width, height, pixels })
 }
 
 /// Writes an 8-bit sRGB PNG through `transform`, atomically: RGB when
@@ -183,8 +167,8 @@ mod tests {
         assert_eq!(d.pixels[1], [(2.0 + 3.0 + 6.0 + 7.0) / 4.0, 0.0, 1.0, 0.5]);
     }
 
-    /// EXR round trip through the `exr` crate's generic RGBA reader and the
-    /// probe crate's own decoder, exact for f32.
+    /// EXR round trip through the probe crate's RGBA writer and reader and
+    /// its RGB decoder, exact for f32.
     #[test]
     fn exr_rgba_roundtrip() {
         let d = tempfile::tempdir().unwrap();

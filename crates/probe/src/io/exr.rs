@@ -35,6 +35,13 @@
 //! [`write()`]: RGB, half or float, a choice of lossless compressions (ZIP by
 //! default), scan lines, increasing Y, atomically through
 //! [`write_atomic`](super::write_atomic).
+//!
+//! # RGBA
+//!
+//! [`write_rgba`] / [`read_rgba`]: linear RGB plus alpha (rendered frames
+//! with their coverage matte), as plain `[R, G, B, A]` pixels so any image
+//! type can use them: 32-bit float, ZIP, scan lines, atomic; read through
+//! the `exr` crate (first RGBA layer, missing alpha read as 1).
 
 use std::io::Cursor;
 use std::path::Path;
@@ -787,16 +794,27 @@ pub struct ExrWriteOptions {
     pub compression: WriteCompression,
 }
 
+/// Checks that a `width × height` image to write holds that many pixels.
+fn check_write_size(path: &Path, width: usize, height: usize, pixels: usize) -> Result<(), ProbeError> {
+    if width == 0 || height == 0 || pixels != width * height {
+        return Err(ProbeError::Write { path: path.to_path_buf(), reason: format!("image is {width}x{height} with {pixels} pixels") });
+    }
+    Ok(())
+}
+
+/// The `exr` crate's write error as a [`ProbeError`] naming `path`.
+fn write_error(path: &Path) -> impl Fn(exr::error::Error) -> ProbeError + '_ {
+    move |e| match e {
+        exr::error::Error::Io(io) => ProbeError::io(path, io),
+        e => ProbeError::Write { path: path.to_path_buf(), reason: e.to_string() },
+    }
+}
+
 /// Writes an RGB OpenEXR scan-line file, atomically.
 pub fn write(path: impl AsRef<Path>, image: &HdrImage, options: ExrWriteOptions) -> Result<(), ProbeError> {
     use exr::prelude::{Blocks, Compression, Encoding, Image, Layer, LayerAttributes, LineOrder, SpecificChannels, Vec2, WritableImage};
     let path = path.as_ref();
-    if image.width == 0 || image.height == 0 || image.pixels.len() != image.width * image.height {
-        return Err(ProbeError::Write {
-            path: path.to_path_buf(),
-            reason: format!("image is {}x{} with {} pixels", image.width, image.height, image.pixels.len()),
-        });
-    }
+    check_write_size(path, image.width, image.height, image.pixels.len())?;
     let compression = match options.compression {
         WriteCompression::None => Compression::Uncompressed,
         WriteCompression::Rle => Compression::RLE,
@@ -807,10 +825,7 @@ pub fn write(path: impl AsRef<Path>, image: &HdrImage, options: ExrWriteOptions)
     let encoding = Encoding { compression, blocks: Blocks::ScanLines, line_order: LineOrder::Increasing };
     let size = (image.width, image.height);
     let px = |p: Vec2<usize>| image.pixels[p.1 * image.width + p.0];
-    let map_err = |e: exr::error::Error| match e {
-        exr::error::Error::Io(io) => ProbeError::io(path, io),
-        e => ProbeError::Write { path: path.to_path_buf(), reason: e.to_string() },
-    };
+    let map_err = write_error(path);
     super::write_atomic(path, |w| match options.sample {
         WriteSample::Float => {
             let ch = SpecificChannels::rgb(|p: Vec2<usize>| {
@@ -833,6 +848,52 @@ pub fn write(path: impl AsRef<Path>, image: &HdrImage, options: ExrWriteOptions)
                 .map_err(map_err)
         }
     })
+}
+
+/// Writes `width × height` linear RGBA pixels (row-major, row 0 on top) as
+/// a 32-bit float, ZIP-compressed scan-line OpenEXR file (channels `A`, `B`,
+/// `G`, `R`), atomically. The values are stored as given (no clamping, no
+/// premultiplication).
+pub fn write_rgba(path: impl AsRef<Path>, width: usize, height: usize, pixels: &[[f32; 4]]) -> Result<(), ProbeError> {
+    use exr::prelude::{Blocks, Compression, Encoding, Image, Layer, LayerAttributes, LineOrder, SpecificChannels, Vec2, WritableImage};
+    let path = path.as_ref();
+    check_write_size(path, width, height, pixels.len())?;
+    let encoding = Encoding { compression: Compression::ZIP16, blocks: Blocks::ScanLines, line_order: LineOrder::Increasing };
+    let channels = SpecificChannels::rgba(|p: Vec2<usize>| {
+        let [r, g, b, a] = pixels[p.1 * width + p.0];
+        (r, g, b, a)
+    });
+    let layer = Layer::new((width, height), LayerAttributes::default(), encoding, channels);
+    super::write_atomic(path, |w| Image::from_layer(layer).write().to_buffered(w).map_err(write_error(path)))
+}
+
+/// Reads the first RGBA layer of an OpenEXR file (full resolution level;
+/// half or float; a missing `A` reads as 1): `(width, height, pixels)`,
+/// row-major, row 0 on top. A file without `R`, `G`, `B` is an error.
+pub fn read_rgba(path: impl AsRef<Path>) -> Result<(usize, usize, Vec<[f32; 4]>), ProbeError> {
+    use exr::prelude::{read, ReadChannels, ReadLayers};
+    let path = path.as_ref();
+    let bytes = super::read_file(path)?;
+    // The exr crate asserts on some malformed inputs (see decode_exr_crate).
+    let result = std::panic::catch_unwind(|| {
+        read()
+            .no_deep_data()
+            .largest_resolution_level()
+            .rgba_channels(
+                |res, _| (res.width(), vec![[0.0f32; 4]; res.width() * res.height()]),
+                |(w, v): &mut (usize, Vec<[f32; 4]>), pos, (r, g, b, a): (f32, f32, f32, f32)| v[pos.y() * *w + pos.x()] = [r, g, b, a],
+            )
+            .first_valid_layer()
+            .all_attributes()
+            .from_buffered(Cursor::new(&bytes))
+    });
+    let image = match result {
+        Ok(Ok(image)) => image,
+        Ok(Err(e)) => return Err(map_exr_error(path, e)),
+        Err(_) => return Err(corrupt_data(path, "the exr decoder failed (panicked) on this file".into())),
+    };
+    let size = image.layer_data.size;
+    Ok((size.width(), size.height(), image.layer_data.channel_data.pixels.1))
 }
 
 #[cfg(test)]
@@ -895,5 +956,44 @@ mod tests {
         h.tiles = None;
         h.flags = 0;
         assert_eq!(h.chunks(), 500 / 16 + 1);
+    }
+
+    /// RGBA round trip, exact for f32 (negative, large and fractional
+    /// values, alpha 0..1); the RGB decoder sees the same colour.
+    #[test]
+    fn rgba_roundtrip_and_rgb_view() {
+        let d = tempfile::tempdir().unwrap();
+        let p = d.path().join("a.exr");
+        let px: Vec<[f32; 4]> = (0..6).map(|i| [i as f32 * 1.5, 1e5 + i as f32, -0.25, i as f32 / 5.0]).collect();
+        write_rgba(&p, 3, 2, &px).unwrap();
+        assert_eq!(read_rgba(&p).unwrap(), (3, 2, px.clone()));
+        let rgb = read(&p).unwrap();
+        assert_eq!(rgb.get(2, 1), [7.5, 100005.0, -0.25]);
+        // the file was renamed into place: no temporary file is left
+        assert_eq!(std::fs::read_dir(d.path()).unwrap().count(), 1);
+    }
+
+    /// An RGB half file read as RGBA: alpha 1, colour converted from half.
+    #[test]
+    fn rgba_reader_defaults_alpha_to_one() {
+        let d = tempfile::tempdir().unwrap();
+        let p = d.path().join("rgb.exr");
+        let img = HdrImage { width: 2, height: 1, pixels: vec![[0.5, 2.0, 3.0], [-1.0, 0.0, 65504.0]] };
+        write(&p, &img, ExrWriteOptions { sample: WriteSample::Half, compression: WriteCompression::Zip }).unwrap();
+        let (w, h, px) = read_rgba(&p).unwrap();
+        assert_eq!((w, h), (2, 1));
+        assert_eq!(px, vec![[0.5, 2.0, 3.0, 1.0], [-1.0, 0.0, 65504.0, 1.0]]);
+    }
+
+    #[test]
+    fn rgba_errors() {
+        let d = tempfile::tempdir().unwrap();
+        let p = d.path().join("bad.exr");
+        assert!(matches!(write_rgba(&p, 2, 2, &[[0.0; 4]; 3]), Err(ProbeError::Write { .. })));
+        assert!(matches!(write_rgba(&p, 0, 0, &[]), Err(ProbeError::Write { .. })));
+        assert!(!p.exists());
+        std::fs::write(&p, b"not an exr file").unwrap();
+        assert!(read_rgba(&p).is_err());
+        assert!(matches!(read_rgba(d.path().join("missing.exr")), Err(ProbeError::NotFound { .. })));
     }
 }
