@@ -27,7 +27,11 @@
 //!
 //! The frame sources of [`crate::sequence`] sanitise every frame before it
 //! is handed out, so non-finite or negative values never reach the SH
-//! coefficients.
+//! coefficients. For EXR files on the decoder's fast path this happens
+//! during decoding ([`crate::io::exr::decode_sanitized_into`]: each scan
+//! line goes through [`sanitize_samples`] right after its conversion to
+//! `f32`, while it is in cache), so there is one definition of the policy,
+//! [`sanitize_samples`], and [`sanitize_reference`] its specification.
 
 use rayon::prelude::*;
 

@@ -243,18 +243,23 @@ impl FrameSource {
         Prefetch { rx: Some(rx), recycle_tx, len, handle: Some(handle) }
     }
 
-    fn read_next(&mut self) -> Option<Result<(String, HdrImage), ProbeError>> {
+    /// The next frame, sanitised, with the counts of replaced samples.
+    fn read_next(&mut self) -> Option<Result<(String, HdrImage, SanitizeStats), ProbeError>> {
         let index = self.next;
         match &mut self.kind {
             Kind::Files(paths) => {
                 let path = paths.get(index)?;
                 let mut img = self.spares.pop().unwrap_or_else(|| HdrImage::new(0, 0));
-                Some(self.reader.read_into(path, &mut img).map(|()| (path.display().to_string(), img)))
+                // EXR: the policy fused into the decoder's conversion
+                Some(self.reader.read_sanitized_into(path, &mut img).map(|stats| (path.display().to_string(), img, stats)))
             }
             Kind::Raw(reader) => {
                 let mut img = self.spares.pop().unwrap_or_else(|| HdrImage::new(0, 0));
                 match reader.read_into(&mut img) {
-                    Ok(true) => Some(Ok((format!("{}#{index}", reader.name()), img))),
+                    Ok(true) => {
+                        let stats = sanitize(&mut img);
+                        Some(Ok((format!("{}#{index}", reader.name()), img, stats)))
+                    }
                     Ok(false) => None,
                     Err(e) => Some(Err(e)),
                 }
@@ -284,7 +289,7 @@ impl Iterator for FrameSource {
             Some(r) => r,
         };
         let index = self.next;
-        let item = result.and_then(|(source, mut image)| {
+        let item = result.and_then(|(source, image, stats)| {
             let size = (image.width, image.height);
             match self.first_size {
                 None => self.first_size = Some(size),
@@ -300,7 +305,6 @@ impl Iterator for FrameSource {
                 }
                 Some(_) => {}
             }
-            let stats = sanitize(&mut image);
             Ok(Frame { index, source, image, stats })
         });
         self.next += 1;

@@ -14,7 +14,9 @@
 //!   decompressed and converted in parallel (rayon), half → `f32` with the
 //!   `half` crate's SIMD slice conversion (F16C), straight into the
 //!   [`HdrImage`]. About 10× faster than the general path on uncompressed
-//!   half frames (see `benches/decode.rs`).
+//!   half frames (see `benches/decode.rs`). [`decode_sanitized_into`]
+//!   applies the pixel policy of [`crate::sanitize`] to each line as it is
+//!   converted.
 //! * **general path** ([`decode_exr_crate`]) through the `exr` crate for
 //!   everything else: tiled and mip-/rip-mapped files (level 0, the full
 //!   resolution, is read), PIZ, PXR24, B44, B44A, DWAA, DWAB, multi-part
@@ -50,6 +52,7 @@ use half::f16;
 use half::slice::{HalfBitsSliceExt, HalfFloatSliceExt};
 use rayon::prelude::*;
 
+use crate::sanitize::{sanitize, sanitize_samples, SanitizeStats};
 use crate::{HdrImage, ProbeError};
 
 /// The first four bytes of every OpenEXR file (`20000630` as a little-endian `i32`).
@@ -510,11 +513,37 @@ pub fn decode_fast(path: &Path, bytes: &[u8]) -> Result<Option<HdrImage>, ProbeE
 /// `Ok(false)`, leaving `out` untouched, where the fast path does not
 /// apply; on error `out` holds partial data.
 pub fn decode_fast_into(path: &Path, bytes: &[u8], out: &mut HdrImage) -> Result<bool, ProbeError> {
+    Ok(decode_fast_impl(path, bytes, out, false)?.is_some())
+}
+
+/// [`decode_into`] followed by the pixel policy of [`crate::sanitize`]
+/// (NaN, ±Inf, negatives → 0), with the counts [`sanitize`] would return.
+///
+/// On the fast path the policy ([`sanitize_samples`]) runs on each scan line
+/// right after its half/float → `f32` conversion, while the line is still
+/// in cache, instead of as a second pass over the whole frame (a 2400×1700
+/// frame is 49 MB of `f32`, more than any cache: the separate pass costs a
+/// full read, and a write where samples are replaced). The general path
+/// decodes, then calls [`sanitize`]. Both give exactly the image and counts
+/// of `decode_into` + `sanitize` (tested in `tests/io_exr.rs`).
+pub fn decode_sanitized_into(path: &Path, bytes: &[u8], out: &mut HdrImage) -> Result<SanitizeStats, ProbeError> {
+    match decode_fast_impl(path, bytes, out, true)? {
+        Some(stats) => Ok(stats),
+        None => {
+            *out = decode_exr_crate(path, bytes)?;
+            Ok(sanitize(out))
+        }
+    }
+}
+
+/// The fast path: `None` where it does not apply, else the counts of the
+/// samples replaced when `sanitize_lines` (all zero otherwise).
+fn decode_fast_impl(path: &Path, bytes: &[u8], out: &mut HdrImage, sanitize_lines: bool) -> Result<Option<SanitizeStats>, ProbeError> {
     let (h, pick) = check(path, bytes)?;
     let fast_compression = matches!(h.compression, NO_COMPRESSION | RLE_COMPRESSION | ZIPS_COMPRESSION | ZIP_COMPRESSION);
     let full_res = h.channels.iter().all(|c| c.x_sampling == 1 && c.y_sampling == 1);
     if h.flags & FLAG_MULTIPART != 0 || h.is_tiled() || !fast_compression || !full_res {
-        return Ok(false);
+        return Ok(None);
     }
     let (w, ht) = h.size();
     let lpb = lines_per_block(h.compression);
@@ -531,9 +560,9 @@ pub fn decode_fast_into(path: &Path, bytes: &[u8], out: &mut HdrImage) -> Result
     if out.width != w || out.height != ht || out.pixels.len() != w * ht {
         *out = HdrImage::new(w, ht);
     }
-    out.pixels.par_chunks_mut(w * lpb).enumerate().try_for_each_init(
+    let stats = out.pixels.par_chunks_mut(w * lpb).enumerate().map_init(
         || Scratch::new(w),
-        |s, (i, rows)| {
+        |s, (i, rows)| -> Result<SanitizeStats, ProbeError> {
             let off = u64::from_le_bytes(table[8 * i..8 * i + 8].try_into().unwrap()) as usize;
             // check_chunks has verified that header and data are inside the file.
             let y = i32::from_le_bytes(bytes[off..off + 4].try_into().unwrap());
@@ -569,13 +598,17 @@ pub fn decode_fast_into(path: &Path, bytes: &[u8], out: &mut HdrImage) -> Result
                 unpredict_deinterleave(&mut s.packed, &mut s.unpacked);
                 &s.unpacked
             };
+            let mut stats = SanitizeStats::default();
             for (line, row) in raw.chunks_exact(line_bytes).zip(rows.chunks_exact_mut(w)) {
                 convert_line(line, &h.channels, &chan_offset, pick, row, &mut s.line);
+                if sanitize_lines {
+                    stats += sanitize_samples(row.as_flattened_mut());
+                }
             }
-            Ok(())
+            Ok(stats)
         },
-    )?;
-    Ok(true)
+    );
+    Ok(Some(stats.try_reduce(SanitizeStats::default, |a, b| Ok(a + b))?))
 }
 
 /// Per-thread buffers of the fast path.

@@ -9,7 +9,9 @@
 //!
 //! Decoded images are returned as they are stored: NaN, ±Inf and negative
 //! samples are left in place; [`crate::sanitize`] applies the pixel policy
-//! (the frame sources of [`crate::sequence`] do this for every frame).
+//! (the frame sources of [`crate::sequence`] do this for every frame, through
+//! [`ImageReader::read_sanitized_into`], which fuses it into the EXR fast
+//! path's decoding).
 
 pub mod exr;
 pub mod hdr;
@@ -20,6 +22,7 @@ use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
 
+use crate::sanitize::SanitizeStats;
 use crate::{HdrImage, ProbeError};
 
 /// A file format recognised from its first bytes.
@@ -101,6 +104,19 @@ pub fn decode_image_into(path: &Path, bytes: &[u8], out: &mut HdrImage) -> Resul
     Ok(())
 }
 
+/// [`decode_image_into`] followed by the pixel policy of [`crate::sanitize`],
+/// returning what [`sanitize`](crate::sanitize::sanitize) would count. For
+/// EXR files on the fast path the policy is applied to each scan line as it
+/// is converted ([`exr::decode_sanitized_into`]), saving a pass over the
+/// frame; other formats are decoded, then sanitised.
+pub fn decode_image_sanitized_into(path: &Path, bytes: &[u8], out: &mut HdrImage) -> Result<SanitizeStats, ProbeError> {
+    if ImageFormat::sniff(bytes) == Some(ImageFormat::Exr) {
+        return exr::decode_sanitized_into(path, bytes, out);
+    }
+    decode_image_into(path, bytes, out)?;
+    Ok(crate::sanitize::sanitize(out))
+}
+
 /// Reads image after image, reusing the file buffer and, through
 /// [`decode_image_into`], the pixel memory: for a stream of same-size
 /// frames no memory is allocated after the first (fresh memory is not free:
@@ -119,12 +135,23 @@ impl ImageReader {
 
     /// Reads `path` into `out`. On error `out` is unspecified.
     pub fn read_into(&mut self, path: &Path, out: &mut HdrImage) -> Result<(), ProbeError> {
+        self.load(path)?;
+        decode_image_into(path, &self.file, out)
+    }
+
+    /// Reads `path` into `out` and applies the pixel policy
+    /// ([`decode_image_sanitized_into`]). On error `out` is unspecified.
+    pub fn read_sanitized_into(&mut self, path: &Path, out: &mut HdrImage) -> Result<SanitizeStats, ProbeError> {
+        self.load(path)?;
+        decode_image_sanitized_into(path, &self.file, out)
+    }
+
+    /// The whole file into the reused buffer.
+    fn load(&mut self, path: &Path) -> Result<(), ProbeError> {
         use std::io::Read;
         self.file.clear();
-        File::open(path)
-            .and_then(|mut f| f.read_to_end(&mut self.file))
-            .map_err(|e| ProbeError::io(path, e))?;
-        decode_image_into(path, &self.file, out)
+        File::open(path).and_then(|mut f| f.read_to_end(&mut self.file)).map_err(|e| ProbeError::io(path, e))?;
+        Ok(())
     }
 }
 
