@@ -47,6 +47,7 @@ mod coeffs;
 pub mod convention;
 pub mod convolve;
 pub mod quadrature;
+pub mod rng;
 pub mod rotation;
 #[cfg(test)]
 mod test_util;
@@ -56,6 +57,7 @@ pub mod window;
 pub use basis::{eval_basis, eval_basis_f32, eval_basis_recurrence};
 pub use coeffs::{IrradianceSh, RadianceSh};
 pub use convolve::{clamped_cosine_factors, clamped_cosine_zonal, convolve_zonal, irradiance, zonal_rotated};
+pub use rng::SplitMix64;
 pub use rotation::ShRotation;
 pub use window::{dering, Dering, Window};
 

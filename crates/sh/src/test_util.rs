@@ -30,20 +30,16 @@ pub fn project(order: usize, q: &SphereQuadrature, mut f: impl FnMut([f64; 3]) -
     out
 }
 
-/// Deterministic pseudo-random numbers in [0, 1) (SplitMix64).
-pub struct Rng(u64);
+/// Deterministic pseudo-random numbers in [0, 1) ([`SplitMix64`](crate::SplitMix64)).
+pub struct Rng(crate::SplitMix64);
 impl Rng {
     /// Generator with the given seed.
     pub fn new(seed: u64) -> Self {
-        Self(seed)
+        Self(crate::SplitMix64::new(seed))
     }
     /// Next value in [0, 1).
     pub fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+        self.0.next_f64()
     }
     /// A rotation about a random axis by a uniform random angle in (-π, π).
     pub fn rotation(&mut self) -> [[f64; 3]; 3] {

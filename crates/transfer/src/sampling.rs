@@ -50,29 +50,9 @@ impl SamplePattern {
     }
 }
 
-/// SplitMix64 (Steele, Lea & Flood 2014): a tiny, seedable, portable
-/// generator; the same seed gives the same stream on every machine.
-#[derive(Clone, Debug)]
-pub struct SplitMix64(u64);
-
-impl SplitMix64 {
-    /// A generator started at `seed`.
-    pub fn new(seed: u64) -> Self {
-        SplitMix64(seed)
-    }
-    /// Next 64 random bits.
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    /// Uniform in `[0, 1)` with 53 random bits.
-    pub fn next_f64(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
-    }
-}
+/// The generator of the jittered samples (re-exported from the SH crate,
+/// the workspace's one definition).
+pub use probelight_sh::SplitMix64;
 
 /// The thesis' eq 1.17: unit square → uniform direction on the sphere.
 /// `θ = 2·arccos(√(1 − ξx))`, `φ = 2π·ξy`.
