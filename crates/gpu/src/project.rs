@@ -64,7 +64,7 @@ use std::time::Instant;
 
 use bytemuck::{Pod, Zeroable};
 use probelight_probe::downsample::output_size;
-use probelight_probe::mapping::{Frame, MappingKind, MappingSpec};
+use probelight_probe::mapping::{Frame, MappingSpec};
 use probelight_probe::Mapping;
 use rayon::prelude::*;
 use probelight_probe::HdrImage;
@@ -301,19 +301,15 @@ pub fn projection_samples(config: &ProjectorConfig) -> Result<Vec<[f32; 4]>, Gpu
 }
 
 /// The CPU pipeline's mask at full resolution, one bit per pixel
-/// (`j·W + i`): 1 where the pixel carries solid angle. All ones except for
-/// the disc mappings (mirror ball, angular map), whose outside pixels the
-/// CPU sets to black before downsampling.
+/// (`j·W + i`): 0 for the pixels the CPU stage zeroes before downsampling
+/// ([`probelight_project::stage::outside_pixels`]: outside the disc of a
+/// mirror ball or angular map), 1 elsewhere.
 pub fn inside_mask(config: &ProjectorConfig) -> Result<Vec<u32>, GpuError> {
     let n = config.width * config.height;
     let mut bits = vec![u32::MAX; n.div_ceil(32)];
-    if matches!(config.spec.kind, MappingKind::MirrorBall | MappingKind::Angular) {
-        let full = config.spec.build(config.width, config.height, &config.frame)?;
-        for (k, w) in full.solid_angles().iter().enumerate() {
-            if *w == 0.0 {
-                bits[k / 32] &= !(1u32 << (k % 32));
-            }
-        }
+    let full = config.spec.build(config.width, config.height, &config.frame)?;
+    for k in probelight_project::stage::outside_pixels(config.spec.kind, full.as_ref()) {
+        bits[k / 32] &= !(1u32 << (k % 32));
     }
     Ok(bits)
 }

@@ -57,6 +57,9 @@ pub enum LiveError {
     /// The CPU projector.
     #[error(transparent)]
     Project(#[from] probelight_project::ProjectError),
+    /// The CPU projection stage.
+    #[error(transparent)]
+    Stage(#[from] probelight_project::stage::StageError),
     /// SH parameters.
     #[error(transparent)]
     Sh(#[from] probelight_sh::ShError),

@@ -60,10 +60,9 @@ use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use probelight_gpu::{GpuContext, GpuProjector, ProjectorConfig, UploadFormat};
-use probelight_probe::downsample::downsample;
-use probelight_probe::mapping::{Equirect, Frame, MappingKind, MappingSpec};
+use probelight_probe::mapping::{Frame, MappingSpec};
 use probelight_probe::HdrImage;
-use probelight_project::Projector;
+use probelight_project::stage::{DownsampleMode, ProjectionStage};
 use probelight_render::{Backdrop, Camera, CameraSpec, RenderSettings, Renderer};
 use probelight_sh::{RadianceSh, Window};
 use probelight_temporal::{FilterSpec, TemporalFilter};
@@ -239,47 +238,31 @@ pub struct StepOutcome {
     pub rendered: bool,
 }
 
-struct CpuProjection {
-    config: ProjectorConfig,
-    /// Pixels outside a disc mapping, zeroed before downsampling.
-    outside: Vec<usize>,
-    projector: Projector,
-    coeffs: RadianceSh,
-    scratch: HdrImage,
-}
+/// The CPU backend: [`ProjectionStage`] (mask, area-exact downsampling,
+/// the fastest projector), timed in its two halves.
+struct CpuProjection(ProjectionStage);
 
 impl CpuProjection {
     fn new(config: ProjectorConfig) -> Result<Self, LiveError> {
-        let (w, h) = (config.width, config.height);
-        let bits = probelight_gpu::project::inside_mask(&config)?;
-        let outside: Vec<usize> = (0..w * h).filter(|&k| bits[k / 32] & (1 << (k % 32)) == 0).collect();
-        let (pw, ph) = config.projected_size();
-        let projector = if config.spec.kind == MappingKind::Equirect {
-            Projector::equirect(&Equirect::new(pw, ph, config.frame.world_from_probe()?)?, config.order)?
-        } else {
-            Projector::new(config.projected_spec().build(pw, ph, &config.frame)?.as_ref(), config.order)?
-        };
-        Ok(CpuProjection { coeffs: RadianceSh::zeros(config.order), config, outside, projector, scratch: HdrImage::new(0, 0) })
+        let stage = ProjectionStage::new(
+            config.spec,
+            &config.frame,
+            config.width,
+            config.height,
+            config.order,
+            config.downsample,
+            DownsampleMode::Area,
+        )?;
+        Ok(CpuProjection(stage))
     }
 
-    /// (downsample ms, project ms)
+    /// (coefficients, downsample ms, project ms)
     fn project(&mut self, image: &HdrImage) -> Result<(RadianceSh, f64, f64), LiveError> {
         let t0 = Instant::now();
-        let k = self.config.downsample;
-        let small = if k == 1 {
-            None
-        } else if self.outside.is_empty() {
-            Some(downsample(image, k)?)
-        } else {
-            self.scratch.clone_from(image);
-            for &i in &self.outside {
-                self.scratch.pixels[i] = [0.0; 3];
-            }
-            Some(downsample(&self.scratch, k)?)
-        };
+        let prepared = self.0.prepare(image)?;
         let t1 = Instant::now();
-        self.projector.project_into(small.as_ref().unwrap_or(image), &mut self.coeffs)?;
-        Ok((self.coeffs.clone(), ms(t1 - t0), ms(t1.elapsed())))
+        let sh = prepared.project()?.clone();
+        Ok((sh, ms(t1 - t0), ms(t1.elapsed())))
     }
 }
 

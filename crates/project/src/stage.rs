@@ -195,11 +195,7 @@ impl ProjectionStage {
         probelight_sh::check_order(order).map_err(ProjectError::from)?;
         mode.check_factor(factor)?;
         let full = spec.build(width, height, frame)?;
-        let outside: Vec<usize> = if factor > 1 && matches!(spec.kind, MappingKind::MirrorBall | MappingKind::Angular) {
-            full.solid_angles().iter().enumerate().filter(|(_, &w)| w == 0.0).map(|(k, _)| k).collect()
-        } else {
-            Vec::new()
-        };
+        let outside = if factor > 1 { outside_pixels(spec.kind, full.as_ref()) } else { Vec::new() };
         let (pw, ph) = output_size(width, height, factor);
         let projector = if spec.kind == MappingKind::Equirect {
             Projector::equirect(&Equirect::new(pw, ph, frame.world_from_probe()?)?, order)?
@@ -294,6 +290,19 @@ impl ProjectionStage {
     /// coefficients in the stage's buffer. Fails on a frame of another size.
     pub fn project(&mut self, image: &HdrImage) -> Result<&RadianceSh, StageError> {
         self.prepare(image)?.project()
+    }
+}
+
+/// The pixels (`j·W + i`) a disc mapping (mirror ball, angular map) leaves
+/// outside its disc — zero solid angle in `mapping`, a `kind` mapping at
+/// full resolution — which are zeroed before downsampling (module docs,
+/// "Why the mask?"); none for the other mappings. The GPU projector's mask
+/// is built from this.
+pub fn outside_pixels(kind: MappingKind, mapping: &dyn Mapping) -> Vec<usize> {
+    if matches!(kind, MappingKind::MirrorBall | MappingKind::Angular) {
+        mapping.solid_angles().iter().enumerate().filter(|(_, &w)| w == 0.0).map(|(k, _)| k).collect()
+    } else {
+        Vec::new()
     }
 }
 
