@@ -178,9 +178,9 @@ fn run_case(ctx: &GpuContext, case: &Case) {
             uvs.push([i as f32 + 0.5, j as f32 + 0.5]);
         }
     }
-    let mut rng = Rng(0x5eed ^ w as u64 ^ (h as u64) << 16);
+    let mut rng = Rng::new(0x5eed ^ w as u64 ^ (h as u64) << 16);
     for _ in 0..4000 {
-        uvs.push([(rng.f64() * w as f64) as f32, (rng.f64() * h as f64) as f32]);
+        uvs.push([(rng.next_f64() * w as f64) as f32, (rng.next_f64() * h as f64) as f32]);
     }
     uvs.extend(case.seams.iter().map(|&(u, v)| [u as f32, v as f32]));
     uvs.extend([[-0.5, 1.0], [w as f32 + 0.5, 1.0], [1.0, -0.5], [1.0, h as f32 + 0.5]]);

@@ -35,6 +35,14 @@ fn pipeline(ctx: &Arc<probelight_gpu::GpuContext>, scenes: Vec<PrtScene>, settin
     .unwrap()
 }
 
+/// The test adapter and the preview demo scene baked with `kind` (in a
+/// temporary cache); `None` without an adapter (outside CI).
+fn gpu_and_demo(kind: TransferKind) -> Option<(Arc<probelight_gpu::GpuContext>, PrtScene)> {
+    let ctx = Arc::new(test_context()?);
+    let cache = tempfile::tempdir().unwrap();
+    Some((ctx, demo_scene(cache.path(), kind)))
+}
+
 /// The preview demo bake, cached in `dir`.
 fn demo_scene(dir: &std::path::Path, kind: TransferKind) -> PrtScene {
     DemoScene::preview().load_or_bake(kind, dir, &mut |_| {}).unwrap().scene
@@ -81,10 +89,7 @@ fn headless_demo_frames_are_non_empty_and_deterministic() {
 /// reference quadrature; f32 accumulation differs at ~1e-6 of L00, 1e-4 allowed).
 #[test]
 fn gpu_and_cpu_backends_agree() {
-    let Some(ctx) = test_context() else { return };
-    let ctx = Arc::new(ctx);
-    let cache = tempfile::tempdir().unwrap();
-    let scene = demo_scene(cache.path(), TransferKind::Unshadowed);
+    let Some((ctx, scene)) = gpu_and_demo(TransferKind::Unshadowed) else { return };
     for k in [1, 4] {
         let mut lights = Vec::new();
         for backend in [ProjectionBackend::Gpu, ProjectionBackend::Cpu] {
@@ -190,10 +195,7 @@ fn settings_changes_rebuild_only_what_depends_on_them() {
 /// flight; a seek discards it and lights the frame asked for.
 #[test]
 fn overlapped_scheduling_renders_what_serial_renders() {
-    let Some(ctx) = test_context() else { return };
-    let ctx = Arc::new(ctx);
-    let cache = tempfile::tempdir().unwrap();
-    let scene = demo_scene(cache.path(), TransferKind::Shadowed);
+    let Some((ctx, scene)) = gpu_and_demo(TransferKind::Shadowed) else { return };
     let frames = 4;
     for (k, upload) in [(1, UploadFormat::F32), (2, UploadFormat::F32), (1, UploadFormat::F16)] {
         let mut runs = Vec::new();
@@ -238,10 +240,7 @@ fn overlapped_scheduling_renders_what_serial_renders() {
 /// The CPU backend uploads each frame once, into the renderer.
 #[test]
 fn cpu_backend_uploads_each_frame_once() {
-    let Some(ctx) = test_context() else { return };
-    let ctx = Arc::new(ctx);
-    let cache = tempfile::tempdir().unwrap();
-    let scene = demo_scene(cache.path(), TransferKind::Unshadowed);
+    let Some((ctx, scene)) = gpu_and_demo(TransferKind::Unshadowed) else { return };
     let mut p = pipeline(&ctx, vec![scene], LiveSettings { backend: ProjectionBackend::Cpu, ..LiveSettings::default() }, 3);
     let cam = p.camera(&CameraSpec::default());
     for _ in 0..3 {
@@ -256,10 +255,7 @@ fn cpu_backend_uploads_each_frame_once() {
 /// error naming the file, in both schedulings.
 #[test]
 fn wrong_size_frame_mid_sequence_names_the_file() {
-    let Some(ctx) = test_context() else { return };
-    let ctx = Arc::new(ctx);
-    let cache = tempfile::tempdir().unwrap();
-    let scene = demo_scene(cache.path(), TransferKind::Unshadowed);
+    let Some((ctx, scene)) = gpu_and_demo(TransferKind::Unshadowed) else { return };
     let dir = tempfile::tempdir().unwrap();
     let mut paths = Vec::new();
     for (k, (w, h)) in [(64, 32), (64, 32), (32, 16)].into_iter().enumerate() {

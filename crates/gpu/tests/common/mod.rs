@@ -69,21 +69,8 @@ pub fn read<T: bytemuck::Pod>(ctx: &GpuContext, b: &wgpu::Buffer, n: usize) -> V
     bytemuck::cast_slice::<u8, T>(&bytes)[..n].to_vec()
 }
 
-/// A small deterministic generator (SplitMix64) for test inputs.
-pub struct Rng(pub u64);
-impl Rng {
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    /// Uniform in [0, 1).
-    pub fn f64(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
+/// Deterministic test inputs: [`probelight_sh::SplitMix64`].
+pub type Rng = probelight_sh::SplitMix64;
 
 /// `n` points of a Fibonacci spiral on the unit sphere.
 pub fn fibonacci_sphere(n: usize) -> Vec<[f64; 3]> {
@@ -130,13 +117,13 @@ pub fn read_rgba32_texture(ctx: &GpuContext, tex: &wgpu::Texture) -> Vec<[f32; 3
 /// A random HDR image: uniform radiance in [0, 2) per channel plus a few
 /// bright texels up to 200 (a small "sun").
 pub fn random_image(w: usize, h: usize, seed: u64) -> probelight_probe::HdrImage {
-    let mut rng = Rng(seed);
+    let mut rng = Rng::new(seed);
     let mut img = probelight_probe::HdrImage::new(w, h);
     for p in &mut img.pixels {
-        *p = [0, 1, 2].map(|_| (2.0 * rng.f64()) as f32);
+        *p = [0, 1, 2].map(|_| (2.0 * rng.next_f64()) as f32);
     }
     for _ in 0..(w * h / 500).max(1) {
-        let k = (rng.f64() * (w * h) as f64) as usize;
+        let k = (rng.next_f64() * (w * h) as f64) as usize;
         img.pixels[k] = [200.0, 150.0, 100.0];
     }
     img
