@@ -23,7 +23,7 @@
 //! * `AZ,EL[,DIST]` — orbit about the centre of the scene's bounding sphere:
 //!   azimuth `AZ` degrees from +Z towards +X, elevation `EL` degrees above
 //!   the horizontal plane, distance `DIST` in scene units (default: the
-//!   distance at which the bounding sphere fills the view, [`Camera::frame_sphere`]).
+//!   distance at which the bounding sphere fills the view, [`Camera::framing`]).
 //!   `eye = centre + DIST · (sin AZ cos EL, sin EL, cos AZ cos EL)`.
 //! * `eye=X,Y,Z:target=X,Y,Z[:up=X,Y,Z]` — an explicit look-at (up defaults to +Y).
 //! * Either form may end with `:fov=DEGREES` (vertical field of view, default 40°).

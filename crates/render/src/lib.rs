@@ -13,7 +13,7 @@
 //!   (`backdrop · E_shadowed / E_unshadowed`, differential rendering).
 //! * Output: linear HDR RGBA (EXR, alpha = object coverage) or exposed,
 //!   tone-mapped sRGB PNG ([`output`], [`tonemap`]).
-//! * [`reference`]: a CPU ray-casting renderer of the same formulas, the
+//! * [`reference`](mod@reference): a CPU ray-casting renderer of the same formulas, the
 //!   specification the GPU output is tested against.
 //!
 //! Axes and SH conventions: [probelight_sh#conventions]. Usage:
