@@ -137,9 +137,6 @@ fn headless(a: &DemoArgs, demo: &DemoScene, dir: &std::path::Path, settings: Liv
         bail!("--frames must be at least 1");
     }
     let Size(w, h) = a.size;
-    if w > 16384 || h > 16384 {
-        bail!("--size {w}x{h}: at most 16384 pixels per side");
-    }
     check_writable(&a.output).with_context(|| format!("output directory {}", a.output.display()))?;
     let scene = load(demo, a.transfer.into(), dir)?;
     let ctx = Arc::new(probelight_live::gpu::GpuContext::new_headless().context("rendering the demo headless needs a GPU adapter")?);
