@@ -3,8 +3,12 @@
 // the input region [o sx, (o+1) sx) x [p sy, (p+1) sy), sx = W/W', sy = H/H',
 // and is the area mean of the input over it (input pixels straddling the
 // border count with the fraction of their area inside). Input pixels whose
-// mask bit is 0 (outside a disc mapping's region) count as black, as the CPU
-// pipeline masks them before downsampling.
+// mask bit is 0 (outside a disc mapping's region) are left out: the mean is
+// over the inside pixels only (sum of weighted radiance / sum of the
+// weights of inside pixels), as probelight_project::stage masks, downsamples
+// and divides the rim by the downsampled mask ("Rim normalisation"). For an
+// output pixel wholly inside (or any pixel of a non-disc mapping) the weight
+// sum is W H exactly (integers below 2^24), so that is the plain area mean.
 
 struct DownsampleParams {
     width: u32,
@@ -48,15 +52,20 @@ fn downsample(@builtin(global_invocation_id) gid: vec3<u32>) {
     let xs = span(gid.x, w, ow);
     let ys = span(gid.y, h, oh);
     var sum = vec3<f32>(0.0);
+    var weight = 0.0;
     for (var y = ys.x; y < ys.y; y++) {
         let wy = overlap(gid.y, y, h, oh);
         var row = vec3<f32>(0.0);
+        var row_weight = 0.0;
         for (var x = xs.x; x < xs.y; x++) {
             let bit = y * w + x;
             let inside = f32((mask[bit >> 5u] >> (bit & 31u)) & 1u);
-            row += overlap(gid.x, x, w, ow) * inside * textureLoad(src, vec2<u32>(x, y), 0).rgb;
+            let wx = overlap(gid.x, x, w, ow) * inside;
+            row += wx * textureLoad(src, vec2<u32>(x, y), 0).rgb;
+            row_weight += wx;
         }
         sum += wy * row;
+        weight += wy * row_weight;
     }
-    textureStore(dst, gid.xy, vec4<f32>(sum / (f32(w) * f32(h)), 1.0));
+    textureStore(dst, gid.xy, vec4<f32>(select(vec3<f32>(0.0), sum / weight, weight > 0.0), 1.0));
 }

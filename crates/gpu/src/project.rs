@@ -3,10 +3,11 @@
 //!
 //! # What is computed
 //!
-//! Exactly the CPU pipeline (`probelight` CLI's lighting stage): for a disc
-//! mapping, pixels with no solid angle are set to black; the frame is
+//! Exactly the CPU pipeline ([`probelight_project::stage`]): the frame is
 //! reduced by `K` with the area-exact [`probelight_probe::downsample`]
-//! (`⌈W/K⌉ × ⌈H/K⌉`); the mapping is rebuilt at that size
+//! (`⌈W/K⌉ × ⌈H/K⌉`), leaving out a disc mapping's pixels of no solid
+//! angle (the rim's output pixels are the mean over their inside input
+//! pixels: the stage's "Rim normalisation"); the mapping is rebuilt at that size
 //! ([`ProjectorConfig::projected_spec`]: a ball's circle scaled); and the
 //! reference quadrature of [`probelight_project::reference`],
 //! `L_lm = Σ_p L_p Y_lm(ω_p) Ω_p`, is evaluated with the CPU's own

@@ -15,26 +15,28 @@ mod common;
 use common::{random_image, read_rgba32_texture};
 use probelight_gpu::project::round_to_f16;
 use probelight_gpu::{GpuContext, GpuError, GpuProjector, ProjectorConfig, UploadFormat};
-use probelight_probe::downsample::downsample;
+use probelight_project::stage::{DownsampleMode, ProjectionStage};
 use probelight_probe::mapping::{BallCircle, Frame, MappingKind, MappingSpec};
 use probelight_probe::HdrImage;
 
 const TOL: f64 = 1e-4;
 
-/// `image` as the CPU pipeline projects it for `config`: masked, downsampled.
+/// `image` as the CPU pipeline projects it for `config`: masked,
+/// downsampled, rim normalised ([`ProjectionStage::prepare`], the CPU path
+/// the GPU must equal).
 fn cpu_small(config: &ProjectorConfig, image: &HdrImage) -> HdrImage {
-    let full = config.spec.build(config.width, config.height, &config.frame).unwrap();
-    let mut masked = image.clone();
-    if matches!(config.spec.kind, MappingKind::MirrorBall | MappingKind::Angular) {
-        for j in 0..image.height {
-            for i in 0..image.width {
-                if full.solid_angle(i, j) == 0.0 {
-                    *masked.get_mut(i, j) = [0.0; 3];
-                }
-            }
-        }
-    }
-    downsample(&masked, config.downsample).unwrap()
+    let mut stage = ProjectionStage::new(
+        config.spec,
+        &config.frame,
+        config.width,
+        config.height,
+        config.order,
+        config.downsample,
+        DownsampleMode::Area,
+    )
+    .unwrap();
+    let prepared = stage.prepare(image).unwrap();
+    prepared.image().clone()
 }
 
 /// The CPU reference coefficients.
@@ -105,19 +107,16 @@ fn cube_strip_orders_1_to_8() {
 }
 
 /// Radiance 1 everywhere: `L00 = 2√π` exactly (the weights sum to 4π), in
-/// f32 to the rounding of the sums (1e-5 relative is ~100 u). Downsampled
-/// too, except for the disc mappings, whose rim pixels average in the black
-/// outside (the CPU pipeline's documented behaviour).
+/// f32 to the rounding of the sums (1e-5 relative is ~100 u), at K = 1, 2
+/// and 4 for every mapping: a disc's rim pixels are the mean over their
+/// inside input pixels, weighted by their partial exact solid angle.
 #[test]
 fn white_furnace() {
     let Some(ctx) = probelight_gpu::test_context() else { return };
     let expect = 2.0 * std::f64::consts::PI.sqrt();
     for (name, spec, w, h, frame) in mappings() {
-        let disc = matches!(spec.kind, MappingKind::MirrorBall | MappingKind::Angular);
-        for k in [1, 2] {
-            if disc && k > 1 {
-                continue;
-            }
+        // disc mappings too: the downsampling normalises the rim
+        for k in [1, 2, 4] {
             let mut c = ProjectorConfig::new(spec, w, h, 3);
             c.frame = frame;
             c.downsample = k;
@@ -131,8 +130,8 @@ fn white_furnace() {
     }
 }
 
-/// The GPU downsampling equals the CPU's (`probelight_probe::downsample`
-/// of the masked frame): f32 sums of ≤ (K+1)² weighted texels either way,
+/// The GPU downsampling equals the CPU's (the projection stage's masked,
+/// downsampled, rim-normalised frame): f32 sums of ≤ (K+1)² weighted texels either way,
 /// so 1e-5 relative plus 1e-6 absolute.
 #[test]
 fn downsampling_matches_cpu() {

@@ -38,8 +38,10 @@
 //! solid-angle-weighted mean by the Jacobian's relative variation across the
 //! block (`O(K/H)` at a lat-long's poles), which is of the same order.
 //! Caveat for discs: an output pixel on the rim averages in input pixels
-//! outside the disc, so those should be black (not background) before
-//! downsampling.
+//! outside the disc, so a caller leaves those out: zero them, downsample,
+//! and divide the rim by the downsampled mask (the mean over the inside
+//! pixels, which its partial solid angle then weighs correctly), as
+//! `probelight_project::stage` does.
 //!
 //! # Performance
 //!

@@ -27,15 +27,19 @@
 //! zero solid angle before downsampling (`K > 1` only; at `K = 1` the frame
 //! is projected as is, without a copy).
 //!
-//! *Known bias at the rim.* A masked rim pixel holds the disc's mean
-//! radiance times its coverage `f` (the fraction of its area inside the
-//! disc) and is weighted by its partial exact solid angle `Ω'` (already
-//! `∝ f`), so the rim counts `f` times too little: measured on constant
-//! radiance, `L00` comes out low by about `0.17 / r` for a disc of radius
-//! `r` output pixels (−1.4 % at `r = 12`, −0.29 % at `r = 60`, −0.09 % for a
-//! 2400×1700 frame's `r = 850` ball at `K = 4`). Dividing rim pixels by `f`
-//! would remove it; the GPU projector (`probelight_gpu`) computes the same
-//! masked mean, and the two are kept equal.
+//! *Rim normalisation.* Masking alone would bias the rim: a rim pixel of
+//! the downsampled image would hold the disc's mean radiance times its
+//! inside fraction `f` and then be weighted by its partial exact solid
+//! angle `Ω'` (already `∝ f`), counting the rim `f` times too little (on
+//! constant radiance `L00` came out low by about `0.17 / r` for a disc of
+//! radius `r` output pixels: −4 % at `r = 4`, −1.4 % at `r = 12`). So the
+//! stage divides each rim pixel by `f_q = D(m)_q`, the same downsampling
+//! `D` of the 0/1 inside mask `m`: since `D` is linear with non-negative
+//! weights, `D(L·m)_q / D(m)_q` is the weighted mean of the radiance over
+//! the inside input pixels of output pixel `q`, and `Σ_q L'_q Ω'_q` is then
+//! exact for constant radiance (the partial solid angles add up). The GPU
+//! projector (`probelight_gpu`, `downsample.wgsl`) divides by the same
+//! mask-weighted sum.
 //!
 //! ```
 //! use probelight_probe::mapping::{Frame, MappingKind, MappingSpec};
@@ -48,10 +52,10 @@
 //! let mut img = HdrImage::new(96, 96);
 //! img.pixels.iter_mut().for_each(|p| *p = [1.0; 3]);
 //! let sh = stage.project(&img).unwrap();
-//! // constant radiance 1 over the sphere: L00 = 2√π, less the rim bias
-//! // (−1.4 % for this r = 12 disc, see above); the corners are masked
+//! // constant radiance 1 over the sphere: L00 = 2√π (the corners are
+//! // masked, the rim normalised)
 //! let rel = sh.coeffs()[0][0] / (2.0 * std::f64::consts::PI.sqrt()) - 1.0;
-//! assert!(rel < 0.0 && rel > -0.02, "{rel}");
+//! assert!(rel.abs() < 1e-5, "{rel}");
 //! ```
 
 use probelight_probe::downsample::{box_2x2_iterated, downsample, output_size, DownsampleError};
@@ -148,6 +152,9 @@ pub struct ProjectionStage {
     outside: Vec<usize>,
     /// The masked copy of the frame (empty unless `outside` is non-empty).
     scratch: HdrImage,
+    /// Output pixels on the disc's rim and `1 / f_q`, the reciprocal of
+    /// their inside fraction (module docs, "Rim normalisation").
+    rim: Vec<(usize, f32)>,
     projector: Projector,
     coeffs: RadianceSh,
 }
@@ -196,6 +203,17 @@ impl ProjectionStage {
         mode.check_factor(factor)?;
         let full = spec.build(width, height, frame)?;
         let outside = if factor > 1 { outside_pixels(spec.kind, full.as_ref()) } else { Vec::new() };
+        let rim = if outside.is_empty() {
+            Vec::new()
+        } else {
+            let mut mask = HdrImage::new(width, height);
+            mask.pixels.iter_mut().for_each(|p| *p = [1.0; 3]);
+            for &i in &outside {
+                mask.pixels[i] = [0.0; 3];
+            }
+            let f = mode.apply(&mask, factor)?;
+            f.pixels.iter().enumerate().filter(|(_, p)| p[0] > 0.0 && p[0] < 1.0).map(|(q, p)| (q, 1.0 / p[0])).collect()
+        };
         let (pw, ph) = output_size(width, height, factor);
         let projector = if spec.kind == MappingKind::Equirect {
             Projector::equirect(&Equirect::new(pw, ph, frame.world_from_probe()?)?, order)?
@@ -210,6 +228,7 @@ impl ProjectionStage {
             mode,
             scratch: if outside.is_empty() { HdrImage::new(0, 0) } else { HdrImage::new(width, height) },
             outside,
+            rim,
             projector,
             coeffs: RadianceSh::zeros(order),
         })
@@ -262,7 +281,7 @@ impl ProjectionStage {
         &mut self.projector
     }
 
-    /// Masks and downsamples `image` (see the module docs); the result is
+    /// Masks, downsamples and normalises the rim of `image` (see the module docs); the result is
     /// projected by [`Prepared::project`]. Fails on a frame of another size.
     pub fn prepare<'s, 'i>(&'s mut self, image: &'i HdrImage) -> Result<Prepared<'s, 'i>, StageError> {
         let got = (image.width, image.height);
@@ -281,7 +300,11 @@ impl ProjectionStage {
                 }
                 &self.scratch
             };
-            std::borrow::Cow::Owned(self.mode.apply(src, self.factor)?)
+            let mut small = self.mode.apply(src, self.factor)?;
+            for &(q, inv) in &self.rim {
+                small.pixels[q] = small.pixels[q].map(|v| v * inv);
+            }
+            std::borrow::Cow::Owned(small)
         };
         Ok(Prepared { image, projector: &mut self.projector, coeffs: &mut self.coeffs })
     }

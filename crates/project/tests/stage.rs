@@ -28,25 +28,35 @@ fn max_diff_rel_l00(a: &RadianceSh, b: &RadianceSh) -> f64 {
 }
 
 /// The expected result, step by step: mask the full-size mapping's pixels
-/// of zero solid angle (disc mappings, K > 1), downsample, reference
+/// of zero solid angle (disc mappings, K > 1), downsample, divide each
+/// pixel by the downsampled mask where it is partial (the rim), reference
 /// projection with the mapping rebuilt at the downsampled size.
 fn expected(spec: MappingSpec, frame: &Frame, img: &HdrImage, order: usize, k: usize, mode: DownsampleMode) -> RadianceSh {
     let (w, h) = (img.width, img.height);
     let mut masked = img.clone();
+    let mut mask = HdrImage::new(w, h);
+    mask.pixels.iter_mut().for_each(|p| *p = [1.0; 3]);
     if k > 1 {
         let full = spec.build(w, h, frame).unwrap();
         for j in 0..h {
             for i in 0..w {
                 if full.solid_angle(i, j) == 0.0 {
                     *masked.get_mut(i, j) = [0.0; 3];
+                    *mask.get_mut(i, j) = [0.0; 3];
                 }
             }
         }
     }
-    let small = match mode {
-        DownsampleMode::Area => downsample(&masked, k).unwrap(),
-        DownsampleMode::Pyramid => box_2x2_iterated(&masked, k.trailing_zeros() as usize).unwrap(),
+    let down = |im: &HdrImage| match mode {
+        DownsampleMode::Area => downsample(im, k).unwrap(),
+        DownsampleMode::Pyramid => box_2x2_iterated(im, k.trailing_zeros() as usize).unwrap(),
     };
+    let mut small = down(&masked);
+    for (p, f) in small.pixels.iter_mut().zip(&down(&mask).pixels) {
+        if f[0] > 0.0 && f[0] < 1.0 {
+            *p = p.map(|v| v / f[0]);
+        }
+    }
     let (sw, sh) = (small.width, small.height);
     let mapping: Box<dyn Mapping> = match spec.kind {
         MappingKind::Equirect => Box::new(Equirect::new(sw, sh, frame.world_from_probe().unwrap()).unwrap()),
@@ -142,4 +152,39 @@ fn invalid_inputs_are_errors() {
     assert!(matches!(new(spec, 40, 30, 3, 1, DownsampleMode::Area), Some(StageError::Mapping(_))));
     // a 4N × 3N cross whose face size N = 10 is not divisible by K = 3
     assert!(matches!(new(MappingKind::CubeCross.into(), 40, 30, 3, 3, DownsampleMode::Area), Some(StageError::DownsampledMapping { .. })));
+}
+
+/// White furnace through the downsampled disc mappings: constant radiance
+/// `c` gives `L00 = c·2√π` to 1e-6 relative at every factor, down to discs
+/// of r = 3 output pixels' radius (measured ≤ 2e-7: the exact partial
+/// solid angles of the rim add up to 4π; without the rim normalisation the
+/// error was about `0.17 / r`, 6 % at r = 3). The higher bands vanish up
+/// to the quadrature error of one direction per pixel where a disc's rim
+/// pixels span large solid angles (the ball's back pole): measured
+/// 0.5–0.65 / r² of L00 (9e-4 at r = 24, 7e-2 at r = 3), bound 1 / r².
+#[test]
+fn constant_radiance_survives_downsampling_a_disc() {
+    let c = 0.75;
+    for kind in [MappingKind::MirrorBall, MappingKind::Angular] {
+        let (w, h) = (96, 96);
+        let mut img = HdrImage::new(w, h);
+        img.pixels.iter_mut().for_each(|p| *p = [c; 3]);
+        for k in [2usize, 3, 4, 8, 16] {
+            for mode in [DownsampleMode::Area, DownsampleMode::Pyramid] {
+                if mode == DownsampleMode::Pyramid && !k.is_power_of_two() {
+                    continue;
+                }
+                let mut stage = ProjectionStage::new(MappingSpec::new(kind), &Frame::Default, w, h, 3, k, mode).unwrap();
+                let sh = stage.project(&img).unwrap();
+                let want = c as f64 * 2.0 * std::f64::consts::PI.sqrt();
+                let r = 48.0 / k as f64;
+                for (i, v) in sh.coeffs().iter().enumerate() {
+                    let (expect, tol) = if i == 0 { (want, 1e-6) } else { (0.0, 1.0 / (r * r)) };
+                    for ch in 0..3 {
+                        assert!((v[ch] - expect).abs() <= tol * want, "{kind:?} K={k} {mode:?}: L[{i}] = {} vs {expect}", v[ch]);
+                    }
+                }
+            }
+        }
+    }
 }
