@@ -180,8 +180,8 @@ fn constant_radiance_survives_downsampling_a_disc() {
                 let r = 48.0 / k as f64;
                 for (i, v) in sh.coeffs().iter().enumerate() {
                     let (expect, tol) = if i == 0 { (want, 1e-6) } else { (0.0, 1.0 / (r * r)) };
-                    for ch in 0..3 {
-                        assert!((v[ch] - expect).abs() <= tol * want, "{kind:?} K={k} {mode:?}: L[{i}] = {} vs {expect}", v[ch]);
+                    for x in v {
+                        assert!((x - expect).abs() <= tol * want, "{kind:?} K={k} {mode:?}: L[{i}] = {x} vs {expect}");
                     }
                 }
             }
