@@ -86,6 +86,13 @@ impl Mapping for Angular {
         (self.width, self.height)
     }
 
+    /// Only taps whose pixel touches the disc (module `mapping`'s
+    /// `disc_taps`).
+    fn bilinear_taps(&self, u: f64, v: f64) -> [super::Tap; 4] {
+        let size = (self.width, self.height);
+        super::disc_taps(super::bilinear_grid(u, v, size, false), &self.circle, (u, v), size)
+    }
+
     fn direction(&self, u: f64, v: f64) -> Option<[f64; 3]> {
         let (x, y) = disc_coords(&self.circle, u, v);
         let r = x.hypot(y);

@@ -238,6 +238,17 @@ impl Mapping for CubeMap {
         (gc * self.face, gr * self.face)
     }
 
+    /// Clamped within the face block the point lies in: no tap across a
+    /// seam (the neighbouring block is another face, or empty).
+    fn bilinear_taps(&self, u: f64, v: f64) -> [super::Tap; 4] {
+        let n = self.face;
+        let (w, h) = self.size();
+        let bi = ((u.max(0.0) as usize) / n).min(w / n - 1);
+        let bj = ((v.max(0.0) as usize) / n).min(h / n - 1);
+        let (ou, ov) = ((bi * n) as f64, (bj * n) as f64);
+        super::bilinear_grid(u - ou, v - ov, (n, n), false).map(|(i, j, w)| (i + bi * n, j + bj * n, w))
+    }
+
     fn direction(&self, u: f64, v: f64) -> Option<[f64; 3]> {
         let (w, h) = self.size();
         if !(0.0..=w as f64).contains(&u) || !(0.0..=h as f64).contains(&v) {

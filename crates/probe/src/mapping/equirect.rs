@@ -87,6 +87,11 @@ impl Mapping for Equirect {
         (self.width, self.height)
     }
 
+    /// Wraps around in longitude, clamps at the poles.
+    fn bilinear_taps(&self, u: f64, v: f64) -> [super::Tap; 4] {
+        super::bilinear_grid(u, v, (self.width, self.height), true)
+    }
+
     /// Every `(u, v)` with `0 ≤ v ≤ H` is mapped (`u` wraps around).
     fn direction(&self, u: f64, v: f64) -> Option<[f64; 3]> {
         if !(0.0..=self.height as f64).contains(&v) || !u.is_finite() {

@@ -78,6 +78,21 @@ pub trait Mapping: Send + Sync {
         (clampi(u, w), clampi(v, h))
     }
 
+    /// The taps of the probe's bilinear filter at continuous coordinates
+    /// `(u, v)` ([`coords`](Mapping::coords)): the four pixels whose centres
+    /// surround the point and their weights (summing to 1), with the
+    /// mapping's own edge rule. Default: clamp to the image edge
+    /// ([`bilinear_grid`]). Overrides: the lat-long wraps around in `u`; a
+    /// cube map clamps within the face the point lies in (no filtering
+    /// across a seam); the disc mappings drop the taps whose pixel does not
+    /// touch the disc (their pixels hold whatever surrounded the ball) and
+    /// renormalise. `shaders/mapping.wgsl` (`mapping_bilinear_taps`) is the
+    /// GPU copy, tested against this through the renderer's reference.
+    fn bilinear_taps(&self, u: f64, v: f64) -> [Tap; 4] {
+        let (w, h) = self.size();
+        bilinear_grid(u, v, (w, h), false)
+    }
+
     /// The representative unit world direction of pixel `(i, j)`, to pair
     /// with [`solid_angle`](Mapping::solid_angle) in a projection
     /// `Σ L·Y(ω_p)·Ω_p`: `None` exactly when `Ω = 0`.
@@ -105,6 +120,74 @@ pub trait Mapping: Send + Sync {
             }
         });
         out
+    }
+}
+
+/// One tap of a filter: pixel `(i, j)` and its weight.
+pub type Tap = (usize, usize, f32);
+
+/// Bilinear taps on a `w × h` pixel grid at continuous `(u, v)` (pixel
+/// centres at `i + 0.5`): the pixels `⌊u − ½⌋, ⌊u − ½⌋ + 1` (and likewise in
+/// `v`) with weights `(1 − f, f)`, `f` the fractional part; indices clamped
+/// into the grid, or wrapped around in `u` when `wrap_u`. Computed in f32,
+/// as on the GPU.
+pub fn bilinear_grid(u: f64, v: f64, (w, h): (usize, usize), wrap_u: bool) -> [Tap; 4] {
+    let axis = |x: f64, n: usize, wrap: bool| {
+        let x = x as f32 - 0.5;
+        let x0 = x.floor();
+        let f = x - x0;
+        let x0 = x0 as i64;
+        let n = n as i64;
+        let fix = |k: i64| if wrap { k.rem_euclid(n) as usize } else { k.clamp(0, n - 1) as usize };
+        ((fix(x0), 1.0 - f), (fix(x0 + 1), f))
+    };
+    let ((i0, wi0), (i1, wi1)) = axis(u, w, wrap_u);
+    let ((j0, wj0), (j1, wj1)) = axis(v, h, false);
+    [(i0, j0, wi0 * wj0), (i1, j0, wi1 * wj0), (i0, j1, wi0 * wj1), (i1, j1, wi1 * wj1)]
+}
+
+/// Bilinear filtering of `image` in mapping `mapping` along unit world
+/// direction `dir`: `Σ w_k L(tap_k)` over [`Mapping::bilinear_taps`]
+/// (taps of weight 0 are not read).
+pub fn sample_bilinear(image: &crate::HdrImage, mapping: &dyn Mapping, dir: [f64; 3]) -> [f32; 3] {
+    let (u, v) = mapping.coords(dir);
+    let mut out = [0.0f32; 3];
+    for (i, j, w) in mapping.bilinear_taps(u, v).into_iter().filter(|t| t.2 > 0.0) {
+        let p = image.get(i, j);
+        for c in 0..3 {
+            out[c] += w * p[c];
+        }
+    }
+    out
+}
+
+/// Keeps the taps whose pixel touches the disc of `circle` (the closest
+/// point of the pixel square within the radius: exactly the pixels of
+/// non-zero solid angle) and renormalises them; all dropped (a point far
+/// outside), the nearest pixel to `(u, v)` alone.
+pub(crate) fn disc_taps(taps: [Tap; 4], circle: &BallCircle, (u, v): (f64, f64), (w, h): (usize, usize)) -> [Tap; 4] {
+    let touches = |i: usize, j: usize| {
+        let dx = (circle.cx as f32).clamp(i as f32, i as f32 + 1.0) - circle.cx as f32;
+        let dy = (circle.cy as f32).clamp(j as f32, j as f32 + 1.0) - circle.cy as f32;
+        dx * dx + dy * dy < (circle.radius * circle.radius) as f32
+    };
+    let mut out = taps;
+    let mut sum = 0.0f32;
+    for t in &mut out {
+        if !touches(t.0, t.1) {
+            t.2 = 0.0;
+        }
+        sum += t.2;
+    }
+    if sum > 0.0 {
+        for t in &mut out {
+            t.2 /= sum;
+        }
+        out
+    } else {
+        let clampi = |x: f64, n: usize| (x.floor().max(0.0) as usize).min(n - 1);
+        let (i, j) = (clampi(u, w), clampi(v, h));
+        [(i, j, 1.0), (i, j, 0.0), (i, j, 0.0), (i, j, 0.0)]
     }
 }
 
