@@ -179,3 +179,84 @@ fn mapping_coords(m: MappingParams, dir: vec3<f32>) -> vec2<f32> {
         }
     }
 }
+
+// ---- bilinear filter taps: Mapping::bilinear_taps (crates/probe/src/mapping/mod.rs) ----
+
+// Four pixels and their weights (sum 1).
+struct MappingTaps {
+    ij: array<vec2<u32>, 4>,
+    w: vec4<f32>,
+}
+
+// (first index, second index, fraction) of one axis: bilinear_grid's axis.
+fn mapping_axis_taps(x: f32, n: u32, wrap: bool) -> vec3<f32> {
+    let y = x - 0.5;
+    let y0 = floor(y);
+    let ni = i32(n);
+    var a = i32(y0);
+    var b = a + 1;
+    if wrap {
+        a = ((a % ni) + ni) % ni;
+        b = ((b % ni) + ni) % ni;
+    } else {
+        a = clamp(a, 0, ni - 1);
+        b = clamp(b, 0, ni - 1);
+    }
+    return vec3<f32>(f32(a), f32(b), y - y0);
+}
+
+// bilinear_grid: taps on a size.x x size.y grid, clamped (or wrapped in u).
+fn mapping_grid_taps(uv: vec2<f32>, size: vec2<u32>, wrap_u: bool) -> MappingTaps {
+    let x = mapping_axis_taps(uv.x, size.x, wrap_u);
+    let y = mapping_axis_taps(uv.y, size.y, false);
+    var t: MappingTaps;
+    t.ij[0] = vec2<u32>(u32(x.x), u32(y.x));
+    t.ij[1] = vec2<u32>(u32(x.y), u32(y.x));
+    t.ij[2] = vec2<u32>(u32(x.x), u32(y.y));
+    t.ij[3] = vec2<u32>(u32(x.y), u32(y.y));
+    t.w = vec4<f32>((1.0 - x.z) * (1.0 - y.z), x.z * (1.0 - y.z), (1.0 - x.z) * y.z, x.z * y.z);
+    return t;
+}
+
+// The taps of the probe's bilinear filter at image coordinates uv, with the
+// mapping's edge rule: lat-long wraps in u; disc mappings keep the taps
+// whose pixel touches the disc and renormalise (none: the nearest pixel);
+// cube maps clamp within the face block of uv.
+fn mapping_bilinear_taps(m: MappingParams, uv: vec2<f32>) -> MappingTaps {
+    let size = vec2<u32>(m.width, m.height);
+    switch m.kind {
+        case MAPPING_EQUIRECT: {
+            return mapping_grid_taps(uv, size, true);
+        }
+        case MAPPING_MIRROR_BALL, MAPPING_ANGULAR: {
+            var t = mapping_grid_taps(uv, size, false);
+            let c = m.circle.xy;
+            var sum = 0.0;
+            for (var k = 0u; k < 4u; k++) {
+                let p = vec2<f32>(t.ij[k]);
+                let q = clamp(c, p, p + vec2<f32>(1.0)) - c;
+                if dot(q, q) >= m.circle.z * m.circle.z {
+                    t.w[k] = 0.0;
+                }
+                sum += t.w[k];
+            }
+            if sum > 0.0 {
+                t.w = t.w / sum;
+            } else {
+                let ij = vec2<u32>(clamp(floor(uv), vec2<f32>(0.0), vec2<f32>(size - vec2<u32>(1u))));
+                t.ij[0] = ij;
+                t.w = vec4<f32>(1.0, 0.0, 0.0, 0.0);
+            }
+            return t;
+        }
+        default: { // MAPPING_CUBE
+            let n = m.face_size;
+            let b = min(vec2<u32>(max(uv, vec2<f32>(0.0))) / n, size / n - vec2<u32>(1u));
+            var t = mapping_grid_taps(uv - vec2<f32>(b * n), vec2<u32>(n, n), false);
+            for (var k = 0u; k < 4u; k++) {
+                t.ij[k] += b * n;
+            }
+            return t;
+        }
+    }
+}

@@ -39,6 +39,7 @@ const TOL_PX: f64 = 1e-6;
 const TOL_RT: f64 = 1e-4;
 
 const KERNEL: &str = include_str!("wgsl/mapping_eval.wgsl");
+const TAPS_KERNEL: &str = include_str!("wgsl/taps_eval.wgsl");
 
 fn angle(a: [f64; 3], b: [f64; 3]) -> f64 {
     let c = [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
@@ -283,6 +284,45 @@ fn wgsl_mappings_match_cpu() {
     eprintln!("adapter: {}", ctx.describe());
     for case in cases() {
         run_case(&ctx, &case);
+    }
+}
+
+/// `mapping_bilinear_taps` equals the CPU's `Mapping::bilinear_taps` at
+/// the same f32 image points (both compute in f32 from the same inputs:
+/// taps identical, weights within 2 ulp), for every mapping: random
+/// points, pixel centres, seams, cube face edges, the discs' rims and
+/// points outside the image.
+#[test]
+fn wgsl_bilinear_taps_match_cpu() {
+    let Some(ctx) = probelight_gpu::test_context() else { return };
+    for case in cases() {
+        let (w, h) = case.size;
+        let cpu = case.spec.build(w, h, &case.frame).unwrap();
+        let uni = MappingUniform::new(&case.spec, w, h, &case.frame).unwrap();
+        let mut rng = Rng::new(0x7a95 ^ w as u64);
+        let mut uvs: Vec<[f32; 2]> = (0..3000).map(|_| [(rng.next_f64() * w as f64) as f32, (rng.next_f64() * h as f64) as f32]).collect();
+        uvs.extend(case.seams.iter().map(|&(u, v)| [u as f32, v as f32]));
+        uvs.extend((0..w).map(|i| [i as f32 + 0.5, (h / 2) as f32 + 0.5]));
+        uvs.extend([[-0.5, 1.0], [w as f32 + 0.5, 1.0], [1.0, -0.5], [1.0, h as f32 + 0.5], [0.0, 0.0]]);
+        let b_params = uniform(&ctx, uni.as_bytes());
+        let b_uv = storage(&ctx, &uvs);
+        let b_ij = storage(&ctx, &vec![[0u32; 4]; 2 * uvs.len()]);
+        let b_w = storage(&ctx, &vec![[0f32; 4]; uvs.len()]);
+        run_compute(&ctx, &compose(&[MAPPING_WGSL, TAPS_KERNEL]), &[&b_params, &b_uv, &b_ij, &b_w], uvs.len());
+        let ij: Vec<[u32; 4]> = read(&ctx, &b_ij, 2 * uvs.len());
+        let wt: Vec<[f32; 4]> = read(&ctx, &b_w, uvs.len());
+        for (k, uv) in uvs.iter().enumerate() {
+            let want = cpu.bilinear_taps(uv[0] as f64, uv[1] as f64);
+            for (t, (ci, cj, cw)) in want.into_iter().enumerate() {
+                let g = &ij[2 * k + t / 2];
+                let (gi, gj, gw) = (g[2 * (t % 2)] as usize, g[2 * (t % 2) + 1] as usize, wt[k][t]);
+                if cw == 0.0 && gw == 0.0 {
+                    continue; // a dropped tap's pixel is not read
+                }
+                assert_eq!((gi, gj), (ci, cj), "{} at {uv:?}: tap {t}", case.name);
+                assert!((gw - cw).abs() <= 2.5e-7, "{} at {uv:?}: weight {t} gpu {gw} cpu {cw}", case.name);
+            }
+        }
     }
 }
 

@@ -62,13 +62,17 @@ fn transfer_dot(v: u32) -> vec3<f32> {
     return out;
 }
 
-// Nearest probe texel in direction dir: the CPU's Mapping::pixel rule
-// (coords floored, clamped into the image).
+// The probe bilinearly filtered in direction dir: probelight_probe's
+// sample_bilinear (taps of mapping_bilinear_taps, zero-weight taps skipped).
 fn probe_lookup(dir: vec3<f32>) -> vec3<f32> {
-    let uv = mapping_coords(probe_mapping, dir);
-    let size = vec2<i32>(i32(probe_mapping.width), i32(probe_mapping.height));
-    let ij = clamp(vec2<i32>(floor(uv)), vec2<i32>(0), size - vec2<i32>(1));
-    return textureLoad(probe_tex, ij, 0).rgb;
+    let t = mapping_bilinear_taps(probe_mapping, mapping_coords(probe_mapping, dir));
+    var c = vec3<f32>(0.0);
+    for (var k = 0u; k < 4u; k++) {
+        if t.w[k] > 0.0 {
+            c += t.w[k] * textureLoad(probe_tex, vec2<i32>(t.ij[k]), 0).rgb;
+        }
+    }
+    return c;
 }
 
 // World direction of the camera ray through framebuffer point frag (pixels).

@@ -14,10 +14,13 @@
 //! miss:    C = backdrop (probe along the ray, plate, or 0),                  A = 0
 //! ```
 //!
-//! The probe is read at the CPU [`Mapping::pixel`] of the direction (nearest
-//! texel). f64 mapping maths against the GPU's f32 means a direction within
-//! ~1e-6 of a texel edge can pick the neighbouring texel: comparisons allow
-//! for a small fraction of such pixels.
+//! The probe is filtered bilinearly with the mapping's own edge rules
+//! ([`probelight_probe::mapping::sample_bilinear`], the specification of
+//! `mapping_bilinear_taps` in the GPU's `mapping.wgsl`). f64 mapping maths
+//! against the GPU's f32 moves the sample point by ~1e-6 pixel, which
+//! changes a filtered value by that fraction of the local contrast (and a
+//! direction within that of a cube seam or the disc's rim can pick other
+//! taps): comparisons allow for a small fraction of such pixels.
 
 use probelight_probe::{HdrImage, Mapping};
 use probelight_sh::RadianceSh;
@@ -36,10 +39,9 @@ pub struct ProbeView<'a> {
 }
 
 impl ProbeView<'_> {
-    /// The nearest texel in direction `dir` (unit, world).
+    /// The probe filtered bilinearly in direction `dir` (unit, world).
     pub fn lookup(&self, dir: [f32; 3]) -> [f32; 3] {
-        let (i, j) = self.mapping.pixel([dir[0] as f64, dir[1] as f64, dir[2] as f64]);
-        self.image.get(i, j)
+        probelight_probe::mapping::sample_bilinear(self.image, self.mapping, [dir[0] as f64, dir[1] as f64, dir[2] as f64])
     }
 }
 

@@ -15,8 +15,10 @@
 //!    ground (shadow catcher), alpha 0.
 //!
 //! The probe is looked up with `probelight_gpu`'s `mapping.wgsl`
-//! (`mapping_coords`, the GPU copy of [`probelight_probe::mapping`]) and the
-//! nearest texel, the rule of the CPU's [`Mapping::pixel`](probelight_probe::Mapping::pixel).
+//! (`mapping_coords` and `mapping_bilinear_taps`, the GPU copies of
+//! [`probelight_probe::mapping`]): bilinear filtering with the mapping's
+//! edge rules ([`Mapping::bilinear_taps`](probelight_probe::Mapping::bilinear_taps):
+//! lat-long wraps, cube faces clamp at seams, discs read only their inside).
 
 use bytemuck::{Pod, Zeroable};
 use probelight_gpu::{GpuContext, MappingUniform};
@@ -433,7 +435,8 @@ impl Renderer {
     }
 
     /// Uploads a background plate (used with [`Backdrop::Plate`]); any size,
-    /// stretched over the frame, nearest pixel.
+    /// stretched over the frame, nearest pixel (a plate is the footage
+    /// itself, normally at the output resolution).
     pub fn set_plate(&mut self, image: &HdrImage) -> Result<(), RenderError> {
         let size = self.plate_tex.size();
         if size.width as usize != image.width || size.height as usize != image.height {
