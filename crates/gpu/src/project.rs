@@ -146,6 +146,20 @@ impl ProjectorConfig {
         output_size(self.width, self.height, self.downsample)
     }
 
+    /// The CPU projection stage this configuration computes (area-exact
+    /// downsampling): the reference and fallback of the GPU projector.
+    pub fn cpu_stage(&self) -> Result<probelight_project::stage::ProjectionStage, probelight_project::stage::StageError> {
+        probelight_project::stage::ProjectionStage::new(
+            self.spec,
+            &self.frame,
+            self.width,
+            self.height,
+            self.order,
+            self.downsample,
+            probelight_project::stage::DownsampleMode::Area,
+        )
+    }
+
     /// The mapping of the downsampled image: the same kind, a ball's /
     /// angular map's circle scaled by `W'/W` (centre `x`, radius) and `H'/H`
     /// (centre `y`), as the CPU pipeline does. Identity for `K = 1`.

@@ -15,26 +15,16 @@ mod common;
 use common::{random_image, read_rgba32_texture};
 use probelight_gpu::project::round_to_f16;
 use probelight_gpu::{GpuContext, GpuError, GpuProjector, ProjectorConfig, UploadFormat};
-use probelight_project::stage::{DownsampleMode, ProjectionStage};
 use probelight_probe::mapping::{BallCircle, Frame, MappingKind, MappingSpec};
 use probelight_probe::HdrImage;
 
 const TOL: f64 = 1e-4;
 
 /// `image` as the CPU pipeline projects it for `config`: masked,
-/// downsampled, rim normalised ([`ProjectionStage::prepare`], the CPU path
+/// downsampled, rim normalised (`ProjectionStage::prepare`, the CPU path
 /// the GPU must equal).
 fn cpu_small(config: &ProjectorConfig, image: &HdrImage) -> HdrImage {
-    let mut stage = ProjectionStage::new(
-        config.spec,
-        &config.frame,
-        config.width,
-        config.height,
-        config.order,
-        config.downsample,
-        DownsampleMode::Area,
-    )
-    .unwrap();
+    let mut stage = config.cpu_stage().unwrap();
     let prepared = stage.prepare(image).unwrap();
     prepared.image().clone()
 }

@@ -62,7 +62,7 @@ use std::time::{Duration, Instant};
 use probelight_gpu::{GpuContext, GpuProjector, ProjectorConfig, UploadFormat};
 use probelight_probe::mapping::{Frame, MappingSpec};
 use probelight_probe::HdrImage;
-use probelight_project::stage::{DownsampleMode, ProjectionStage};
+use probelight_project::stage::ProjectionStage;
 use probelight_render::{Backdrop, Camera, CameraSpec, RenderSettings, Renderer};
 use probelight_sh::{RadianceSh, Window};
 use probelight_temporal::{FilterSpec, TemporalFilter};
@@ -244,16 +244,7 @@ struct CpuProjection(ProjectionStage);
 
 impl CpuProjection {
     fn new(config: ProjectorConfig) -> Result<Self, LiveError> {
-        let stage = ProjectionStage::new(
-            config.spec,
-            &config.frame,
-            config.width,
-            config.height,
-            config.order,
-            config.downsample,
-            DownsampleMode::Area,
-        )?;
-        Ok(CpuProjection(stage))
+        Ok(CpuProjection(config.cpu_stage()?))
     }
 
     /// (coefficients, downsample ms, project ms)
