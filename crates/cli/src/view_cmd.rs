@@ -86,6 +86,10 @@ pub struct ViewArgs {
     /// projecting the next frame while the current one renders.
     #[arg(long)]
     pub serial: bool,
+    /// Time each GPU pass with timestamp queries (shown beside the stage times; may serialise
+    /// frames on some drivers).
+    #[arg(long)]
+    pub gpu_timing: bool,
     /// Window size WIDTHxHEIGHT (logical pixels).
     #[arg(long, default_value = "1280x720")]
     pub size: Size,
@@ -166,6 +170,7 @@ pub fn view(a: ViewArgs) -> Result<()> {
         transfer: 0,
         scheduling: if a.serial { Scheduling::Serial } else { Scheduling::Overlapped },
         upload: a.upload,
+        gpu_timing: a.gpu_timing,
     };
     let camera: CameraSpec = match &a.camera {
         Some(c) => c.parse().context("--camera")?,

@@ -23,6 +23,7 @@
 mod context;
 pub mod mapping;
 pub mod project;
+pub mod timing;
 pub mod wgsl;
 
 #[cfg(feature = "test-util")]
@@ -34,6 +35,7 @@ mod layout_check;
 pub use context::GpuContext;
 pub use mapping::MappingUniform;
 pub use project::{GpuProjector, ProjectorConfig, StageTimes, UploadFormat};
+pub use timing::PassTimer;
 
 use probelight_probe::mapping::MappingError;
 

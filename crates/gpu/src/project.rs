@@ -259,6 +259,8 @@ pub struct GpuProjector {
     project_groups: (u32, u32),
     reduce_pipeline: wgpu::ComputePipeline,
     packed: Vec<u8>,
+    /// GPU timestamps of the downsampling and projection passes.
+    timer: Option<crate::timing::PassTimer>,
 }
 
 impl std::fmt::Debug for GpuProjector {
@@ -484,7 +486,7 @@ impl GpuProjector {
             });
             slots.push(FrameSlot { texture, view, downsample_bind, project_bind, reduce_bind, coeffs, staging, pending: None });
         }
-        Ok(Self { config, mapping, slots, downsampler, project_pipeline, project_groups, reduce_pipeline, packed: Vec::new() })
+        Ok(Self { config, mapping, slots, downsampler, project_pipeline, project_groups, reduce_pipeline, packed: Vec::new(), timer: None })
     }
 
     /// The configuration.
@@ -590,14 +592,54 @@ impl GpuProjector {
     /// coefficient buffer. Record [`encode_downsample`](Self::encode_downsample)
     /// first when `K > 1`.
     pub fn encode_projection(&self, slot: usize, encoder: &mut wgpu::CommandEncoder) {
-        let s = &self.slots[slot];
         let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor { label: Some("sh project"), timestamp_writes: None });
-        pass.set_pipeline(&self.project_pipeline);
-        pass.set_bind_group(0, &s.project_bind, &[]);
-        pass.dispatch_workgroups(self.project_groups.0, self.project_groups.1, 1);
-        pass.set_pipeline(&self.reduce_pipeline);
-        pass.set_bind_group(0, &s.reduce_bind, &[]);
-        pass.dispatch_workgroups((num_coeffs(self.config.order) * 3) as u32, 1, 1);
+        dispatch_projection(&mut pass, self, slot);
+    }
+
+    /// [`encode_downsample`](Self::encode_downsample), timed when timing is on.
+    fn record_downsample(&mut self, slot: usize, enc: &mut wgpu::CommandEncoder) {
+        if let (Some(d), Some(bind)) = (&self.downsampler, &self.slots[slot].downsample_bind) {
+            let timestamp_writes = self.timer.as_mut().and_then(|t| t.compute_writes(0));
+            let mut pass = enc.begin_compute_pass(&wgpu::ComputePassDescriptor { label: Some("downsample"), timestamp_writes });
+            pass.set_pipeline(&d.pipeline);
+            pass.set_bind_group(0, bind, &[]);
+            pass.dispatch_workgroups(d.groups.0, d.groups.1, 1);
+        }
+    }
+
+    /// [`encode_projection`](Self::encode_projection), timed when timing is on.
+    fn record_projection(&mut self, slot: usize, enc: &mut wgpu::CommandEncoder) {
+        let timestamp_writes = self.timer.as_mut().and_then(|t| t.compute_writes(1));
+        let mut pass = enc.begin_compute_pass(&wgpu::ComputePassDescriptor { label: Some("sh project"), timestamp_writes });
+        dispatch_projection(&mut pass, self, slot);
+    }
+
+    /// Times (`on`) or stops timing the downsampling and projection passes
+    /// of later submissions with GPU timestamps
+    /// ([`crate::timing::PassTimer`]). Returns whether timing is on: false
+    /// when the device has no timestamp queries. Some drivers (lavapipe)
+    /// serialise submissions that write timestamps, which defeats frame
+    /// overlap: time when measuring, not by default.
+    pub fn set_timing(&mut self, ctx: &GpuContext, on: bool) -> bool {
+        if !on {
+            self.timer = None;
+        } else if self.timer.is_none() {
+            self.timer = crate::timing::PassTimer::new(ctx, &["downsample", "sh project"]);
+        }
+        self.timer.is_some()
+    }
+
+    /// The latest GPU durations, in ms, of the downsampling and the
+    /// projection passes of a submitted frame (collected without waiting;
+    /// `None` before the first measurement, or without timing).
+    pub fn gpu_times(&mut self, ctx: &GpuContext) -> Result<(Option<f64>, Option<f64>), GpuError> {
+        match &mut self.timer {
+            Some(t) => {
+                let v = t.poll(ctx)?;
+                Ok((v[0], v[1]))
+            }
+            None => Ok((None, None)),
+        }
     }
 
     /// Submits downsampling, projection and the copy of the coefficients
@@ -610,11 +652,17 @@ impl GpuProjector {
             return Err(GpuError::Device(format!("frame slot {slot} still has a projection whose coefficients were not read")));
         }
         let mut enc = ctx.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("sh projection") });
-        self.encode_downsample(slot, &mut enc);
-        self.encode_projection(slot, &mut enc);
+        self.record_downsample(slot, &mut enc);
+        self.record_projection(slot, &mut enc);
+        if let Some(t) = &self.timer {
+            t.encode_resolve(&mut enc);
+        }
         let s = &mut self.slots[slot];
         enc.copy_buffer_to_buffer(&s.coeffs, 0, &s.staging, 0, s.coeffs.size());
         let submission = ctx.queue.submit([enc.finish()]);
+        if let Some(t) = &mut self.timer {
+            t.submitted();
+        }
         let (tx, rx) = std::sync::mpsc::channel();
         s.staging.slice(..).map_async(wgpu::MapMode::Read, move |r| {
             let _ = tx.send(r);
@@ -675,15 +723,21 @@ impl GpuProjector {
         let mut downsample_ms = 0.0;
         if self.downsampler.is_some() {
             let mut enc = ctx.device.create_command_encoder(&Default::default());
-            self.encode_downsample(slot, &mut enc);
+            self.record_downsample(slot, &mut enc);
             ctx.queue.submit([enc.finish()]);
             ctx.wait_idle()?;
             downsample_ms = ms(t);
         }
         let t = Instant::now();
         let mut enc = ctx.device.create_command_encoder(&Default::default());
-        self.encode_projection(slot, &mut enc);
+        self.record_projection(slot, &mut enc);
+        if let Some(timer) = &self.timer {
+            timer.encode_resolve(&mut enc);
+        }
         ctx.queue.submit([enc.finish()]);
+        if let Some(timer) = &mut self.timer {
+            timer.submitted();
+        }
         ctx.wait_idle()?;
         let project_ms = ms(t);
         let t = Instant::now();
@@ -698,6 +752,18 @@ impl GpuProjector {
         let readback_ms = ms(t);
         Ok((sh, StageTimes { upload_ms, downsample_ms, project_ms, readback_ms }))
     }
+}
+
+/// Both projection dispatches of `slot` in `pass`: one thread per pixel in
+/// 16×16 workgroups, then the reduction of the workgroup partials.
+fn dispatch_projection(pass: &mut wgpu::ComputePass<'_>, p: &GpuProjector, slot: usize) {
+    let s = &p.slots[slot];
+    pass.set_pipeline(&p.project_pipeline);
+    pass.set_bind_group(0, &s.project_bind, &[]);
+    pass.dispatch_workgroups(p.project_groups.0, p.project_groups.1, 1);
+    pass.set_pipeline(&p.reduce_pipeline);
+    pass.set_bind_group(0, &s.reduce_bind, &[]);
+    pass.dispatch_workgroups((num_coeffs(p.config.order) * 3) as u32, 1, 1);
 }
 
 /// Packs one row of RGB f32 into RGBA f16 (alpha 1), [`pack_f16`] per

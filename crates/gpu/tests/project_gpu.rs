@@ -229,3 +229,34 @@ fn two_slots_pipeline_frames_independently() {
         assert!(p.submit(&ctx, 1).is_err(), "a second submit before the read");
     }
 }
+
+/// GPU timestamps of the projection: present on an adapter with timestamp
+/// queries (lavapipe has them), positive, and no longer than the wall
+/// clock from submit to coefficients read (which contains them).
+#[test]
+fn projection_passes_are_timed_by_the_gpu() {
+    let Some(ctx) = probelight_gpu::test_context() else { return };
+    let spec = MappingSpec::new(MappingKind::MirrorBall);
+    let mut c = ProjectorConfig::new(spec, 256, 256, 4);
+    c.downsample = 2;
+    let mut p = GpuProjector::new(&ctx, c).unwrap();
+    if !p.set_timing(&ctx, true) {
+        assert!(!ctx.has_timestamps());
+        eprintln!("skipping: the adapter has no timestamp queries");
+        return;
+    }
+    assert_eq!(p.gpu_times(&ctx).unwrap(), (None, None), "nothing measured yet");
+    let img = random_image(256, 256, 5);
+    for _ in 0..3 {
+        p.upload(&ctx, 0, &img).unwrap();
+        let t = std::time::Instant::now();
+        p.submit(&ctx, 0).unwrap();
+        p.read_coefficients(&ctx, 0).unwrap();
+        let wall = t.elapsed().as_secs_f64() * 1e3;
+        let (d, pr) = p.gpu_times(&ctx).unwrap();
+        let (d, pr) = (d.expect("downsample timed"), pr.expect("projection timed"));
+        assert!(d > 0.0 && pr > 0.0 && d + pr <= wall, "downsample {d} ms + project {pr} ms vs {wall} ms wall");
+    }
+    assert!(!p.set_timing(&ctx, false));
+    assert_eq!(p.gpu_times(&ctx).unwrap(), (None, None), "timing off");
+}

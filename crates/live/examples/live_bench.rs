@@ -22,7 +22,10 @@
 //! `project` = waiting for the coefficients). Decoding runs ahead on its
 //! own thread either way (`wait` is the stall when it does not keep up);
 //! `--memory` preloads the frames (a memory source, no copy per frame) to
-//! measure the GPU pipeline without the decoder.
+//! measure the GPU pipeline without the decoder. The `GPU …` columns are
+//! the passes' own durations from timestamp queries (where the adapter has
+//! them; the mean of the latest measured frames), on serial rows only
+//! unless `--gpu-timing` (timestamps can serialise overlapped frames).
 //!
 //! Options: `--prt FILE` (default: bake the Stanford bunny from the shared
 //! data with a ground plane, shadowed, order 4, cached in the temp dir),
@@ -58,6 +61,7 @@ struct Args {
     upload: UploadFormat,
     memory: bool,
     distinct: Option<usize>,
+    gpu_timing: bool,
 }
 
 fn parse_args() -> Result<Args> {
@@ -73,6 +77,7 @@ fn parse_args() -> Result<Args> {
         upload: UploadFormat::F32,
         memory: false,
         distinct: None,
+        gpu_timing: false,
     };
     let mut it = std::env::args().skip(1);
     while let Some(arg) = it.next() {
@@ -97,6 +102,7 @@ fn parse_args() -> Result<Args> {
             "--readback" => a.readback = true,
             "--memory" => a.memory = true,
             "--distinct" => a.distinct = Some(val()?.parse()?),
+            "--gpu-timing" => a.gpu_timing = true,
             "--upload" => {
                 a.upload = match val()?.as_str() {
                     "f32" => UploadFormat::F32,
@@ -115,7 +121,7 @@ fn parse_args() -> Result<Args> {
             "--help" | "-h" => {
                 println!(
                     "live_bench [--prt FILE | --mesh PLY] [--frames N] [--size WxH] [--backend gpu|cpu] [--factors 1,2,4] [--readback] \\
-                     [--scheduling serial|overlapped|both] [--upload f32|f16] [--memory] [--distinct N]"
+                     [--scheduling serial|overlapped|both] [--upload f32|f16] [--memory] [--distinct N] [--gpu-timing]"
                 );
                 std::process::exit(0);
             }
@@ -192,8 +198,8 @@ fn main() -> Result<()> {
         if a.memory { ", frames preloaded in memory (no decoding)" } else { "" }
     );
     println!();
-    println!("| K | projected | mode | decode | wait | upload | downsample | project | filter | render | readback | Σ ms | fps |");
-    println!("|---|---|---|---|---|---|---|---|---|---|---|---|---|");
+    println!("| K | projected | mode | decode | wait | upload | downsample | project | filter | render | readback | Σ ms | fps | GPU down | GPU proj | GPU render |");
+    println!("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
     let memory: Option<Vec<Arc<HdrImage>>> = if a.memory {
         let mut reader = probelight_probe::io::ImageReader::new();
         let mut frames = Vec::new();
@@ -212,7 +218,9 @@ fn main() -> Result<()> {
                 Some(frames) => LiveSource::open(SourceSpec::Memory { frames: frames.clone(), fps: 30.0, name: "preloaded".into() })?,
                 None => LiveSource::open(SourceSpec::Files { paths: paths.clone(), fps: 30.0 })?,
             };
-            let settings = LiveSettings { order: 4, downsample: k, backend: a.backend, scheduling, upload: a.upload, ..LiveSettings::default() };
+            // timestamps only where nothing overlaps anyway (some drivers serialise timed submissions)
+            let gpu_timing = a.gpu_timing || scheduling == Scheduling::Serial;
+            let settings = LiveSettings { order: 4, downsample: k, backend: a.backend, scheduling, upload: a.upload, gpu_timing, ..LiveSettings::default() };
             let mut p = LivePipeline::new(
                 Arc::clone(&ctx),
                 vec![scene.clone()],
@@ -245,7 +253,7 @@ fn main() -> Result<()> {
             let wall_fps = a.frames as f64 / t0.elapsed().as_secs_f64();
             let (pw, ph) = probelight_probe::downsample::output_size(2400, 1700, k);
             println!(
-                "| {k} | {pw}x{ph} | {} | {:.1} | {:.1} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.1} | {:.1} | {:.1} |",
+                "| {k} | {pw}x{ph} | {} | {:.1} | {:.1} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.1} | {:.1} | {:.1} | {:.3} | {:.3} | {:.3} |",
                 if scheduling == Scheduling::Serial { "serial" } else { "overlapped" },
                 sum.decode,
                 sum.wait,
@@ -256,7 +264,10 @@ fn main() -> Result<()> {
                 sum.render,
                 sum.readback,
                 sum.total(),
-                wall_fps
+                wall_fps,
+                sum.gpu_downsample,
+                sum.gpu_project,
+                sum.gpu_render
             );
         }
     }

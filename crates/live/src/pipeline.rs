@@ -110,6 +110,11 @@ pub struct LiveSettings {
     /// halves the bytes per frame (texels rounded to 11 significant bits,
     /// clamped at ±65504; [`UploadFormat`]).
     pub upload: UploadFormat,
+    /// GPU timestamps of the passes ([`StageTimings::gpu_project`] …; where
+    /// the adapter has timestamp queries). Off by default: some drivers
+    /// (lavapipe) serialise submissions that write timestamps, which
+    /// defeats the overlap.
+    pub gpu_timing: bool,
 }
 
 /// How the stages of consecutive frames are scheduled (module docs,
@@ -139,6 +144,7 @@ impl Default for LiveSettings {
             backend: ProjectionBackend::Gpu,
             scheduling: Scheduling::Overlapped,
             upload: UploadFormat::F32,
+            gpu_timing: false,
         }
     }
 }
@@ -174,6 +180,14 @@ pub struct StageTimings {
     pub render: f64,
     /// Copying the rendered image to the CPU (headless output only).
     pub readback: f64,
+    /// GPU time of the downsampling pass (timestamp queries, with
+    /// [`LiveSettings::gpu_timing`]; 0 without it, when the adapter has
+    /// none, for the CPU backend, or at K = 1).
+    pub gpu_downsample: f64,
+    /// GPU time of the projection passes (timestamps, as above).
+    pub gpu_project: f64,
+    /// GPU time of the render pass (timestamps, as above).
+    pub gpu_render: f64,
 }
 
 impl StageTimings {
@@ -195,9 +209,18 @@ impl StageTimings {
             (&mut self.filter, other.filter),
             (&mut self.render, other.render),
             (&mut self.readback, other.readback),
+            (&mut self.gpu_downsample, other.gpu_downsample),
+            (&mut self.gpu_project, other.gpu_project),
+            (&mut self.gpu_render, other.gpu_render),
         ] {
             *a += s * b;
         }
+    }
+
+    /// `(name, ms)` of the GPU timestamps (the latest measured frames;
+    /// they lag the wall-clock stages by a frame or two), for display.
+    pub fn gpu_stages(&self) -> [(&'static str, f64); 3] {
+        [("GPU downsample", self.gpu_downsample), ("GPU project", self.gpu_project), ("GPU render", self.gpu_render)]
     }
 
     /// `(name, ms)` pairs in pipeline order, for display.
@@ -461,6 +484,12 @@ impl LivePipeline {
         }
         self.renderer.set_specular(new.specular)?;
         self.renderer.set_backdrop(new.backdrop);
+        if new.gpu_timing != old.gpu_timing {
+            self.renderer.set_timing(&self.ctx, new.gpu_timing);
+            if let Projection::Gpu(p) = &mut self.projection {
+                p.set_timing(&self.ctx, new.gpu_timing);
+            }
+        }
         if new != old {
             self.redraw = true;
         }
@@ -544,6 +573,7 @@ impl LivePipeline {
         if self.overlapped() && self.inflight.is_none() {
             self.prepare_next()?;
         }
+        self.collect_gpu_times()?;
         Ok(StepOutcome { tick, lit, rendered })
     }
 
@@ -553,6 +583,17 @@ impl LivePipeline {
         let img = self.renderer.read_back_rgba_f32()?;
         self.timings.readback = ms(t.elapsed());
         Ok(img)
+    }
+
+    /// The latest GPU timestamps (without waiting).
+    fn collect_gpu_times(&mut self) -> Result<(), LiveError> {
+        if let Projection::Gpu(p) = &mut self.projection {
+            let (d, pr) = p.gpu_times(&self.ctx)?;
+            self.timings.gpu_downsample = if self.settings.downsample > 1 { d.unwrap_or(0.0) } else { 0.0 };
+            self.timings.gpu_project = pr.unwrap_or(0.0);
+        }
+        self.timings.gpu_render = self.renderer.gpu_render_ms(&self.ctx)?.unwrap_or(0.0);
+        Ok(())
     }
 
     fn overlapped(&self) -> bool {
@@ -703,12 +744,18 @@ fn build_projection(
         return Err(LiveError::BadSetting(format!("downsampling a {w}x{h} probe by {} leaves nothing to project", s.downsample)));
     }
     Ok(match s.backend {
-        ProjectionBackend::Gpu => Projection::Gpu(Box::new(GpuProjector::new(ctx, config)?)),
+        ProjectionBackend::Gpu => {
+            let mut p = GpuProjector::new(ctx, config)?;
+            p.set_timing(ctx, s.gpu_timing);
+            Projection::Gpu(Box::new(p))
+        }
         ProjectionBackend::Cpu => Projection::Cpu(Box::new(CpuProjection::new(config)?)),
     })
 }
 
 fn build_renderer(ctx: &GpuContext, scene: &PrtScene, s: &LiveSettings, (width, height, supersample): (u32, u32, u32)) -> Result<Renderer, LiveError> {
     let settings = RenderSettings { width, height, supersample, specular: s.specular, backdrop: s.backdrop };
-    Ok(Renderer::new(ctx, scene, settings)?)
+    let mut r = Renderer::new(ctx, scene, settings)?;
+    r.set_timing(ctx, s.gpu_timing);
+    Ok(r)
 }

@@ -283,3 +283,35 @@ fn wrong_size_frame_mid_sequence_names_the_file() {
         assert!(e.contains("f2.pfm") && e.contains("(32, 16)") && e.contains("(64, 32)"), "{scheduling:?}: {e}");
     }
 }
+
+/// The live pipeline reports GPU timestamps of its passes (on an adapter
+/// with timestamp queries): positive, and never longer than the slowest
+/// wall-clock time of the same stage when every stage is waited for.
+#[test]
+fn gpu_stage_times_are_reported_and_bounded_by_the_wall_clock() {
+    let Some((ctx, scene)) = gpu_and_demo(TransferKind::Unshadowed) else { return };
+    if !ctx.has_timestamps() {
+        eprintln!("skipping: the adapter has no timestamp queries");
+        return;
+    }
+    let settings = LiveSettings { downsample: 2, scheduling: Scheduling::Serial, gpu_timing: true, ..LiveSettings::default() };
+    let mut p = pipeline(&ctx, vec![scene], settings, 4);
+    let cam = p.camera(&CameraSpec::default());
+    let (mut wall_project, mut wall_render) = (0.0f64, 0.0f64);
+    for _ in 0..4 {
+        p.step(p.now(), &cam).unwrap();
+        let t = p.timings();
+        wall_project = wall_project.max(t.downsample + t.project);
+        wall_render = wall_render.max(t.render);
+    }
+    let t = *p.timings();
+    assert!(t.gpu_project > 0.0 && t.gpu_downsample > 0.0 && t.gpu_render > 0.0, "{t:?}");
+    assert!(t.gpu_downsample + t.gpu_project <= wall_project, "{t:?} vs wall {wall_project}");
+    assert!(t.gpu_render <= wall_render, "{t:?} vs wall {wall_render}");
+    // off again: nothing more is measured, and nothing was rebuilt for it
+    let rebuilds = p.rebuilds();
+    p.set_settings(LiveSettings { gpu_timing: false, ..p.settings().clone() }).unwrap();
+    assert_eq!(p.rebuilds(), rebuilds);
+    p.step(p.now(), &cam).unwrap();
+    assert_eq!((p.timings().gpu_project, p.timings().gpu_render), (0.0, 0.0));
+}

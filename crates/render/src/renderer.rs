@@ -170,6 +170,8 @@ pub struct Renderer {
     readback: wgpu::Buffer,
     padded_row: u32,
     lighting_order: usize,
+    /// GPU timestamps of the render pass.
+    timer: Option<probelight_gpu::PassTimer>,
 }
 
 impl Renderer {
@@ -342,6 +344,7 @@ impl Renderer {
             readback,
             padded_row,
             lighting_order: 0,
+            timer: None,
         };
         let black = HdrImage::new(2, 1);
         r.set_probe_frame(&black, &MappingSpec::new(MappingKind::Equirect), &Frame::Default)?;
@@ -481,7 +484,7 @@ impl Renderer {
                     depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Discard }),
                     stencil_ops: None,
                 }),
-                timestamp_writes: None,
+                timestamp_writes: self.timer.as_mut().and_then(|t| t.render_writes(0)),
                 occlusion_query_set: None,
                 multiview_mask: None,
             });
@@ -493,7 +496,36 @@ impl Renderer {
             pass.set_index_buffer(self.index_buf.slice(..), wgpu::IndexFormat::Uint32);
             pass.draw_indexed(0..self.num_indices, 0, 0..1);
         }
+        if let Some(t) = &self.timer {
+            t.encode_resolve(&mut enc);
+        }
         self.queue.submit([enc.finish()]);
+        if let Some(t) = &mut self.timer {
+            t.submitted();
+        }
+    }
+
+    /// Times (`on`) or stops timing the render pass of later frames with
+    /// GPU timestamps ([`probelight_gpu::PassTimer`]); returns whether
+    /// timing is on (false when the device has no timestamp queries). See
+    /// [`GpuProjector::set_timing`](probelight_gpu::GpuProjector::set_timing)
+    /// for why it is off by default.
+    pub fn set_timing(&mut self, ctx: &GpuContext, on: bool) -> bool {
+        if !on {
+            self.timer = None;
+        } else if self.timer.is_none() {
+            self.timer = probelight_gpu::PassTimer::new(ctx, &["render"]);
+        }
+        self.timer.is_some()
+    }
+
+    /// The latest GPU duration of the render pass in ms, collected without
+    /// waiting (`None` before the first measurement, or without timing).
+    pub fn gpu_render_ms(&mut self, ctx: &GpuContext) -> Result<Option<f64>, RenderError> {
+        match &mut self.timer {
+            Some(t) => Ok(t.poll(ctx).map_err(|e| RenderError::Device(e.to_string()))?[0]),
+            None => Ok(None),
+        }
     }
 
     /// The render target (`Rgba32Float`, supersampled size), e.g. for a

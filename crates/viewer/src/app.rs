@@ -408,6 +408,7 @@ fn controls(ui: &mut egui::Ui, pipeline: &mut LivePipeline, s: &mut UiState) {
                     if ui.checkbox(&mut overlap, "overlap frames").on_hover_text("upload and project the next frame while this one renders; off: every stage waited for, the stage times add up").changed() {
                         s.edit.scheduling = if overlap { Scheduling::Overlapped } else { Scheduling::Serial };
                     }
+                    ui.checkbox(&mut s.edit.gpu_timing, "GPU timestamps").on_hover_text("time each pass on the GPU (may serialise frames on some drivers)");
                     let mut half = s.edit.upload == UploadFormat::F16;
                     if ui.checkbox(&mut half, "f16 upload").on_hover_text("half the bytes per frame; texels rounded to 11 bits").changed() {
                         s.edit.upload = if half { UploadFormat::F16 } else { UploadFormat::F32 };
@@ -455,6 +456,13 @@ fn controls(ui: &mut egui::Ui, pipeline: &mut LivePipeline, s: &mut UiState) {
                 ui.label(if t.overlapped { "total (CPU side)" } else { "total" });
                 ui.label(format!("{:7.2} ms", t.total()));
                 ui.end_row();
+                for (name, ms) in t.gpu_stages() {
+                    if ms > 0.0 {
+                        ui.label(name);
+                        ui.label(format!("{ms:7.2} ms"));
+                        ui.end_row();
+                    }
+                }
             });
             if t.overlapped {
                 ui.label("overlapped: upload = packing, project = wait for the coefficients").on_hover_text("turn off 'overlap frames' for wall-clock stage times");
