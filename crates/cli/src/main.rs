@@ -1,5 +1,9 @@
 //! `probelight`: real-time image-based lighting from HDR light-probe video.
 
+// The doc comments of the argument structs are clap's help texts, where
+// `gaussian[:SIGMA]` or `AZ,EL[,DIST]` is command-line syntax, not a link.
+#![allow(rustdoc::broken_intra_doc_links)]
+
 use clap::{Parser, Subcommand};
 
 mod bake_cmd;

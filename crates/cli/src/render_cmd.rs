@@ -2,7 +2,7 @@
 //! frame (files given with `--probe`, or the built-in synthetic sequence of
 //! `probelight_probe::synth` as a lat-long when `--probe` is omitted): read,
 //! sanitise, project onto SH (the CPU
-//! [`ProjectionStage`](probelight_project::stage::ProjectionStage), the
+//! [`ProjectionStage`], the
 //! scene's order), render the `.prt` scene on the GPU (crate
 //! `probelight_render`), write the frame.
 //!

@@ -6,9 +6,9 @@
 //! 1. **decode** — taken from the [`LiveSource`]'s decode-ahead thread;
 //! 2. **upload / downsample / project** — on the GPU ([`GpuProjector`]:
 //!    the frame uploaded once, area-exact downsampling by `K`, the compute
-//!    projection, coefficients read back) or on the CPU (mask outside a
-//!    disc mapping, [`probelight_probe::downsample::downsample`], the
-//!    [`Projector`]); both compute `L_lm = Σ_p L_p Y_lm(ω_p) Ω_p` with the
+//!    projection, coefficients read back) or on the CPU
+//!    ([`ProjectionStage`]: the disc mask, [`probelight_probe::downsample::downsample`],
+//!    the fastest projector); both compute `L_lm = Σ_p L_p Y_lm(ω_p) Ω_p` with the
 //!    same exact solid angles (the GPU is tested against the CPU in
 //!    `probelight_gpu`);
 //! 3. **filter** — the SH window ([`Window`], against ringing) and the
@@ -78,7 +78,7 @@ pub enum ProjectionBackend {
     /// Compute shaders ([`GpuProjector`]).
     #[default]
     Gpu,
-    /// The CPU projector ([`Projector`], SIMD, rayon).
+    /// The CPU projection stage ([`ProjectionStage`]: SIMD, rayon).
     Cpu,
 }
 
