@@ -147,8 +147,9 @@ pub fn test_context() -> Option<GpuContext> {
 /// invalid or not set" on every start when the variable is missing, as in
 /// containers and CI. A headless process needs no session directory, so
 /// point it at a private (mode 700) temporary one, once, before any driver
-/// is loaded.
-fn ensure_runtime_dir() {
+/// is loaded. [`GpuContext::new_headless`] calls it; a windowed application
+/// that creates its own `wgpu::Instance` calls it first.
+pub fn ensure_runtime_dir() {
     static ONCE: std::sync::Once = std::sync::Once::new();
     ONCE.call_once(|| {
         let valid = std::env::var_os("XDG_RUNTIME_DIR").is_some_and(|d| std::path::Path::new(&d).is_dir());

@@ -32,7 +32,7 @@ pub use context::test_context;
 pub use layout_check::assert_struct_layout;
 #[cfg(feature = "test-util")]
 mod layout_check;
-pub use context::GpuContext;
+pub use context::{ensure_runtime_dir, GpuContext};
 pub use mapping::MappingUniform;
 pub use project::{GpuProjector, ProjectorConfig, StageTimes, UploadFormat};
 pub use timing::PassTimer;

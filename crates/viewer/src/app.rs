@@ -232,23 +232,35 @@ impl App {
             viewport: egui::Rect::NOTHING,
         };
         let pipeline = &mut gfx.pipeline;
-        let full = gfx.egui_ctx.run_ui(raw, |ui| controls(ui, pipeline, &mut ui_state));
+        let mut full = gfx.egui_ctx.run_ui(raw, |ui| controls(ui, pipeline, &mut ui_state));
         self.viewport = ui_state.viewport;
         gfx.egui_state.handle_platform_output(&gfx.window, full.platform_output);
         let paint = gfx.egui_ctx.tessellate(full.shapes, full.pixels_per_point);
-        for (id, deltas) in &full.textures_delta.set {
-            for delta in deltas {
-                gfx.egui_renderer.update_texture(&gfx.ctx.device, &gfx.ctx.queue, *id, delta);
+        // egui's texture commands must all be consumed (epaint checks it):
+        // new textures before painting, freed ones after
+        let mut textures = std::mem::take(&mut full.textures_delta);
+        for (id, deltas) in textures.set.drain() {
+            for delta in &deltas {
+                gfx.egui_renderer.update_texture(&gfx.ctx.device, &gfx.ctx.queue, id, delta);
             }
         }
+        let free = std::mem::take(&mut textures.free);
 
         let frame = match gfx.surface.get_current_texture() {
             wgpu::CurrentSurfaceTexture::Success(f) | wgpu::CurrentSurfaceTexture::Suboptimal(f) => f,
             wgpu::CurrentSurfaceTexture::Outdated | wgpu::CurrentSurfaceTexture::Lost => {
                 gfx.surface.configure(&gfx.ctx.device, &gfx.config);
+                for id in &free {
+                    gfx.egui_renderer.free_texture(id);
+                }
                 return Ok(());
             }
-            other => return Err(ViewerError::Window(format!("surface: {other:?}"))),
+            other => {
+                for id in &free {
+                    gfx.egui_renderer.free_texture(id);
+                }
+                return Err(ViewerError::Window(format!("surface: {other:?}")));
+            }
         };
         let view = frame.texture.create_view(&Default::default());
         let mut enc = gfx.ctx.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("viewer") });
@@ -278,7 +290,7 @@ impl App {
         gfx.ctx.queue.submit(extra.into_iter().chain([enc.finish()]));
         gfx.window.pre_present_notify();
         gfx.ctx.queue.present(frame);
-        for id in &full.textures_delta.free {
+        for id in &free {
             gfx.egui_renderer.free_texture(id);
         }
         self.frames += 1;

@@ -118,6 +118,8 @@ pub type PipelineBuilder = Box<dyn FnOnce(Arc<GpuContext>, (u32, u32)) -> Result
 /// the pipeline to show.
 pub fn run(options: ViewerOptions, build: PipelineBuilder) -> Result<(), ViewerError> {
     display_available()?;
+    // without a session runtime directory (containers, Xvfb) Mesa's Vulkan drivers complain
+    probelight_gpu::ensure_runtime_dir();
     let event_loop = winit::event_loop::EventLoop::new().map_err(|e| ViewerError::NoDisplay(e.to_string()))?;
     let mut app = app::App::new(options, build);
     event_loop.run_app(&mut app).map_err(|e| ViewerError::Window(e.to_string()))?;
