@@ -8,9 +8,12 @@
 use std::path::Path;
 use std::process::{Command, Output};
 
+fn exe() -> std::ffi::OsString {
+    std::env::var_os("PROBELIGHT_TEST_BIN").unwrap_or_else(|| env!("CARGO_BIN_EXE_probelight").into())
+}
+
 fn bin() -> Command {
-    let exe = std::env::var_os("PROBELIGHT_TEST_BIN").unwrap_or_else(|| env!("CARGO_BIN_EXE_probelight").into());
-    let mut c = Command::new(exe);
+    let mut c = Command::new(exe());
     // no window in tests, whatever the machine has
     c.env_remove("DISPLAY").env_remove("WAYLAND_DISPLAY");
     if std::env::var_os("XDG_RUNTIME_DIR").is_none() {
@@ -121,4 +124,41 @@ fn view_errors_are_clear() {
     let r = run(bin().args(["view", "/nonexistent/scene.prt"]).env("DISPLAY", ":12345"));
     assert!(!r.status.success());
     assert!(stderr(&r).contains("/nonexistent/scene.prt"), "{}", stderr(&r));
+}
+
+/// With a display (a virtual X server from `xvfb-run`, installed by
+/// `.ci/run`), `view` opens its window, runs the live pipeline and egui on
+/// the GPU, presents frames and closes after `--exit-after` frames with
+/// success and without a panic or an error on stderr.
+#[test]
+fn view_opens_a_window_and_presents_frames() {
+    if !have_gpu() {
+        return;
+    }
+    let ci = matches!(std::env::var("CI").as_deref(), Ok("true") | Ok("1"));
+    let has_xvfb = Command::new("xvfb-run").arg("--help").output().is_ok();
+    if !has_xvfb {
+        assert!(!ci, "CI=true but xvfb-run (package xvfb) is missing");
+        eprintln!("skipping: no xvfb-run");
+        return;
+    }
+    let cache = tempfile::tempdir().unwrap();
+    let demo = probelight_live::demo::DemoScene::preview()
+        .load_or_bake(probelight_transfer::bake::TransferKind::Shadowed, cache.path(), &mut |_| {})
+        .unwrap();
+    // xvfb-run starts the server and runs the binary with DISPLAY set;
+    // everything else as the other tests run it (bin()'s environment)
+    let mut x = Command::new("xvfb-run");
+    x.arg("-a").arg(exe());
+    x.args(["view", demo.path.to_str().unwrap(), "--exit-after", "4", "--size", "320x200", "--specular", "0.2"]);
+    for (k, v) in bin().get_envs() {
+        match v {
+            Some(v) => x.env(k, v),
+            None => x.env_remove(k),
+        };
+    }
+    let r = run(&mut x);
+    let e = stderr(&r);
+    assert!(r.status.success(), "view under xvfb failed: {e}");
+    assert!(!e.contains("panicked") && !e.to_lowercase().contains("error"), "{e}");
 }
