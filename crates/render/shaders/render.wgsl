@@ -101,7 +101,8 @@ fn backdrop(frag: vec2<f32>) -> vec3<f32> {
     }
 }
 
-// ---- backdrop pass: one full-screen triangle, drawn first ----
+// ---- backdrop: one full-screen triangle at the far plane (z = 1), drawn
+// after the scene with depth test LessEqual: shaded only where no geometry is ----
 
 @vertex
 fn vs_backdrop(@builtin(vertex_index) vi: u32) -> @builtin(position) vec4<f32> {

@@ -4,15 +4,17 @@
 //! [`RenderSettings::supersample`], resolved by a box filter on read-back)
 //! with a `Depth32Float` buffer:
 //!
-//! 1. the backdrop: a full-screen triangle, the probe seen along each
-//!    camera ray ([`Backdrop::Environment`]), a plate stretched over the
-//!    frame ([`Backdrop::Plate`]) or transparent black; alpha 0;
-//! 2. the scene (indexed triangles, no culling): per vertex the PRT dot
+//! 1. the scene (indexed triangles, no culling): per vertex the PRT dot
 //!    products of [`scene`](crate::scene) from three storage buffers
 //!    (lighting `n²×3`, transfer `V·C·n²`, unshadowed ground transfer);
 //!    per fragment `C = C_diffuse + k_s · C_reflection` (the thesis'
 //!    eq. 3.1) for the object, alpha 1, and `backdrop · E_s/E_u` for the
-//!    ground (shadow catcher), alpha 0.
+//!    ground (shadow catcher), alpha 0;
+//! 2. the backdrop: a full-screen triangle at the far plane, depth-tested
+//!    so that it is shaded only where no geometry was drawn — the probe
+//!    seen along each camera ray ([`Backdrop::Environment`]), a plate
+//!    stretched over the frame ([`Backdrop::Plate`]) or transparent black;
+//!    alpha 0.
 //!
 //! The probe is looked up with `probelight_gpu`'s `mapping.wgsl`
 //! (`mapping_coords` and `mapping_bilinear_taps`, the GPU copies of
@@ -489,12 +491,14 @@ impl Renderer {
                 multiview_mask: None,
             });
             pass.set_bind_group(0, &self.bind_group, &[]);
-            pass.set_pipeline(&self.backdrop_pipeline);
-            pass.draw(0..3, 0..1);
+            // the scene first, then the backdrop where the depth buffer is
+            // still clear: no backdrop lookup is shaded under the geometry
             pass.set_pipeline(&self.scene_pipeline);
             pass.set_vertex_buffer(0, self.vertex_buf.slice(..));
             pass.set_index_buffer(self.index_buf.slice(..), wgpu::IndexFormat::Uint32);
             pass.draw_indexed(0..self.num_indices, 0, 0..1);
+            pass.set_pipeline(&self.backdrop_pipeline);
+            pass.draw(0..3, 0..1);
         }
         if let Some(t) = &self.timer {
             t.encode_resolve(&mut enc);
@@ -737,7 +741,8 @@ fn pipeline(
         depth_stencil: Some(wgpu::DepthStencilState {
             format: DEPTH_FORMAT,
             depth_write_enabled: Some(depth),
-            depth_compare: Some(if depth { wgpu::CompareFunction::Less } else { wgpu::CompareFunction::Always }),
+            // the backdrop (drawn last, at the far plane z = 1) only where no geometry is
+            depth_compare: Some(if depth { wgpu::CompareFunction::Less } else { wgpu::CompareFunction::LessEqual }),
             stencil: Default::default(),
             bias: Default::default(),
         }),
