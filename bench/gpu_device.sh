@@ -65,7 +65,19 @@ run)
         export VK_DRIVER_FILES=$nv/vulkan/icd.d/nvidia_icd.json
         export __EGL_VENDOR_LIBRARY_FILENAMES=$nv/glvnd/egl_vendor.d/10_nvidia.json
     fi
-    export WGPU_BACKEND="${WGPU_BACKEND:-vulkan}"
+    # the first backend that finds a hardware adapter (Vulkan, else GL through EGL)
+    if [ -z "${WGPU_BACKEND:-}" ]; then
+        for b in vulkan gl; do
+            probe=$(WGPU_BACKEND=$b PROBELIGHT_BENCH_FRAMES=1 PROBELIGHT_BENCH_FACTORS=32 timeout 90 "$BIN_DIR/gpu_project" --bench 2>&1 || true)
+            if echo "$probe" | grep -q '^adapter:' && ! echo "$probe" | grep -q llvmpipe; then
+                export WGPU_BACKEND=$b
+                break
+            fi
+            echo "backend $b: no hardware adapter: $(echo "$probe" | grep -E 'adapter|skipped' | head -1)"
+        done
+        export WGPU_BACKEND="${WGPU_BACKEND:-vulkan}"
+    fi
+    echo "WGPU_BACKEND=$WGPU_BACKEND"
     export PROBELIGHT_BENCH_FRAMES="${FRAMES:-30}"
     export PROBELIGHT_BENCH_FACTORS="${FACTORS:-1,2,4,8,16,32}"
     export PROBELIGHT_BENCH_ORDER="${ORDER:-4}"
