@@ -315,3 +315,46 @@ fn gpu_stage_times_are_reported_and_bounded_by_the_wall_clock() {
     p.step(p.now(), &cam).unwrap();
     assert_eq!((p.timings().gpu_project, p.timings().gpu_render), (0.0, 0.0));
 }
+
+/// Real-time pacing with overlapped scheduling, on a fake clock: frames
+/// decoded ahead are started early (never waiting for the decoder), a frame
+/// the clock skips past is discarded, and every frame lit has exactly the
+/// lighting a serial pipeline computes for it.
+#[test]
+fn real_time_overlap_drops_skipped_frames_and_lights_the_due_one() {
+    let Some((ctx, scene)) = gpu_and_demo(TransferKind::Unshadowed) else { return };
+    let make = |scheduling| {
+        LivePipeline::new(
+            Arc::clone(&ctx),
+            vec![scene.clone()],
+            synth_source(8),
+            MappingSpec::new(MappingKind::Equirect),
+            Frame::Default,
+            LiveSettings { scheduling, ..LiveSettings::default() },
+            Pacing::RealTime,
+            (64, 36, 1),
+        )
+        .unwrap()
+    };
+    let mut serial = make(Scheduling::Serial);
+    let mut p = make(Scheduling::Overlapped);
+    let cam = p.camera(&CameraSpec::default());
+    let at = |k: f64| std::time::Duration::from_secs_f64(k / 30.0 + 1e-4);
+    // frame times: 0, then 1 (next in order), then 5 (2–4 skipped), 6
+    for (k, due) in [(0.0, 0), (1.0, 1), (5.0, 5), (6.0, 6)] {
+        let step = p.step(at(k), &cam).unwrap();
+        assert_eq!((step.tick.index, p.current_index()), (due, Some(due)));
+        serial.step(at(k), &cam).unwrap();
+        assert_eq!(p.lighting().coeffs(), serial.lighting().coeffs(), "frame {due}");
+        // a repeat tick once the decode thread has had time: the next frame
+        // is started then (try_fetch), and only that one
+        let t0 = std::time::Instant::now();
+        while p.prepared_index().is_none() {
+            assert!(t0.elapsed().as_secs() < 20, "frame {} never started ahead", due + 1);
+            std::thread::sleep(std::time::Duration::from_millis(5));
+            assert!(!p.step(at(k), &cam).unwrap().lit);
+        }
+        assert_eq!(p.prepared_index(), Some(due + 1));
+    }
+    assert_eq!(p.pacer().counters().0, 3, "frames 2, 3 and 4 were dropped");
+}
