@@ -577,27 +577,9 @@ impl GpuProjector {
         Ok(())
     }
 
-    /// Records the downsampling pass of slot `slot` (nothing when `K = 1`).
-    pub fn encode_downsample(&self, slot: usize, encoder: &mut wgpu::CommandEncoder) {
-        if let (Some(d), Some(bind)) = (&self.downsampler, &self.slots[slot].downsample_bind) {
-            let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor { label: Some("downsample"), timestamp_writes: None });
-            pass.set_pipeline(&d.pipeline);
-            pass.set_bind_group(0, bind, &[]);
-            pass.dispatch_workgroups(d.groups.0, d.groups.1, 1);
-        }
-    }
-
-    /// Records both projection passes of slot `slot` (pass 1 per
-    /// workgroup, pass 2 the partials), leaving the result in the slot's
-    /// coefficient buffer. Record [`encode_downsample`](Self::encode_downsample)
-    /// first when `K > 1`.
-    pub fn encode_projection(&self, slot: usize, encoder: &mut wgpu::CommandEncoder) {
-        let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor { label: Some("sh project"), timestamp_writes: None });
-        dispatch_projection(&mut pass, self, slot);
-    }
-
-    /// [`encode_downsample`](Self::encode_downsample), timed when timing is on.
-    fn record_downsample(&mut self, slot: usize, enc: &mut wgpu::CommandEncoder) {
+    /// Records the downsampling pass of slot `slot` (nothing when `K = 1`),
+    /// with GPU timestamps when timing is on ([`set_timing`](Self::set_timing)).
+    pub fn encode_downsample(&mut self, slot: usize, enc: &mut wgpu::CommandEncoder) {
         if let (Some(d), Some(bind)) = (&self.downsampler, &self.slots[slot].downsample_bind) {
             let timestamp_writes = self.timer.as_mut().and_then(|t| t.compute_writes(0));
             let mut pass = enc.begin_compute_pass(&wgpu::ComputePassDescriptor { label: Some("downsample"), timestamp_writes });
@@ -607,8 +589,11 @@ impl GpuProjector {
         }
     }
 
-    /// [`encode_projection`](Self::encode_projection), timed when timing is on.
-    fn record_projection(&mut self, slot: usize, enc: &mut wgpu::CommandEncoder) {
+    /// Records both projection passes of slot `slot` (pass 1 per
+    /// workgroup, pass 2 the partials), leaving the result in the slot's
+    /// coefficient buffer; timed when timing is on. Record
+    /// [`encode_downsample`](Self::encode_downsample) first when `K > 1`.
+    pub fn encode_projection(&mut self, slot: usize, enc: &mut wgpu::CommandEncoder) {
         let timestamp_writes = self.timer.as_mut().and_then(|t| t.compute_writes(1));
         let mut pass = enc.begin_compute_pass(&wgpu::ComputePassDescriptor { label: Some("sh project"), timestamp_writes });
         dispatch_projection(&mut pass, self, slot);
@@ -652,8 +637,8 @@ impl GpuProjector {
             return Err(GpuError::Device(format!("frame slot {slot} still has a projection whose coefficients were not read")));
         }
         let mut enc = ctx.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("sh projection") });
-        self.record_downsample(slot, &mut enc);
-        self.record_projection(slot, &mut enc);
+        self.encode_downsample(slot, &mut enc);
+        self.encode_projection(slot, &mut enc);
         if let Some(t) = &self.timer {
             t.encode_resolve(&mut enc);
         }
@@ -723,14 +708,14 @@ impl GpuProjector {
         let mut downsample_ms = 0.0;
         if self.downsampler.is_some() {
             let mut enc = ctx.device.create_command_encoder(&Default::default());
-            self.record_downsample(slot, &mut enc);
+            self.encode_downsample(slot, &mut enc);
             ctx.queue.submit([enc.finish()]);
             ctx.wait_idle()?;
             downsample_ms = ms(t);
         }
         let t = Instant::now();
         let mut enc = ctx.device.create_command_encoder(&Default::default());
-        self.record_projection(slot, &mut enc);
+        self.encode_projection(slot, &mut enc);
         if let Some(timer) = &self.timer {
             timer.encode_resolve(&mut enc);
         }
