@@ -465,8 +465,10 @@ impl LivePipeline {
         if projector_key(&new) != projector_key(&old) {
             self.projection = build_projection(&self.ctx, &new, self.spec, self.probe_frame, self.source.size())?;
             self.rebuilds.projector += 1;
-            // its slots went with the old projector
+            // its slots went with the old projector; the renderer must not
+            // keep their textures alive either
             self.inflight = None;
+            self.renderer.forget_probe_views();
             self.relight = true;
         }
         if new.filter != old.filter {

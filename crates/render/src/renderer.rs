@@ -407,6 +407,20 @@ impl Renderer {
         self.bind_probe(view.clone(), mapping);
     }
 
+    /// Drops the cached bind groups of external probe views (a replaced
+    /// projector's slots), so that their textures can be freed: each cached
+    /// bind group keeps its texture alive. The view bound now stays bound
+    /// until the next [`set_probe_view`](Self::set_probe_view).
+    pub fn forget_probe_views(&mut self) {
+        let own = self.own_probe_view.clone();
+        self.bind_cache.retain(|(v, _)| *v == own);
+    }
+
+    /// How many probe views have a cached bind group (at most 6).
+    pub fn cached_probe_views(&self) -> usize {
+        self.bind_cache.len()
+    }
+
     /// Frames uploaded by [`set_probe_frame`](Self::set_probe_frame) since
     /// construction (0 when every frame came through
     /// [`set_probe_view`](Self::set_probe_view)).

@@ -225,6 +225,10 @@ fn projector_frame_is_bound_without_a_second_upload() {
             assert_eq!(got, expect, "{format:?} slot {slot}");
         }
         assert_eq!(r.probe_uploads(), 0);
+        // the renderer's own texture and the two slots, each bound once
+        assert_eq!(r.cached_probe_views(), 3, "{format:?}");
+        r.forget_probe_views();
+        assert_eq!(r.cached_probe_views(), 1, "only the renderer's own texture stays cached");
     }
 }
 
