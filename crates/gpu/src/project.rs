@@ -21,7 +21,13 @@
 //!    same texture ([`GpuProjector::frame_view`]) is what the renderer
 //!    samples for reflections and the backdrop. With two slots a pipeline
 //!    uploads and projects the next frame while the current one renders
-//!    (see [`GpuProjector`]).
+//!    (see [`GpuProjector`]). Each slot owns a persistently reused upload
+//!    buffer (`MAP_WRITE`): rows are packed in parallel (rayon; each row in
+//!    cache, then one streaming write into the mapped memory), the buffer
+//!    is copied into the texture and mapped again for the next frame — no
+//!    per-frame staging allocation and no second CPU copy, as
+//!    `Queue::write_texture` would make (measured on lavapipe: 18 / 16 ms
+//!    instead of 28 / 31 ms for a 2400×1700 f32 / f16 frame).
 //! 2. **Downsample** (`K > 1`): `shaders/downsample.wgsl`, one thread per
 //!    output pixel (area-exact taps, the disc mask as a bit per input
 //!    pixel), into an `Rgba32Float` storage texture.
@@ -221,6 +227,11 @@ struct FrameSlot {
     staging: wgpu::Buffer,
     /// A submitted projection whose read-back is being mapped.
     pending: Option<PendingReadback>,
+    /// The slot's upload buffer (`MAP_WRITE | COPY_SRC`, rows padded to
+    /// 256 bytes), mapped again as soon as its copy into the texture is done.
+    upload: wgpu::Buffer,
+    /// Its map after the last copy (`None`: mapped already).
+    upload_mapping: Option<PendingReadback>,
 }
 
 struct PendingReadback {
@@ -258,7 +269,8 @@ pub struct GpuProjector {
     project_pipeline: wgpu::ComputePipeline,
     project_groups: (u32, u32),
     reduce_pipeline: wgpu::ComputePipeline,
-    packed: Vec<u8>,
+    /// Bytes per padded row of the upload buffers.
+    upload_row: usize,
     /// GPU timestamps of the downsampling and projection passes.
     timer: Option<crate::timing::PassTimer>,
 }
@@ -430,6 +442,7 @@ impl GpuProjector {
         let reduce_pipeline = pipeline(ctx, "sh reduce", REDUCE_WGSL, "reduce_partials", &[]);
         let coeff_bytes = (n * 16) as u64;
 
+        let upload_row = (config.width * config.upload.bytes_per_pixel() as usize).next_multiple_of(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT as usize);
         let mut slots = Vec::with_capacity(config.slots);
         for _ in 0..config.slots {
             let texture = texture_2d(
@@ -484,9 +497,26 @@ impl GpuProjector {
                 usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
                 mapped_at_creation: false,
             });
-            slots.push(FrameSlot { texture, view, downsample_bind, project_bind, reduce_bind, coeffs, staging, pending: None });
+            let upload = ctx.device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("probelight frame upload"),
+                size: (upload_row * config.height) as u64,
+                usage: wgpu::BufferUsages::MAP_WRITE | wgpu::BufferUsages::COPY_SRC,
+                mapped_at_creation: true,
+            });
+            slots.push(FrameSlot {
+                texture,
+                view,
+                downsample_bind,
+                project_bind,
+                reduce_bind,
+                coeffs,
+                staging,
+                pending: None,
+                upload,
+                upload_mapping: None,
+            });
         }
-        Ok(Self { config, mapping, slots, downsampler, project_pipeline, project_groups, reduce_pipeline, packed: Vec::new(), timer: None })
+        Ok(Self { config, mapping, slots, downsampler, project_pipeline, project_groups, reduce_pipeline, upload_row, timer: None })
     }
 
     /// The configuration.
@@ -548,32 +578,55 @@ impl GpuProjector {
             return Err(GpuError::SizeMismatch { expected: (w, h), got: (image.width, image.height) });
         }
         let bpp = self.config.upload.bytes_per_pixel() as usize;
-        self.packed.resize(w * h * bpp, 0);
-        match self.config.upload {
-            UploadFormat::F32 => {
-                let out: &mut [[f32; 4]] = bytemuck::cast_slice_mut(&mut self.packed);
-                out.par_chunks_mut(w).zip(image.pixels.par_chunks(w)).for_each(|(o, p)| {
-                    for (o, p) in o.iter_mut().zip(p) {
-                        *o = [p[0], p[1], p[2], 1.0];
-                    }
-                });
-            }
-            UploadFormat::F16 => {
-                let out: &mut [[u16; 4]] = bytemuck::cast_slice_mut(&mut self.packed);
-                out.par_chunks_mut(w).zip(image.pixels.par_chunks(w)).for_each(|(o, p)| pack_f16_row(p, o));
-            }
+        let (row_bytes, padded) = (w * bpp, self.upload_row);
+        let format = self.config.upload;
+        let s = &mut self.slots[slot];
+        // the buffer was handed back for mapping after its last copy: usually done long ago
+        if let Some(m) = s.upload_mapping.take() {
+            wait_mapped(ctx, m, "frame upload")?;
         }
-        ctx.queue.write_texture(
-            wgpu::TexelCopyTextureInfo {
-                texture: &self.slots[slot].texture,
-                mip_level: 0,
-                origin: wgpu::Origin3d::ZERO,
-                aspect: wgpu::TextureAspect::All,
+        {
+            let mut view = s.upload.slice(..).get_mapped_range_mut().map_err(|e| GpuError::Device(format!("upload buffer: {e}")))?;
+            let mut rest = view.slice(..);
+            let mut rows = Vec::with_capacity(h);
+            for _ in 0..h {
+                let (row, tail) = rest.split_at(padded);
+                rows.push(SendRow(row));
+                rest = tail;
+            }
+            // pack each row in cache, then one streaming write into the mapped memory
+            rows.into_par_iter().zip(image.pixels.par_chunks(w)).for_each_init(
+                || vec![0u8; row_bytes],
+                |tmp, (SendRow(mut dst), src)| {
+                    match format {
+                        UploadFormat::F32 => {
+                            let out: &mut [[f32; 4]] = bytemuck::cast_slice_mut(tmp);
+                            for (o, p) in out.iter_mut().zip(src) {
+                                *o = [p[0], p[1], p[2], 1.0];
+                            }
+                        }
+                        UploadFormat::F16 => pack_f16_row(src, bytemuck::cast_slice_mut(tmp)),
+                    }
+                    dst.slice(..row_bytes).copy_from_slice(tmp);
+                },
+            );
+        }
+        s.upload.unmap();
+        let mut enc = ctx.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame upload") });
+        enc.copy_buffer_to_texture(
+            wgpu::TexelCopyBufferInfo {
+                buffer: &s.upload,
+                layout: wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(padded as u32), rows_per_image: Some(h as u32) },
             },
-            &self.packed,
-            wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some((w * bpp) as u32), rows_per_image: Some(h as u32) },
+            wgpu::TexelCopyTextureInfo { texture: &s.texture, mip_level: 0, origin: wgpu::Origin3d::ZERO, aspect: wgpu::TextureAspect::All },
             wgpu::Extent3d { width: w as u32, height: h as u32, depth_or_array_layers: 1 },
         );
+        let submission = ctx.queue.submit([enc.finish()]);
+        let (tx, rx) = std::sync::mpsc::channel();
+        s.upload.slice(..).map_async(wgpu::MapMode::Write, move |r| {
+            let _ = tx.send(r);
+        });
+        s.upload_mapping = Some(PendingReadback { submission, mapped: rx });
         Ok(())
     }
 
@@ -670,13 +723,7 @@ impl GpuProjector {
         let Some(p) = s.pending.take() else {
             return Err(GpuError::Device(format!("no projection was submitted in frame slot {slot}")));
         };
-        ctx.device
-            .poll(wgpu::PollType::Wait { submission_index: Some(p.submission), timeout: None })
-            .map_err(|e| GpuError::Device(e.to_string()))?;
-        p.mapped
-            .recv()
-            .map_err(|e| GpuError::Device(format!("coefficient map callback dropped: {e}")))?
-            .map_err(|e| GpuError::Device(format!("coefficient map failed: {e}")))?;
+        wait_mapped(ctx, p, "coefficient read-back")?;
         let coeffs = {
             let bytes = s.staging.slice(..).get_mapped_range().map_err(|e| GpuError::Device(format!("mapped range: {e}")))?;
             let v: &[[f32; 4]] = bytemuck::cast_slice(&bytes);
@@ -737,6 +784,26 @@ impl GpuProjector {
         let readback_ms = ms(t);
         Ok((sh, StageTimes { upload_ms, downsample_ms, project_ms, readback_ms }))
     }
+}
+
+/// One row of a mapped upload buffer, handed to a rayon worker.
+struct SendRow<'a>(wgpu::WriteOnly<'a, [u8]>);
+
+// SAFETY: a `WriteOnly<[u8]>` is an exclusive, write-only reference to its
+// bytes, like `&mut [u8]` (which is `Send`); wgpu's own `Send` impl only
+// misses it because its bound `T: Send` implies `T: Sized`. The rows are
+// disjoint (`split_at`) and all end before the mapped view is dropped.
+unsafe impl Send for SendRow<'_> {}
+
+/// Waits for submission `m.submission` only and for its buffer mapping.
+fn wait_mapped(ctx: &GpuContext, m: PendingReadback, what: &str) -> Result<(), GpuError> {
+    ctx.device
+        .poll(wgpu::PollType::Wait { submission_index: Some(m.submission), timeout: None })
+        .map_err(|e| GpuError::Device(e.to_string()))?;
+    m.mapped
+        .recv()
+        .map_err(|e| GpuError::Device(format!("{what}: map callback dropped: {e}")))?
+        .map_err(|e| GpuError::Device(format!("{what}: map failed: {e}")))
 }
 
 /// Both projection dispatches of `slot` in `pass`: one thread per pixel in
