@@ -14,9 +14,11 @@
 //! 3. **filter** — the SH window ([`Window`], against ringing) and the
 //!    streaming temporal filter ([`probelight_temporal`]) at media time
 //!    `t = k / fps`, so dropped frames are seen as a longer time step;
-//! 4. **render** — the PRT renderer ([`Renderer`]): lighting and the probe
-//!    image (reflections, backdrop) uploaded, the scene drawn; its
-//!    **readback** (headless only) copies the image to the CPU.
+//! 4. **render** — the PRT renderer ([`Renderer`]): the lighting written,
+//!    the probe image bound (reflections, backdrop: the projector's slot on
+//!    the GPU backend, the renderer's own upload on the CPU backend), the
+//!    scene drawn; its **readback** (headless only) copies the image to the
+//!    CPU.
 //!
 //! Repeated frames (pipeline ahead of the probe) skip 1–3 and only render
 //! when the camera or a setting changed.
@@ -38,16 +40,17 @@
 //! [`Scheduling::Serial`] waits for every stage in turn, so that
 //! [`StageTimings`] are the stages' wall-clock times and add up (the
 //! benchmark's per-stage table); overlapped, they are the CPU-side costs
-//! and the stalls (module [`StageTimings`]).
+//! and the stalls ([`StageTimings`]). With [`LiveSettings::gpu_timing`] the
+//! passes are also timed on the GPU itself (timestamp queries).
 //!
 //! # Live settings
 //!
 //! [`LivePipeline::set_settings`] compares the new [`LiveSettings`] with
 //! the applied ones and rebuilds only what depends on the change
 //! ([`Rebuilds`] counts it): the projector for order, downsampling factor,
-//! backend, scheduling or upload format; the temporal filter (its state reset) for the
-//! filter; the renderer for the transfer; nothing for the window, `k_s`,
-//! the backdrop or the exposure. A change of the lighting re-lights the
+//! backend, scheduling or upload format; the temporal filter (its state
+//! reset) for the filter; the renderer for the transfer; nothing for the
+//! window, `k_s`, the backdrop, GPU timing or the exposure. A change of the lighting re-lights the
 //! current frame, any change redraws it, so it shows while paused.
 //!
 //! *Why read the coefficients back?* The temporal filter and the window run
