@@ -443,6 +443,13 @@ impl GpuProjector {
         let coeff_bytes = (n * 16) as u64;
 
         let upload_row = (config.width * config.upload.bytes_per_pixel() as usize).next_multiple_of(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT as usize);
+        let upload_bytes = (upload_row * config.height) as u64;
+        if upload_bytes > limits.max_buffer_size {
+            return Err(GpuError::TooLarge(format!(
+                "a {}x{} frame's upload buffer ({upload_bytes} bytes) exceeds the device's buffer limit",
+                config.width, config.height
+            )));
+        }
         let mut slots = Vec::with_capacity(config.slots);
         for _ in 0..config.slots {
             let texture = texture_2d(
@@ -499,7 +506,7 @@ impl GpuProjector {
             });
             let upload = ctx.device.create_buffer(&wgpu::BufferDescriptor {
                 label: Some("probelight frame upload"),
-                size: (upload_row * config.height) as u64,
+                size: upload_bytes,
                 usage: wgpu::BufferUsages::MAP_WRITE | wgpu::BufferUsages::COPY_SRC,
                 mapped_at_creation: true,
             });
