@@ -160,5 +160,7 @@ fn view_opens_a_window_and_presents_frames() {
     let r = run(&mut x);
     let e = stderr(&r);
     assert!(r.status.success(), "view under xvfb failed: {e}");
-    assert!(!e.contains("panicked") && !e.to_lowercase().contains("error"), "{e}");
+    // no panic, and no error line from us (anyhow's "Error: …") or the drivers ("error: …")
+    let error_line = e.lines().any(|l| l.trim_start().to_lowercase().starts_with("error"));
+    assert!(!e.contains("panicked") && !error_line, "{e}");
 }
