@@ -34,7 +34,7 @@ pub use layout_check::assert_struct_layout;
 mod layout_check;
 pub use context::{ensure_runtime_dir, GpuContext};
 pub use mapping::MappingUniform;
-pub use project::{GpuProjector, ProjectorConfig, StageTimes, UploadFormat};
+pub use project::{texture_2d, GpuProjector, ProjectorConfig, StageTimes, UploadFormat};
 pub use timing::PassTimer;
 
 use probelight_probe::mapping::MappingError;

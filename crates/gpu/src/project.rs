@@ -343,10 +343,12 @@ pub fn inside_mask(config: &ProjectorConfig) -> Result<Vec<u32>, GpuError> {
     Ok(bits)
 }
 
-fn texture_2d(ctx: &GpuContext, label: &str, (w, h): (usize, usize), format: wgpu::TextureFormat, usage: wgpu::TextureUsages) -> wgpu::Texture {
-    ctx.device.create_texture(&wgpu::TextureDescriptor {
+/// A plain 2-D texture (one mip level, one sample) of `w × h` texels: the
+/// one descriptor the projector and the renderer share.
+pub fn texture_2d(device: &wgpu::Device, label: &str, (w, h): (u32, u32), format: wgpu::TextureFormat, usage: wgpu::TextureUsages) -> wgpu::Texture {
+    device.create_texture(&wgpu::TextureDescriptor {
         label: Some(label),
-        size: wgpu::Extent3d { width: w as u32, height: h as u32, depth_or_array_layers: 1 },
+        size: wgpu::Extent3d { width: w, height: h, depth_or_array_layers: 1 },
         mip_level_count: 1,
         sample_count: 1,
         dimension: wgpu::TextureDimension::D2,
@@ -400,9 +402,9 @@ impl GpuProjector {
         // downsampled texture and one partials buffer serve every frame
         let downsampler = if config.downsample > 1 {
             let texture = texture_2d(
-                ctx,
+                &ctx.device,
                 "probelight downsampled frame",
-                (pw, ph),
+                (pw as u32, ph as u32),
                 wgpu::TextureFormat::Rgba32Float,
                 tex | wgpu::TextureUsages::STORAGE_BINDING | wgpu::TextureUsages::COPY_SRC,
             );
@@ -453,9 +455,9 @@ impl GpuProjector {
         let mut slots = Vec::with_capacity(config.slots);
         for _ in 0..config.slots {
             let texture = texture_2d(
-                ctx,
+                &ctx.device,
                 "probelight frame",
-                (config.width, config.height),
+                (config.width as u32, config.height as u32),
                 config.upload.texture_format(),
                 tex | wgpu::TextureUsages::COPY_DST | wgpu::TextureUsages::COPY_SRC,
             );
@@ -731,13 +733,12 @@ impl GpuProjector {
             return Err(GpuError::Device(format!("no projection was submitted in frame slot {slot}")));
         };
         wait_mapped(ctx, p, "coefficient read-back")?;
-        let coeffs = {
+        let sh = {
             let bytes = s.staging.slice(..).get_mapped_range().map_err(|e| GpuError::Device(format!("mapped range: {e}")))?;
-            let v: &[[f32; 4]] = bytemuck::cast_slice(&bytes);
-            v.iter().map(|c| [c[0] as f64, c[1] as f64, c[2] as f64]).collect()
+            decode_coefficients(&bytes)
         };
         s.staging.unmap();
-        RadianceSh::from_vec(coeffs).map_err(|e| GpuError::Device(format!("coefficient readback: {e}")))
+        sh
     }
 
     /// Uploads, projects and reads back `image` in slot 0: the GPU
@@ -784,13 +785,18 @@ impl GpuProjector {
         let mut enc = ctx.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("sh readback") });
         enc.copy_buffer_to_buffer(&s.coeffs, 0, &s.staging, 0, s.coeffs.size());
         ctx.queue.submit([enc.finish()]);
-        let bytes = ctx.map_read(&s.staging)?;
-        let v: &[[f32; 4]] = bytemuck::cast_slice(&bytes);
-        let sh = RadianceSh::from_vec(v.iter().map(|c| [c[0] as f64, c[1] as f64, c[2] as f64]).collect())
-            .map_err(|e| GpuError::Device(format!("coefficient readback: {e}")))?;
+        let sh = decode_coefficients(&ctx.map_read(&s.staging)?)?;
         let readback_ms = ms(t);
         Ok((sh, StageTimes { upload_ms, downsample_ms, project_ms, readback_ms }))
     }
+}
+
+/// The coefficient buffer's bytes (`n²` × `vec4<f32>`, RGB + 0) as
+/// radiance coefficients.
+fn decode_coefficients(bytes: &[u8]) -> Result<RadianceSh, GpuError> {
+    let v: &[[f32; 4]] = bytemuck::cast_slice(bytes);
+    RadianceSh::from_vec(v.iter().map(|c| [c[0] as f64, c[1] as f64, c[2] as f64]).collect())
+        .map_err(|e| GpuError::Device(format!("coefficient readback: {e}")))
 }
 
 /// One row of a mapped upload buffer, handed to a rayon worker.

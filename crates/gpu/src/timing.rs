@@ -75,15 +75,9 @@ impl PassTimer {
         &self.names
     }
 
-    /// Whether a new submission can be timed (the previous read-back has
-    /// been collected); while it cannot, record the passes without
-    /// timestamps.
-    pub fn ready(&self) -> bool {
-        self.pending.is_none()
-    }
-
     /// The timestamp writes of a compute pass timed as pass `k` (`None`
-    /// while not [`ready`](Self::ready)).
+    /// while the previous read-back is still being collected: that
+    /// submission's passes go untimed).
     pub fn compute_writes(&mut self, k: usize) -> Option<wgpu::ComputePassTimestampWrites<'_>> {
         let (b, e) = self.mark(k)?;
         Some(wgpu::ComputePassTimestampWrites { query_set: &self.query_set, beginning_of_pass_write_index: Some(b), end_of_pass_write_index: Some(e) })
@@ -161,14 +155,5 @@ impl PassTimer {
             }
         }
         Ok(&self.last)
-    }
-
-    /// Waits for the pending read-back (if any) and returns the latest
-    /// durations (for tests and benchmarks that want this frame's figures).
-    pub fn wait(&mut self, ctx: &GpuContext) -> Result<&[Option<f64>], GpuError> {
-        if self.pending.is_some() {
-            ctx.wait_idle()?;
-        }
-        self.poll(ctx)
     }
 }

@@ -23,7 +23,7 @@
 //! lat-long wraps, cube faces clamp at seams, discs read only their inside).
 
 use bytemuck::{Pod, Zeroable};
-use probelight_gpu::{GpuContext, MappingUniform};
+use probelight_gpu::{texture_2d, GpuContext, MappingUniform};
 use probelight_probe::mapping::{Frame, MappingKind, MappingSpec};
 use probelight_probe::HdrImage;
 use probelight_sh::RadianceSh;
@@ -270,26 +270,14 @@ impl Renderer {
         };
         let scene_pipeline = pipeline(&device, &pipeline_layout, &module, "vs_scene", "fs_scene", &[Some(vb)], true);
 
-        let color = device.create_texture(&wgpu::TextureDescriptor {
-            label: Some("color"),
-            size: wgpu::Extent3d { width: tw, height: th, depth_or_array_layers: 1 },
-            mip_level_count: 1,
-            sample_count: 1,
-            dimension: wgpu::TextureDimension::D2,
-            format: COLOR_FORMAT,
-            usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC | wgpu::TextureUsages::TEXTURE_BINDING,
-            view_formats: &[],
-        });
-        let depth = device.create_texture(&wgpu::TextureDescriptor {
-            label: Some("depth"),
-            size: wgpu::Extent3d { width: tw, height: th, depth_or_array_layers: 1 },
-            mip_level_count: 1,
-            sample_count: 1,
-            dimension: wgpu::TextureDimension::D2,
-            format: DEPTH_FORMAT,
-            usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
-            view_formats: &[],
-        });
+        let color = texture_2d(
+            &device,
+            "color",
+            (tw, th),
+            COLOR_FORMAT,
+            wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC | wgpu::TextureUsages::TEXTURE_BINDING,
+        );
+        let depth = texture_2d(&device, "depth", (tw, th), DEPTH_FORMAT, wgpu::TextureUsages::RENDER_ATTACHMENT);
         let padded_row = (tw * 16).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
         let readback = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("readback"),
@@ -652,16 +640,8 @@ fn check_specular(specular: f32) -> Result<(), RenderError> {
 }
 
 fn float_texture(device: &wgpu::Device, label: &str, w: u32, h: u32) -> wgpu::Texture {
-    device.create_texture(&wgpu::TextureDescriptor {
-        label: Some(label),
-        size: wgpu::Extent3d { width: w, height: h, depth_or_array_layers: 1 },
-        mip_level_count: 1,
-        sample_count: 1,
-        dimension: wgpu::TextureDimension::D2,
-        format: wgpu::TextureFormat::Rgba32Float,
-        usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
-        view_formats: &[],
-    })
+    let usage = wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST;
+    texture_2d(device, label, (w, h), wgpu::TextureFormat::Rgba32Float, usage)
 }
 
 fn upload_rgb(queue: &wgpu::Queue, tex: &wgpu::Texture, image: &HdrImage) {
