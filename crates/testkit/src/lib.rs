@@ -40,7 +40,24 @@ pub fn data_file(relative: &str) -> Option<PathBuf> {
     } else if in_ci() {
         panic!("CI=true but the shared test data file {} is missing", p.display());
     } else {
-        eprintln!("skipping: shared test data {} not present", p.display());
+        skip("shared test data", &format!("{} not present", p.display()));
         None
     }
+}
+
+/// Reports that the calling test skipped because `what` is missing
+/// (`reason`: why, and what to install), or panics under CI, where every
+/// prerequisite is installed by `.ci/run` and a skip would hide a failure.
+///
+/// The note goes to the terminal directly (not through `eprintln!`, which
+/// the test harness captures and hides for passing tests), as one line
+/// `SKIPPED <test>: <what> — <reason>`, so `cargo test … 2>&1 | grep -c
+/// ^SKIPPED` counts the skips of a run.
+pub fn skip(what: &str, reason: &str) {
+    use std::io::Write;
+    let test = std::thread::current().name().unwrap_or("?").to_string();
+    if in_ci() {
+        panic!("CI=true but {what} is not available: {reason}");
+    }
+    let _ = writeln!(std::io::stderr().lock(), "SKIPPED {test}: {what} — {reason}");
 }
