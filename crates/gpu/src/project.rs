@@ -155,15 +155,15 @@ impl ProjectorConfig {
     /// The CPU projection stage this configuration computes (area-exact
     /// downsampling): the reference and fallback of the GPU projector.
     pub fn cpu_stage(&self) -> Result<probelight_project::stage::ProjectionStage, probelight_project::stage::StageError> {
-        probelight_project::stage::ProjectionStage::new(
-            self.spec,
-            &self.frame,
-            self.width,
-            self.height,
-            self.order,
-            self.downsample,
-            probelight_project::stage::DownsampleMode::Area,
-        )
+        probelight_project::stage::ProjectionStage::new(&probelight_project::stage::ProjectionConfig {
+            spec: self.spec,
+            frame: self.frame,
+            width: self.width,
+            height: self.height,
+            order: self.order,
+            downsample: self.downsample,
+            mode: probelight_project::stage::DownsampleMode::Area,
+        })
     }
 
     /// The mapping of the downsampled image: the same kind, a ball's /

@@ -58,7 +58,6 @@ const PAD: usize = 16;
 /// per block).
 pub const TERMS: usize = 16;
 
-
 /// A run of consecutive valid pixels of one row.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Run {
@@ -97,9 +96,22 @@ impl GeneralWeights {
         // per row: list of (i, dir, Ω), in parallel (the mapping may be slow)
         let rows: Vec<Vec<(usize, [f64; 3], f64)>> = (0..height)
             .into_par_iter()
-            .map(|j| (0..width).filter_map(|i| pixel_sample(mapping, i, j).map(|(d, w)| (i, d, w))).collect())
+            .map(|j| {
+                (0..width)
+                    .filter_map(|i| pixel_sample(mapping, i, j).map(|(d, w)| (i, d, w)))
+                    .collect()
+            })
             .collect();
-        let mut g = GeneralWeights { runs: Vec::new(), x: Vec::new(), y: Vec::new(), z: Vec::new(), w: Vec::new(), dirs64: Vec::new(), tasks: Vec::new(), valid_pixels: 0 };
+        let mut g = GeneralWeights {
+            runs: Vec::new(),
+            x: Vec::new(),
+            y: Vec::new(),
+            z: Vec::new(),
+            w: Vec::new(),
+            dirs64: Vec::new(),
+            tasks: Vec::new(),
+            valid_pixels: 0,
+        };
         let mut task_start = 0;
         let mut task_pixels = 0;
         for (j, row) in rows.iter().enumerate() {
@@ -109,7 +121,12 @@ impl GeneralWeights {
                 while e < row.len() && row[e].0 == row[e - 1].0 + 1 {
                     e += 1;
                 }
-                let run = Run { pixel: j * width + row[k].0, len: e - k, data: g.x.len(), dense: g.valid_pixels };
+                let run = Run {
+                    pixel: j * width + row[k].0,
+                    len: e - k,
+                    data: g.x.len(),
+                    dense: g.valid_pixels,
+                };
                 for &(_, d, w) in &row[k..e] {
                     g.x.push(d[0] as f32);
                     g.y.push(d[1] as f32);
@@ -149,7 +166,13 @@ impl GeneralWeights {
 /// # Safety
 /// `S`'s instruction set; `nv <= TERMS`.
 #[inline(always)]
-unsafe fn accumulate<S: Simd, const NC: usize, const CNT: usize>(yb: &[[S; NC]; TERMS], wb: &[[S; 3]; TERMS], nv: usize, c0: usize, acc64: &mut [[S::Acc64; 3]; NC]) {
+unsafe fn accumulate<S: Simd, const NC: usize, const CNT: usize>(
+    yb: &[[S; NC]; TERMS],
+    wb: &[[S; 3]; TERMS],
+    nv: usize,
+    c0: usize,
+    acc64: &mut [[S::Acc64; 3]; NC],
+) {
     // SAFETY: see the function's contract.
     unsafe {
         let mut a = [[S::zero(); 3]; CNT];
@@ -175,7 +198,12 @@ unsafe fn accumulate<S: Simd, const NC: usize, const CNT: usize>(yb: &[[S; NC]; 
 /// # Safety
 /// As [`accumulate`].
 #[inline(always)]
-unsafe fn accumulate_all<S: Simd, const NC: usize>(yb: &[[S; NC]; TERMS], wb: &[[S; 3]; TERMS], nv: usize, acc64: &mut [[S::Acc64; 3]; NC]) {
+unsafe fn accumulate_all<S: Simd, const NC: usize>(
+    yb: &[[S; NC]; TERMS],
+    wb: &[[S; 3]; TERMS],
+    nv: usize,
+    acc64: &mut [[S::Acc64; 3]; NC],
+) {
     let group = if S::LANES == 16 { 6 } else { 4 };
     let mut c0 = 0;
     // SAFETY: forwarded from the caller.
@@ -203,7 +231,13 @@ unsafe fn accumulate_all<S: Simd, const NC: usize>(yb: &[[S; NC]; TERMS], wb: &[
 /// # Safety
 /// The CPU supports `S`'s instruction set.
 #[inline(always)]
-unsafe fn task<S: Simd, const N: usize, const NC: usize>(k: &BasisConsts, g: &GeneralWeights, runs: &[Run], pixels: &[[f32; 3]], out: &mut [[f64; 3]]) {
+unsafe fn task<S: Simd, const N: usize, const NC: usize>(
+    k: &BasisConsts,
+    g: &GeneralWeights,
+    runs: &[Run],
+    pixels: &[[f32; 3]],
+    out: &mut [[f64; 3]],
+) {
     let lanes = S::LANES;
     // SAFETY: `S`'s instruction set (caller). Weight arrays are padded to
     // a multiple of 16 per run, so the loads at `o` are in bounds; pixel
@@ -260,7 +294,13 @@ mod x86 {
     /// # Safety
     /// The CPU supports AVX2 and FMA.
     #[target_feature(enable = "avx2,fma")]
-    pub(super) unsafe fn task_avx2<const N: usize, const NC: usize>(k: &BasisConsts, g: &GeneralWeights, runs: &[Run], pixels: &[[f32; 3]], out: &mut [[f64; 3]]) {
+    pub(super) unsafe fn task_avx2<const N: usize, const NC: usize>(
+        k: &BasisConsts,
+        g: &GeneralWeights,
+        runs: &[Run],
+        pixels: &[[f32; 3]],
+        out: &mut [[f64; 3]],
+    ) {
         // SAFETY: forwarded from the caller.
         unsafe { task::<__m256, N, NC>(k, g, runs, pixels, out) }
     }
@@ -268,14 +308,27 @@ mod x86 {
     /// # Safety
     /// The CPU supports AVX-512F, AVX2 and FMA.
     #[target_feature(enable = "avx512f,avx2,fma")]
-    pub(super) unsafe fn task_avx512<const N: usize, const NC: usize>(k: &BasisConsts, g: &GeneralWeights, runs: &[Run], pixels: &[[f32; 3]], out: &mut [[f64; 3]]) {
+    pub(super) unsafe fn task_avx512<const N: usize, const NC: usize>(
+        k: &BasisConsts,
+        g: &GeneralWeights,
+        runs: &[Run],
+        pixels: &[[f32; 3]],
+        out: &mut [[f64; 3]],
+    ) {
         // SAFETY: forwarded from the caller.
         unsafe { task::<__m512, N, NC>(k, g, runs, pixels, out) }
     }
 }
 
 /// One task of the general SIMD path on instruction set `isa`.
-pub(crate) fn general_task<const N: usize, const NC: usize>(isa: Isa, k: &BasisConsts, g: &GeneralWeights, runs: &[Run], pixels: &[[f32; 3]], out: &mut [[f64; 3]]) {
+pub(crate) fn general_task<const N: usize, const NC: usize>(
+    isa: Isa,
+    k: &BasisConsts,
+    g: &GeneralWeights,
+    runs: &[Run],
+    pixels: &[[f32; 3]],
+    out: &mut [[f64; 3]],
+) {
     match isa {
         // SAFETY: `Isa::Avx512`/`Isa::Avx2` are only selected when
         // `Isa::is_supported` holds (detection or `set_isa`).
@@ -289,12 +342,21 @@ pub(crate) fn general_task<const N: usize, const NC: usize>(isa: Isa, k: &BasisC
 }
 
 /// f64 fallback task for orders above [`MAX_SIMD_ORDER`](crate::lanes::MAX_SIMD_ORDER).
-pub(crate) fn general_task_f64(order: usize, g: &GeneralWeights, runs: &[Run], pixels: &[[f32; 3]], out: &mut [[f64; 3]]) {
+pub(crate) fn general_task_f64(
+    order: usize,
+    g: &GeneralWeights,
+    runs: &[Run],
+    pixels: &[[f32; 3]],
+    out: &mut [[f64; 3]],
+) {
     let n = order * order;
     let mut y = [0.0f64; probelight_sh::num_coeffs(probelight_sh::MAX_ORDER)];
     out.fill([0.0; 3]);
     for run in runs {
-        for (p, (d, w)) in pixels[run.pixel..run.pixel + run.len].iter().zip(&g.dirs64[run.dense..run.dense + run.len]) {
+        for (p, (d, w)) in pixels[run.pixel..run.pixel + run.len]
+            .iter()
+            .zip(&g.dirs64[run.dense..run.dense + run.len])
+        {
             probelight_sh::eval_basis(order, *d, &mut y[..n]);
             for (o, yc) in out.iter_mut().zip(&y[..n]) {
                 for ch in 0..3 {

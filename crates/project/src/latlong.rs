@@ -103,7 +103,8 @@ fn mat_mul(a: &[[f64; 3]; 3], b: &[[f64; 3]; 3]) -> [[f64; 3]; 3] {
 }
 
 fn det(m: &[[f64; 3]; 3]) -> f64 {
-    m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+    m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+        - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
         + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
 }
 
@@ -144,14 +145,26 @@ impl LatLongWeights {
             f.iter_mut().for_each(|v| *v *= w);
         }
         let rpt = rows_per_task(width);
-        let tasks = (0..height).step_by(rpt).map(|j| j..(j + rpt).min(height)).collect();
+        let tasks = (0..height)
+            .step_by(rpt)
+            .map(|j| j..(j + rpt).min(height))
+            .collect();
         let mut q = mat_mul(&e.world_from_probe(), &PROBE_FROM_LOCAL);
         let reflect = det(&q) < 0.0;
         if reflect {
             q.iter_mut().flatten().for_each(|v| *v = -*v);
         }
         let rotation = ShRotation::try_new(order, q)?;
-        Ok(Self { width, half, fold, table, factors, tasks, rotation, reflect })
+        Ok(Self {
+            width,
+            half,
+            fold,
+            table,
+            factors,
+            tasks,
+            rotation,
+            reflect,
+        })
     }
 
     /// Local-frame coefficients → world coefficients (see the module docs).
@@ -178,7 +191,13 @@ type RowAcc<S> = [[[<S as Simd>::Acc64; 3]; 2]; MAX_SIMD_ORDER];
 /// `S`'s instruction set; 48 floats readable at `pa`, `pb`, and the block's
 /// table at `tb`.
 #[inline(always)]
-unsafe fn block<S: Simd, const FOLD: bool, const CNT: usize, const FIRST: bool>(pa: *const f32, pb: *const f32, tb: *const f32, m0: usize, a32: &mut [[[S; 3]; 2]; CNT]) {
+unsafe fn block<S: Simd, const FOLD: bool, const CNT: usize, const FIRST: bool>(
+    pa: *const f32,
+    pb: *const f32,
+    tb: *const f32,
+    m0: usize,
+    a32: &mut [[[S; 3]; 2]; CNT],
+) {
     // SAFETY: see the function's contract.
     unsafe {
         for q in 0..BLOCK / S::LANES {
@@ -209,7 +228,11 @@ unsafe fn block<S: Simd, const FOLD: bool, const CNT: usize, const FIRST: bool>(
 /// # Safety
 /// `S`'s instruction set.
 #[inline(always)]
-unsafe fn flush<S: Simd, const CNT: usize>(a32: &mut [[[S; 3]; 2]; CNT], acc: &mut RowAcc<S>, m0: usize) {
+unsafe fn flush<S: Simd, const CNT: usize>(
+    a32: &mut [[[S; 3]; 2]; CNT],
+    acc: &mut RowAcc<S>,
+    m0: usize,
+) {
     // SAFETY: see the function's contract.
     unsafe {
         for k in 0..CNT {
@@ -229,7 +252,12 @@ unsafe fn flush<S: Simd, const CNT: usize>(a32: &mut [[[S; 3]; 2]; CNT], acc: &m
 /// # Safety
 /// The CPU supports `S`'s instruction set.
 #[inline(always)]
-unsafe fn pass<S: Simd, const N: usize, const FOLD: bool, const CNT: usize, const FIRST: bool>(t: &LatLongWeights, row: &[f32], m0: usize, acc: &mut RowAcc<S>) {
+unsafe fn pass<S: Simd, const N: usize, const FOLD: bool, const CNT: usize, const FIRST: bool>(
+    t: &LatLongWeights,
+    row: &[f32],
+    m0: usize,
+    acc: &mut RowAcc<S>,
+) {
     debug_assert!(m0.is_multiple_of(2) && m0 + CNT <= N && row.len() == 3 * t.width);
     // blocks per flush: each block adds LANES / 16 terms to every lane
     let flush_blocks = TERMS_PER_FLUSH * S::LANES / 16;
@@ -249,7 +277,13 @@ unsafe fn pass<S: Simd, const N: usize, const FOLD: bool, const CNT: usize, cons
         while b < full {
             let end = (b + flush_blocks).min(full);
             while b < end {
-                block::<S, FOLD, CNT, FIRST>(pa.add(b * BLOCK), pb.add(b * BLOCK), tab.add(b * per_block), m0, &mut a32);
+                block::<S, FOLD, CNT, FIRST>(
+                    pa.add(b * BLOCK),
+                    pb.add(b * BLOCK),
+                    tab.add(b * per_block),
+                    m0,
+                    &mut a32,
+                );
                 b += 1;
             }
             flush::<S, CNT>(&mut a32, acc, m0);
@@ -262,7 +296,13 @@ unsafe fn pass<S: Simd, const N: usize, const FOLD: bool, const CNT: usize, cons
             if FOLD {
                 tb[..r].copy_from_slice(&row[n + full * BLOCK..2 * n]);
             }
-            block::<S, FOLD, CNT, FIRST>(ta.as_ptr(), tb.as_ptr(), tab.add(full * per_block), m0, &mut a32);
+            block::<S, FOLD, CNT, FIRST>(
+                ta.as_ptr(),
+                tb.as_ptr(),
+                tab.add(full * per_block),
+                m0,
+                &mut a32,
+            );
             flush::<S, CNT>(&mut a32, acc, m0);
         }
     }
@@ -273,13 +313,24 @@ unsafe fn pass<S: Simd, const N: usize, const FOLD: bool, const CNT: usize, cons
 /// # Safety
 /// The CPU supports `S`'s instruction set.
 #[inline(always)]
-unsafe fn row_sums<S: Simd, const N: usize, const FOLD: bool>(t: &LatLongWeights, row: &[f32]) -> ([[f64; 3]; N], [[f64; 3]; N]) {
+unsafe fn row_sums<S: Simd, const N: usize, const FOLD: bool>(
+    t: &LatLongWeights,
+    row: &[f32],
+) -> ([[f64; 3]; N], [[f64; 3]; N]) {
     // SAFETY: forwarded from the caller.
     unsafe {
         let mut acc: RowAcc<S> = [[[S::zero64(); 3]; 2]; MAX_SIMD_ORDER];
         // m per pass: AVX-512 keeps all accumulators of orders <= 5 in its
         // 32 registers; 16-register ISAs do 2 m per pass
-        let group = if S::LANES == 16 { if N <= 5 { N } else { 4 } } else { 2 };
+        let group = if S::LANES == 16 {
+            if N <= 5 {
+                N
+            } else {
+                4
+            }
+        } else {
+            2
+        };
         let mut m0 = 0;
         while m0 < N {
             let cnt = group.min(N - m0);
@@ -310,7 +361,10 @@ unsafe fn row_sums<S: Simd, const N: usize, const FOLD: bool>(t: &LatLongWeights
                 }
             }
         }
-        (std::array::from_fn(|m| sums[m][0]), std::array::from_fn(|m| sums[m][1]))
+        (
+            std::array::from_fn(|m| sums[m][0]),
+            std::array::from_fn(|m| sums[m][1]),
+        )
     }
 }
 
@@ -320,13 +374,24 @@ unsafe fn row_sums<S: Simd, const N: usize, const FOLD: bool>(t: &LatLongWeights
 /// # Safety
 /// The CPU supports `S`'s instruction set.
 #[inline(always)]
-unsafe fn task<S: Simd, const N: usize>(t: &LatLongWeights, rows: std::ops::Range<usize>, pixels: &[[f32; 3]], out: &mut [[f64; 3]]) {
+unsafe fn task<S: Simd, const N: usize>(
+    t: &LatLongWeights,
+    rows: std::ops::Range<usize>,
+    pixels: &[[f32; 3]],
+    out: &mut [[f64; 3]],
+) {
     out.fill([0.0; 3]);
     let nc = N * N;
     for j in rows {
         let row = pixels[j * t.width..(j + 1) * t.width].as_flattened();
         // SAFETY: forwarded from the caller.
-        let (cm, sm) = unsafe { if t.fold { row_sums::<S, N, true>(t, row) } else { row_sums::<S, N, false>(t, row) } };
+        let (cm, sm) = unsafe {
+            if t.fold {
+                row_sums::<S, N, true>(t, row)
+            } else {
+                row_sums::<S, N, false>(t, row)
+            }
+        };
         add_row(&t.factors[j * nc..(j + 1) * nc], &cm, &sm, out);
     }
 }
@@ -334,7 +399,12 @@ unsafe fn task<S: Simd, const N: usize>(t: &LatLongWeights, rows: std::ops::Rang
 /// Adds one row's contribution `Ω_j P̄_lm(cos φ_j) · (C_m, S_m)` to the
 /// local-frame coefficients (see the module docs).
 #[inline(always)]
-fn add_row<const N: usize>(factors: &[f64], cm: &[[f64; 3]; N], sm: &[[f64; 3]; N], out: &mut [[f64; 3]]) {
+fn add_row<const N: usize>(
+    factors: &[f64],
+    cm: &[[f64; 3]; N],
+    sm: &[[f64; 3]; N],
+    out: &mut [[f64; 3]],
+) {
     for m in 0..N {
         for l in m..N {
             let base = l * (l + 1);
@@ -357,7 +427,12 @@ mod x86 {
     /// # Safety
     /// The CPU supports AVX2 and FMA.
     #[target_feature(enable = "avx2,fma")]
-    pub(super) unsafe fn task_avx2<const N: usize>(t: &LatLongWeights, rows: std::ops::Range<usize>, pixels: &[[f32; 3]], out: &mut [[f64; 3]]) {
+    pub(super) unsafe fn task_avx2<const N: usize>(
+        t: &LatLongWeights,
+        rows: std::ops::Range<usize>,
+        pixels: &[[f32; 3]],
+        out: &mut [[f64; 3]],
+    ) {
         // SAFETY: forwarded from the caller.
         unsafe { task::<__m256, N>(t, rows, pixels, out) }
     }
@@ -365,7 +440,12 @@ mod x86 {
     /// # Safety
     /// The CPU supports AVX-512F, AVX2 and FMA.
     #[target_feature(enable = "avx512f,avx2,fma")]
-    pub(super) unsafe fn task_avx512<const N: usize>(t: &LatLongWeights, rows: std::ops::Range<usize>, pixels: &[[f32; 3]], out: &mut [[f64; 3]]) {
+    pub(super) unsafe fn task_avx512<const N: usize>(
+        t: &LatLongWeights,
+        rows: std::ops::Range<usize>,
+        pixels: &[[f32; 3]],
+        out: &mut [[f64; 3]],
+    ) {
         // SAFETY: forwarded from the caller.
         unsafe { task::<__m512, N>(t, rows, pixels, out) }
     }
@@ -374,7 +454,14 @@ mod x86 {
 /// One task of the separable path on instruction set `isa` (local-frame
 /// coefficients of rows `rows` into `out`). `_k` is unused (uniform kernel
 /// signature).
-pub(crate) fn latlong_task<const N: usize, const NC: usize>(isa: Isa, _k: &BasisConsts, t: &LatLongWeights, rows: std::ops::Range<usize>, pixels: &[[f32; 3]], out: &mut [[f64; 3]]) {
+pub(crate) fn latlong_task<const N: usize, const NC: usize>(
+    isa: Isa,
+    _k: &BasisConsts,
+    t: &LatLongWeights,
+    rows: std::ops::Range<usize>,
+    pixels: &[[f32; 3]],
+    out: &mut [[f64; 3]],
+) {
     match isa {
         // SAFETY: `Isa::Avx512`/`Isa::Avx2` are only selected when
         // `Isa::is_supported` holds (detection or `set_isa`).

@@ -78,7 +78,10 @@ pub fn pixel_sample(mapping: &dyn Mapping, i: usize, j: usize) -> Option<([f64; 
 /// Checks that `image` has the size `mapping` is laid out for.
 pub(crate) fn check_size(mapping: (usize, usize), image: &HdrImage) -> Result<(), ProjectError> {
     if mapping != (image.width, image.height) || image.pixels.len() != image.width * image.height {
-        return Err(ProjectError::SizeMismatch { expected: mapping, got: (image.width, image.height) });
+        return Err(ProjectError::SizeMismatch {
+            expected: mapping,
+            got: (image.width, image.height),
+        });
     }
     Ok(())
 }
@@ -86,7 +89,11 @@ pub(crate) fn check_size(mapping: (usize, usize), image: &HdrImage) -> Result<()
 /// Reference projection: a plain f64 loop over all pixels through the
 /// [`Mapping`] trait (slow: evaluates the mapping for every pixel of every
 /// frame). `order` is the number of bands (`1 ..= MAX_ORDER`).
-pub fn project_reference(mapping: &dyn Mapping, order: usize, image: &HdrImage) -> Result<RadianceSh, ProjectError> {
+pub fn project_reference(
+    mapping: &dyn Mapping,
+    order: usize,
+    image: &HdrImage,
+) -> Result<RadianceSh, ProjectError> {
     check_order(order)?;
     check_size(mapping.size(), image)?;
     let n = num_coeffs(order);
@@ -95,7 +102,9 @@ pub fn project_reference(mapping: &dyn Mapping, order: usize, image: &HdrImage) 
     let mut y = [0.0f64; num_coeffs(MAX_ORDER)];
     for j in 0..image.height {
         for i in 0..image.width {
-            let Some((d, w)) = pixel_sample(mapping, i, j) else { continue };
+            let Some((d, w)) = pixel_sample(mapping, i, j) else {
+                continue;
+            };
             eval_basis(order, d, &mut y[..n]);
             let p = image.get(i, j);
             for (a, yc) in acc.iter_mut().zip(&y[..n]) {

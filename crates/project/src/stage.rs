@@ -44,10 +44,11 @@
 //! ```
 //! use probelight_probe::mapping::{Frame, MappingKind, MappingSpec};
 //! use probelight_probe::HdrImage;
-//! use probelight_project::stage::{DownsampleMode, ProjectionStage};
+//! use probelight_project::stage::{ProjectionConfig, ProjectionStage};
 //!
 //! let spec = MappingSpec::new(MappingKind::MirrorBall);
-//! let mut stage = ProjectionStage::new(spec, &Frame::Default, 96, 96, 3, 4, DownsampleMode::Area).unwrap();
+//! let config = ProjectionConfig { downsample: 4, ..ProjectionConfig::new(spec, 96, 96, 3) };
+//! let mut stage = ProjectionStage::new(&config).unwrap();
 //! assert_eq!(stage.projected_size(), (24, 24));
 //! let mut img = HdrImage::new(96, 96);
 //! img.pixels.iter_mut().for_each(|p| *p = [1.0; 3]);
@@ -81,7 +82,9 @@ impl DownsampleMode {
     pub fn check_factor(self, factor: usize) -> Result<(), StageError> {
         match self {
             _ if factor == 0 => Err(StageError::Downsample(DownsampleError::ZeroFactor)),
-            DownsampleMode::Pyramid if !factor.is_power_of_two() => Err(StageError::PyramidFactor(factor)),
+            DownsampleMode::Pyramid if !factor.is_power_of_two() => {
+                Err(StageError::PyramidFactor(factor))
+            }
             _ => Ok(()),
         }
     }
@@ -114,7 +117,9 @@ pub enum StageError {
     Mapping(#[from] MappingError),
     /// The mapping does not fit the downsampled frame (a cube map whose face
     /// size `K` does not divide, say).
-    #[error("the {kind} mapping at the downsampled size {width}x{height} (factor {factor}): {source}")]
+    #[error(
+        "the {kind} mapping at the downsampled size {width}x{height} (factor {factor}): {source}"
+    )]
     DownsampledMapping {
         /// The mapping.
         kind: MappingKind,
@@ -133,6 +138,48 @@ pub enum StageError {
     /// Invalid order (from the projector).
     #[error(transparent)]
     Project(#[from] ProjectError),
+}
+
+/// What a projection stage computes, for frames of one size: the named
+/// configuration every projection backend takes (the GPU projector adds its
+/// own options to it).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ProjectionConfig {
+    /// The probe mapping.
+    pub spec: MappingSpec,
+    /// The probe's frame (axis remap, `world_from_probe`).
+    pub frame: Frame,
+    /// Full-resolution frame width in pixels.
+    pub width: usize,
+    /// Full-resolution frame height in pixels.
+    pub height: usize,
+    /// SH order (bands).
+    pub order: usize,
+    /// Downsampling factor `K >= 1` before projection (1: none).
+    pub downsample: usize,
+    /// Downsampling algorithm.
+    pub mode: DownsampleMode,
+}
+
+impl ProjectionConfig {
+    /// `width × height` frames in `spec`, projected to `order` bands: the
+    /// default frame, no downsampling (area mode).
+    pub fn new(spec: MappingSpec, width: usize, height: usize, order: usize) -> Self {
+        Self {
+            spec,
+            frame: Frame::Default,
+            width,
+            height,
+            order,
+            downsample: 1,
+            mode: DownsampleMode::Area,
+        }
+    }
+
+    /// Size `(⌈W/K⌉, ⌈H/K⌉)` of the projected (downsampled) image ([`output_size`]).
+    pub fn projected_size(&self) -> (usize, usize) {
+        output_size(self.width, self.height, self.downsample)
+    }
 }
 
 /// The CPU projection stage (module docs): mask, downsample, project, with
@@ -182,27 +229,31 @@ impl<'s> Prepared<'s, '_> {
 }
 
 impl ProjectionStage {
-    /// A stage for `width × height` frames in mapping `spec` (axes remapped
-    /// by `frame`), projected to `order` bands after downsampling by
-    /// `factor` (`1` = none) with `mode`.
+    /// A stage for the frames `config` describes (its docs).
     ///
     /// Fails on a mapping that does not fit the frame or the downsampled
     /// frame, an invalid factor for the mode, or an invalid order. Costs one
     /// evaluation of the mapping per pixel (the projector's weights, and the
     /// full-size solid angles for a disc mapping's mask).
-    pub fn new(
-        spec: MappingSpec,
-        frame: &Frame,
-        width: usize,
-        height: usize,
-        order: usize,
-        factor: usize,
-        mode: DownsampleMode,
-    ) -> Result<Self, StageError> {
+    pub fn new(config: &ProjectionConfig) -> Result<Self, StageError> {
+        let ProjectionConfig {
+            spec,
+            frame,
+            width,
+            height,
+            order,
+            downsample: factor,
+            mode,
+        } = *config;
+        let frame = &frame;
         probelight_sh::check_order(order).map_err(ProjectError::from)?;
         mode.check_factor(factor)?;
         let full = spec.build(width, height, frame)?;
-        let outside = if factor > 1 { outside_pixels(spec.kind, full.as_ref()) } else { Vec::new() };
+        let outside = if factor > 1 {
+            outside_pixels(spec.kind, full.as_ref())
+        } else {
+            Vec::new()
+        };
         let rim = if outside.is_empty() {
             Vec::new()
         } else {
@@ -212,13 +263,21 @@ impl ProjectionStage {
                 mask.pixels[i] = [0.0; 3];
             }
             let f = mode.apply(&mask, factor)?;
-            f.pixels.iter().enumerate().filter(|(_, p)| p[0] > 0.0 && p[0] < 1.0).map(|(q, p)| (q, 1.0 / p[0])).collect()
+            f.pixels
+                .iter()
+                .enumerate()
+                .filter(|(_, p)| p[0] > 0.0 && p[0] < 1.0)
+                .map(|(q, p)| (q, 1.0 / p[0]))
+                .collect()
         };
         let (pw, ph) = output_size(width, height, factor);
         let projector = if spec.kind == MappingKind::Equirect {
             Projector::equirect(&Equirect::new(pw, ph, frame.world_from_probe()?)?, order)?
         } else {
-            Projector::new(projected_mapping(spec, frame, (width, height), factor)?.as_ref(), order)?
+            Projector::new(
+                projected_mapping(spec, frame, (width, height), factor)?.as_ref(),
+                order,
+            )?
         };
         Ok(Self {
             spec,
@@ -226,7 +285,11 @@ impl ProjectionStage {
             input_size: (width, height),
             factor,
             mode,
-            scratch: if outside.is_empty() { HdrImage::new(0, 0) } else { HdrImage::new(width, height) },
+            scratch: if outside.is_empty() {
+                HdrImage::new(0, 0)
+            } else {
+                HdrImage::new(width, height)
+            },
             outside,
             rim,
             projector,
@@ -283,10 +346,16 @@ impl ProjectionStage {
 
     /// Masks, downsamples and normalises the rim of `image` (see the module docs); the result is
     /// projected by [`Prepared::project`]. Fails on a frame of another size.
-    pub fn prepare<'s, 'i>(&'s mut self, image: &'i HdrImage) -> Result<Prepared<'s, 'i>, StageError> {
+    pub fn prepare<'s, 'i>(
+        &'s mut self,
+        image: &'i HdrImage,
+    ) -> Result<Prepared<'s, 'i>, StageError> {
         let got = (image.width, image.height);
         if got != self.input_size || image.pixels.len() != got.0 * got.1 {
-            return Err(StageError::FrameSize { expected: self.input_size, got });
+            return Err(StageError::FrameSize {
+                expected: self.input_size,
+                got,
+            });
         }
         let image = if self.factor == 1 {
             std::borrow::Cow::Borrowed(image)
@@ -306,7 +375,11 @@ impl ProjectionStage {
             }
             std::borrow::Cow::Owned(small)
         };
-        Ok(Prepared { image, projector: &mut self.projector, coeffs: &mut self.coeffs })
+        Ok(Prepared {
+            image,
+            projector: &mut self.projector,
+            coeffs: &mut self.coeffs,
+        })
     }
 
     /// Masks, downsamples and projects one frame: `L_lm`, radiance
@@ -323,7 +396,13 @@ impl ProjectionStage {
 /// is built from this.
 pub fn outside_pixels(kind: MappingKind, mapping: &dyn Mapping) -> Vec<usize> {
     if matches!(kind, MappingKind::MirrorBall | MappingKind::Angular) {
-        mapping.solid_angles().iter().enumerate().filter(|(_, &w)| w == 0.0).map(|(k, _)| k).collect()
+        mapping
+            .solid_angles()
+            .iter()
+            .enumerate()
+            .filter(|(_, &w)| w == 0.0)
+            .map(|(k, _)| k)
+            .collect()
     } else {
         Vec::new()
     }
@@ -333,21 +412,37 @@ pub fn outside_pixels(kind: MappingKind, mapping: &dyn Mapping) -> Vec<usize> {
 /// (downsampling): [`MappingSpec::resampled`] built at the new size, except
 /// that a lat-long is built with [`Equirect::new`], which accepts the
 /// not-quite-2:1 sizes `⌈2H/K⌉ × ⌈H/K⌉` of a downsampled lat-long.
-pub fn resampled_mapping(spec: MappingSpec, frame: &Frame, from: (usize, usize), to: (usize, usize)) -> Result<Box<dyn Mapping>, MappingError> {
+pub fn resampled_mapping(
+    spec: MappingSpec,
+    frame: &Frame,
+    from: (usize, usize),
+    to: (usize, usize),
+) -> Result<Box<dyn Mapping>, MappingError> {
     if spec.kind == MappingKind::Equirect {
-        return Ok(Box::new(Equirect::new(to.0, to.1, frame.world_from_probe()?)?));
+        return Ok(Box::new(Equirect::new(
+            to.0,
+            to.1,
+            frame.world_from_probe()?,
+        )?));
     }
     spec.resampled(from, to).build(to.0, to.1, frame)
 }
 
 /// [`ProjectionStage::projected_mapping`] before the stage exists.
-fn projected_mapping(spec: MappingSpec, frame: &Frame, input: (usize, usize), factor: usize) -> Result<Box<dyn Mapping>, StageError> {
+fn projected_mapping(
+    spec: MappingSpec,
+    frame: &Frame,
+    input: (usize, usize),
+    factor: usize,
+) -> Result<Box<dyn Mapping>, StageError> {
     let (width, height) = output_size(input.0, input.1, factor);
-    resampled_mapping(spec, frame, input, (width, height)).map_err(|source| StageError::DownsampledMapping {
-        kind: spec.kind,
-        width,
-        height,
-        factor,
-        source,
+    resampled_mapping(spec, frame, input, (width, height)).map_err(|source| {
+        StageError::DownsampledMapping {
+            kind: spec.kind,
+            width,
+            height,
+            factor,
+            source,
+        }
     })
 }

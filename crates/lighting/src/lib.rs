@@ -1,0 +1,765 @@
+//! The one lighting stage of probelight: every front end (`probelight
+//! project`, `render`, `view`, `demo`, the server, the Python package)
+//! turns probe frames into lighting through [`LightingStage`], so they
+//! cannot drift apart.
+//!
+//! ```text
+//!               ┌─ change detector (thumbnail) ─┐ unchanged: reuse the last projection
+//! probe frame ──┤                               ▼
+//!               └─► projection ──► L_lm ──► window ──► temporal filter ──► lighting
+//!                   CPU: ProjectionStage (mask, downsample, SIMD projector)
+//!                   GPU: GpuProjector (upload once, downsample, compute projection)
+//! ```
+//!
+//! * **Projection** — `L_lm = Σ_p L_p Y_lm(ω_p) Ω_p` with the exact solid
+//!   angles `Ω_p` of the mapping, after optional area-exact downsampling by
+//!   `K` ([`probelight_project::stage`], the CPU specification; the GPU
+//!   projector of [`probelight_gpu`] is tested against it to 1e-4 of `L00`).
+//! * **Window** — [`Window`] against ringing (Sloan 2008, "Stupid Spherical
+//!   Harmonics (SH) Tricks"), applied to every projection.
+//! * **Temporal filter** — the streaming filters of [`probelight_temporal`]
+//!   at media time `t` (seconds), so a dropped frame is seen as a longer
+//!   time step. Offline filters (zero-phase Gaussian) need the whole
+//!   sequence: the stage passes the windowed coefficients through and the
+//!   caller runs [`probelight_temporal::filter_offline`] at the end.
+//! * **Change detector** — with [`LightingConfig::skip_threshold`], a
+//!   thumbnail of each frame is compared with the last projected one
+//!   ([`ChangeDetector`], whose bound is `|ΔL_lm| ≤ r·S·√((2l+1)/4π)`); a
+//!   frame that changed less reuses the last projection.
+//!
+//! # Backends
+//!
+//! [`Backend::Cpu`] projects with the SIMD/multithreaded CPU projector,
+//! [`Backend::Gpu`] with compute shaders, [`Backend::Auto`] (the default)
+//! picks the GPU on a hardware adapter and the CPU on a software one
+//! (lavapipe, llvmpipe: there the CPU projector is about 300× faster, since
+//! the "GPU" is the same cores emulating barriers) or without any adapter.
+//! The GPU projector uploads each frame once into a frame slot that a
+//! renderer may bind for reflections and the backdrop
+//! ([`LightingStage::gpu_projector`]).
+//!
+//! # Asynchronous use
+//!
+//! [`LightingStage::process`] lights one frame and waits. A pipeline that
+//! overlaps frames calls [`LightingStage::submit`] (upload and dispatch,
+//! not waited for) and later [`LightingStage::complete`] (wait for that
+//! frame's coefficients only, window, filter); on the CPU backend `submit`
+//! already computes the projection.
+//!
+//! SH conventions (order = bands, index, axes) are
+//! [`probelight_sh`'s](probelight_sh#conventions); the stage's output is
+//! radiance SH in that convention. Adapters to engines sit at the edges
+//! (`probelight_sh::convention`).
+
+#![deny(rustdoc::broken_intra_doc_links)]
+
+use std::sync::Arc;
+use std::time::Instant;
+
+use probelight_gpu::{GpuContext, GpuProjector, ProjectorConfig, UploadFormat};
+use probelight_probe::downsample::{downsample, output_size};
+use probelight_probe::mapping::{Frame, MappingSpec};
+use probelight_probe::HdrImage;
+use probelight_project::stage::{
+    resampled_mapping, DownsampleMode, ProjectionConfig, ProjectionStage,
+};
+use probelight_sh::{RadianceSh, Window};
+use probelight_temporal::{ChangeDetector, FilterSpec, TemporalFilter};
+
+/// Errors of the lighting stage.
+#[derive(Debug, thiserror::Error)]
+pub enum LightingError {
+    /// A mapping that does not fit the frames.
+    #[error(transparent)]
+    Mapping(#[from] probelight_probe::mapping::MappingError),
+    /// Downsampling (thumbnail of the change detector).
+    #[error(transparent)]
+    Downsample(#[from] probelight_probe::downsample::DownsampleError),
+    /// The CPU projection stage.
+    #[error(transparent)]
+    Stage(#[from] probelight_project::stage::StageError),
+    /// SH parameters.
+    #[error(transparent)]
+    Sh(#[from] probelight_sh::ShError),
+    /// A temporal filter or the change detector.
+    #[error(transparent)]
+    Temporal(#[from] probelight_temporal::TemporalError),
+    /// The GPU projector or device.
+    #[error(transparent)]
+    Gpu(#[from] probelight_gpu::GpuError),
+    /// GPU projection asked for without a GPU context.
+    #[error("GPU projection needs a GPU adapter, and none is open: project on the CPU instead")]
+    NoGpu,
+    /// The mapping cannot be guessed from the frame size.
+    #[error(
+        "cannot guess the mapping of a {0}x{1} probe from its aspect: give the mapping explicitly"
+    )]
+    UnknownMapping(usize, usize),
+    /// A frame whose size differs from the one the stage was built for.
+    #[error("the frame is {}x{}, but the sequence started with {}x{} frames: all frames must share one size", got.0, got.1, expected.0, expected.1)]
+    FrameSize {
+        /// The stage's frame size (width, height).
+        expected: (usize, usize),
+        /// The frame's size.
+        got: (usize, usize),
+    },
+    /// A setting out of range or inconsistent with another.
+    #[error("{0}")]
+    BadSetting(String),
+}
+
+/// Where the SH projection runs (module docs, "Backends").
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Backend {
+    /// The GPU on a hardware adapter; the CPU on a software adapter or
+    /// without one.
+    #[default]
+    Auto,
+    /// The CPU projection stage (SIMD, rayon).
+    Cpu,
+    /// Compute shaders ([`GpuProjector`]); fails without a GPU context.
+    Gpu,
+}
+
+impl Backend {
+    /// The backend used with `gpu` (the open context, if any): `Auto`
+    /// resolved, `Gpu` refused without a context.
+    pub fn resolve(self, gpu: Option<&GpuContext>) -> Result<ResolvedBackend, LightingError> {
+        match (self, gpu) {
+            (Backend::Cpu, _) | (Backend::Auto, None) => Ok(ResolvedBackend::Cpu),
+            (Backend::Gpu, None) => Err(LightingError::NoGpu),
+            (Backend::Gpu, Some(_)) => Ok(ResolvedBackend::Gpu),
+            (Backend::Auto, Some(ctx)) if is_software(ctx) => Ok(ResolvedBackend::Cpu),
+            (Backend::Auto, Some(_)) => Ok(ResolvedBackend::Gpu),
+        }
+    }
+}
+
+impl std::str::FromStr for Backend {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s.to_ascii_lowercase().as_str() {
+            "auto" => Ok(Backend::Auto),
+            "cpu" => Ok(Backend::Cpu),
+            "gpu" => Ok(Backend::Gpu),
+            _ => Err(format!("{s:?}: expected auto, cpu or gpu")),
+        }
+    }
+}
+
+impl std::fmt::Display for Backend {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Backend::Auto => "auto",
+            Backend::Cpu => "cpu",
+            Backend::Gpu => "gpu",
+        })
+    }
+}
+
+/// The backend a stage actually runs on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ResolvedBackend {
+    /// CPU projection.
+    Cpu,
+    /// GPU projection.
+    Gpu,
+}
+
+/// Whether `ctx` is a software adapter (wgpu's `DeviceType::Cpu`: lavapipe,
+/// llvmpipe, WARP).
+pub fn is_software(ctx: &GpuContext) -> bool {
+    ctx.info.device_type == wgpu::DeviceType::Cpu
+}
+
+/// Options of the GPU backend only.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct GpuOptions {
+    /// Texel format of the frame upload (f32 exact; f16 half the bytes).
+    pub upload: UploadFormat,
+    /// Frame slots (`1 ..= probelight_gpu::project::MAX_SLOTS`): 2 lets a
+    /// pipeline upload and project frame `k + 1` while frame `k` is
+    /// rendered from its own slot.
+    pub slots: usize,
+    /// GPU timestamps of the passes (where the adapter has them).
+    pub timing: bool,
+}
+
+impl Default for GpuOptions {
+    fn default() -> Self {
+        GpuOptions {
+            upload: UploadFormat::F32,
+            slots: 1,
+            timing: false,
+        }
+    }
+}
+
+/// What the stage does to every frame: the one configuration behind every
+/// command's lighting options.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LightingConfig {
+    /// The probe's mapping; `None` guesses it from the frame's aspect
+    /// ([`probelight_probe::mapping::guess`]).
+    pub mapping: Option<MappingSpec>,
+    /// The probe's frame (axis remap, `world_from_probe`).
+    pub frame: Frame,
+    /// SH order (bands).
+    pub order: usize,
+    /// Downsampling factor `K ≥ 1` before projection.
+    pub downsample: usize,
+    /// Downsampling algorithm (the GPU implements [`DownsampleMode::Area`]).
+    pub downsample_mode: DownsampleMode,
+    /// SH window against ringing.
+    pub window: Window,
+    /// Temporal filter (streaming; an offline filter passes through, module docs).
+    pub filter: FilterSpec,
+    /// Relative change below which a frame is not re-projected
+    /// ([`ChangeDetector`]); `None` projects every frame.
+    pub skip_threshold: Option<f64>,
+    /// Where the projection runs.
+    pub backend: Backend,
+    /// Options of the GPU backend.
+    pub gpu: GpuOptions,
+}
+
+impl Default for LightingConfig {
+    fn default() -> Self {
+        LightingConfig {
+            mapping: None,
+            frame: Frame::Default,
+            order: 4,
+            downsample: 1,
+            downsample_mode: DownsampleMode::Area,
+            window: Window::None,
+            filter: FilterSpec::None,
+            skip_threshold: None,
+            backend: Backend::Auto,
+            gpu: GpuOptions::default(),
+        }
+    }
+}
+
+impl LightingConfig {
+    /// Checks the settings that do not depend on the frames.
+    pub fn check(&self) -> Result<(), LightingError> {
+        probelight_sh::check_order(self.order)?;
+        self.downsample_mode.check_factor(self.downsample)?;
+        if let Some(th) = self.skip_threshold {
+            if !(th.is_finite() && th >= 0.0) {
+                return Err(LightingError::BadSetting(format!(
+                    "the skip threshold {th} must be a finite number >= 0"
+                )));
+            }
+        }
+        Ok(())
+    }
+
+    /// The mapping of `width × height` frames: the configured one, or the
+    /// one their aspect suggests.
+    pub fn resolve_mapping(
+        &self,
+        width: usize,
+        height: usize,
+    ) -> Result<MappingSpec, LightingError> {
+        match self.mapping {
+            Some(m) => Ok(m),
+            None => probelight_probe::mapping::guess(width, height)
+                .map(MappingSpec::new)
+                .ok_or(LightingError::UnknownMapping(width, height)),
+        }
+    }
+}
+
+/// Milliseconds of the stage's parts for one frame.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct LightingTimings {
+    /// Frame to the GPU (packing and queueing; GPU backend).
+    pub upload: f64,
+    /// Downsampling (CPU, or the GPU pass waited for in [`Wait::Stages`]).
+    pub downsample: f64,
+    /// SH projection, including reading the coefficients back (GPU); the
+    /// wait for them when submitted asynchronously.
+    pub project: f64,
+    /// Change detection (thumbnail and comparison).
+    pub detect: f64,
+    /// Window and temporal filter.
+    pub filter: f64,
+}
+
+/// How [`LightingStage::submit`] waits on the GPU backend.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Wait {
+    /// Upload and dispatch only; [`LightingStage::complete`] waits for the
+    /// coefficients.
+    Async,
+    /// Every pass submitted and waited for in turn, so the timings are the
+    /// passes' wall-clock times.
+    Stages,
+}
+
+/// A frame handed to [`LightingStage::submit`], to be completed.
+#[derive(Debug)]
+#[must_use = "a submitted frame is completed or discarded"]
+pub struct Pending {
+    slot: usize,
+    ready: Option<RadianceSh>,
+    reused: bool,
+    timings: LightingTimings,
+}
+
+impl Pending {
+    /// The GPU frame slot holding the frame (0 on the CPU backend).
+    pub fn slot(&self) -> usize {
+        self.slot
+    }
+}
+
+/// The lighting of one frame.
+#[derive(Debug, Clone)]
+pub struct FrameLighting {
+    /// The windowed projection (before the temporal filter).
+    pub windowed: RadianceSh,
+    /// The lighting: windowed and filtered (for an offline filter, equal to
+    /// `windowed`; module docs).
+    pub lighting: RadianceSh,
+    /// Whether the change detector reused the last projection.
+    pub reused: bool,
+    /// The GPU frame slot holding the frame (0 on the CPU backend).
+    pub slot: usize,
+    /// Where the time went.
+    pub timings: LightingTimings,
+}
+
+/// Which parts a [`LightingStage::reconfigure`] rebuilt.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Rebuilt {
+    /// The projector (order, mapping, frame, downsampling, backend, upload, slots).
+    pub projector: bool,
+    /// The temporal filter (its state reset).
+    pub filter: bool,
+}
+
+enum Projection {
+    Cpu(Box<ProjectionStage>),
+    Gpu {
+        ctx: Arc<GpuContext>,
+        projector: Box<GpuProjector>,
+    },
+}
+
+/// The change detector and how its thumbnail is made.
+struct Detector {
+    detector: ChangeDetector,
+    /// CPU: factor from the projected (downsampled) image; GPU: from the
+    /// full frame (the downsampled image stays on the GPU).
+    factor: usize,
+}
+
+/// The lighting stage (module docs).
+pub struct LightingStage {
+    config: LightingConfig,
+    size: (usize, usize),
+    spec: MappingSpec,
+    gpu: Option<Arc<GpuContext>>,
+    projection: Projection,
+    filter: Box<dyn TemporalFilter>,
+    detector: Option<Detector>,
+    /// The last projection (unwindowed), reused for unchanged frames.
+    last: Option<RadianceSh>,
+}
+
+impl std::fmt::Debug for LightingStage {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("LightingStage")
+            .field("config", &self.config)
+            .field("size", &self.size)
+            .field("backend", &self.backend())
+            .finish()
+    }
+}
+
+fn ms(t0: Instant) -> f64 {
+    t0.elapsed().as_secs_f64() * 1e3
+}
+
+impl LightingStage {
+    /// A stage for `width × height` frames; `gpu` is the open GPU context,
+    /// if any (needed by [`Backend::Gpu`]; [`Backend::Auto`] uses it on a
+    /// hardware adapter).
+    pub fn new(
+        config: LightingConfig,
+        (width, height): (usize, usize),
+        gpu: Option<Arc<GpuContext>>,
+    ) -> Result<Self, LightingError> {
+        config.check()?;
+        let spec = config.resolve_mapping(width, height)?;
+        // the CPU's rules decide whether the mapping fits the frames
+        spec.build(width, height, &config.frame)?;
+        let projection = build_projection(&config, spec, (width, height), gpu.as_ref())?;
+        let detector = build_detector(&config, spec, (width, height), &projection)?;
+        let filter = config.filter.streaming_or_passthrough()?;
+        Ok(LightingStage {
+            config,
+            size: (width, height),
+            spec,
+            gpu,
+            projection,
+            filter,
+            detector,
+            last: None,
+        })
+    }
+
+    /// The applied configuration.
+    pub fn config(&self) -> &LightingConfig {
+        &self.config
+    }
+
+    /// The mapping in use (resolved from the frame size when not configured).
+    pub fn mapping(&self) -> MappingSpec {
+        self.spec
+    }
+
+    /// The frame size the stage accepts.
+    pub fn size(&self) -> (usize, usize) {
+        self.size
+    }
+
+    /// The backend the projection runs on.
+    pub fn backend(&self) -> ResolvedBackend {
+        match self.projection {
+            Projection::Cpu(_) => ResolvedBackend::Cpu,
+            Projection::Gpu { .. } => ResolvedBackend::Gpu,
+        }
+    }
+
+    /// Frame slots (1 on the CPU backend).
+    pub fn slots(&self) -> usize {
+        match &self.projection {
+            Projection::Cpu(_) => 1,
+            Projection::Gpu { projector, .. } => projector.slots(),
+        }
+    }
+
+    /// The GPU projector (GPU backend): its frame slots hold the uploaded
+    /// frames a renderer binds ([`GpuProjector::frame_view`]).
+    pub fn gpu_projector(&self) -> Option<&GpuProjector> {
+        match &self.projection {
+            Projection::Gpu { projector, .. } => Some(projector),
+            Projection::Cpu(_) => None,
+        }
+    }
+
+    /// The latest GPU timestamps of the downsample and projection passes
+    /// (without waiting; `None` where not measured).
+    pub fn gpu_times(&mut self) -> Result<(Option<f64>, Option<f64>), LightingError> {
+        match &mut self.projection {
+            Projection::Gpu { ctx, projector } => Ok(projector.gpu_times(ctx)?),
+            Projection::Cpu(_) => Ok((None, None)),
+        }
+    }
+
+    /// Applies a new configuration, rebuilding only what depends on the
+    /// change: the projector (and change detector) for the order, mapping,
+    /// frame, downsampling, backend or GPU upload/slots; the temporal
+    /// filter (state reset) for the filter; nothing for the window or GPU
+    /// timing. Frames submitted before must be completed first (their
+    /// slots belong to the old projector).
+    pub fn reconfigure(&mut self, new: LightingConfig) -> Result<Rebuilt, LightingError> {
+        new.check()?;
+        let old = &self.config;
+        let key = |c: &LightingConfig| {
+            (
+                c.mapping,
+                c.frame,
+                c.order,
+                c.downsample,
+                c.downsample_mode,
+                c.backend,
+                c.gpu.upload,
+                c.gpu.slots,
+            )
+        };
+        let mut rebuilt = Rebuilt::default();
+        if key(&new) != key(old) {
+            let spec = new.resolve_mapping(self.size.0, self.size.1)?;
+            spec.build(self.size.0, self.size.1, &new.frame)?;
+            self.projection = build_projection(&new, spec, self.size, self.gpu.as_ref())?;
+            self.spec = spec;
+            self.last = None;
+            rebuilt.projector = true;
+        }
+        if rebuilt.projector || new.skip_threshold != old.skip_threshold {
+            self.detector = build_detector(&new, self.spec, self.size, &self.projection)?;
+        }
+        if new.filter != old.filter {
+            self.filter = new.filter.streaming_or_passthrough()?;
+            rebuilt.filter = true;
+        }
+        if let Projection::Gpu { ctx, projector } = &mut self.projection {
+            projector.set_timing(ctx, new.gpu.timing);
+        }
+        self.config = new;
+        Ok(rebuilt)
+    }
+
+    /// Resets the temporal filter and the change detector (a seek, a new
+    /// clip): the next frame starts them afresh.
+    pub fn reset(&mut self) -> Result<(), LightingError> {
+        self.filter = self.config.filter.streaming_or_passthrough()?;
+        if let Some(d) = &mut self.detector {
+            d.detector.reset();
+        }
+        self.last = None;
+        Ok(())
+    }
+
+    /// Lights one frame taken at media time `t` (seconds) and waits for it.
+    pub fn process(&mut self, image: &HdrImage, t: f64) -> Result<FrameLighting, LightingError> {
+        let pending = self.submit(0, image, Wait::Async)?;
+        self.complete(pending, t)
+    }
+
+    /// Hands `image` to the projection in frame `slot` (GPU; ignored on the
+    /// CPU, which projects at once). Fails on a frame of another size.
+    pub fn submit(
+        &mut self,
+        slot: usize,
+        image: &HdrImage,
+        wait: Wait,
+    ) -> Result<Pending, LightingError> {
+        let got = (image.width, image.height);
+        if got != self.size || image.pixels.len() != got.0 * got.1 {
+            return Err(LightingError::FrameSize {
+                expected: self.size,
+                got,
+            });
+        }
+        let mut t = LightingTimings::default();
+        match &mut self.projection {
+            Projection::Cpu(stage) => {
+                let t0 = Instant::now();
+                let slot = 0;
+                let prepared = stage.prepare(image)?;
+                t.downsample = ms(t0);
+                let mut reused = false;
+                if let Some(d) = &mut self.detector {
+                    let t1 = Instant::now();
+                    let small = prepared.image();
+                    let decision = if d.factor == 1 {
+                        d.detector.observe(&small.pixels)?
+                    } else {
+                        d.detector.observe(&downsample(small, d.factor)?.pixels)?
+                    };
+                    // the first frame only primes the detector
+                    reused = !decision.reproject && self.last.is_some();
+                    t.detect = ms(t1);
+                }
+                let t2 = Instant::now();
+                let sh = if reused {
+                    self.last.clone().expect("checked above")
+                } else {
+                    let sh = prepared.project()?.clone();
+                    self.last = Some(sh.clone());
+                    sh
+                };
+                if !reused {
+                    t.project = ms(t2);
+                }
+                Ok(Pending {
+                    slot,
+                    ready: Some(sh),
+                    reused,
+                    timings: t,
+                })
+            }
+            Projection::Gpu { ctx, projector } => {
+                let mut reused = false;
+                if let Some(d) = &mut self.detector {
+                    let t1 = Instant::now();
+                    let thumb = downsample(image, d.factor)?;
+                    let decision = d.detector.observe(&thumb.pixels)?;
+                    reused = !decision.reproject && self.last.is_some();
+                    t.detect = ms(t1);
+                }
+                if reused {
+                    // the renderer still binds the new frame
+                    let t0 = Instant::now();
+                    projector.upload(ctx, slot, image)?;
+                    t.upload = ms(t0);
+                    let sh = self.last.clone().expect("checked above");
+                    return Ok(Pending {
+                        slot,
+                        ready: Some(sh),
+                        reused,
+                        timings: t,
+                    });
+                }
+                match wait {
+                    Wait::Async => {
+                        let t0 = Instant::now();
+                        projector.upload(ctx, slot, image)?;
+                        projector.submit(ctx, slot)?;
+                        t.upload = ms(t0);
+                        Ok(Pending {
+                            slot,
+                            ready: None,
+                            reused,
+                            timings: t,
+                        })
+                    }
+                    Wait::Stages => {
+                        let (sh, st) = projector.project_timed(ctx, slot, image)?;
+                        t.upload = st.upload_ms;
+                        t.downsample = st.downsample_ms;
+                        t.project = st.project_ms + st.readback_ms;
+                        self.last = Some(sh.clone());
+                        Ok(Pending {
+                            slot,
+                            ready: Some(sh),
+                            reused,
+                            timings: t,
+                        })
+                    }
+                }
+            }
+        }
+    }
+
+    /// Waits for a submitted frame's own coefficients (nothing else), then
+    /// windows and filters them at media time `t` (seconds).
+    pub fn complete(&mut self, pending: Pending, t: f64) -> Result<FrameLighting, LightingError> {
+        let mut timings = pending.timings;
+        let sh = match (pending.ready, &mut self.projection) {
+            (Some(sh), _) => sh,
+            (None, Projection::Gpu { ctx, projector }) => {
+                let t0 = Instant::now();
+                let sh = projector.read_coefficients(ctx, pending.slot)?;
+                timings.project = ms(t0);
+                self.last = Some(sh.clone());
+                sh
+            }
+            (None, Projection::Cpu(_)) => {
+                return Err(LightingError::BadSetting(
+                    "a GPU frame completed after the stage moved to the CPU".into(),
+                ))
+            }
+        };
+        let t0 = Instant::now();
+        let windowed = self.config.window.apply(&sh);
+        let lighting = RadianceSh::from_vec(self.filter.push(t, windowed.coeffs()).to_vec())?;
+        timings.filter = ms(t0);
+        Ok(FrameLighting {
+            windowed,
+            lighting,
+            reused: pending.reused,
+            slot: pending.slot,
+            timings,
+        })
+    }
+
+    /// Drops a submitted frame (a pipeline skipped it), collecting its GPU
+    /// coefficients so that its slot is free again; the filter never sees it.
+    pub fn discard(&mut self, pending: Pending) -> Result<(), LightingError> {
+        if let (None, Projection::Gpu { ctx, projector }) = (&pending.ready, &mut self.projection) {
+            if pending.slot < projector.slots() {
+                projector.read_coefficients(ctx, pending.slot)?;
+            }
+        }
+        Ok(())
+    }
+}
+
+trait StreamingOrPassthrough {
+    fn streaming_or_passthrough(&self) -> Result<Box<dyn TemporalFilter>, LightingError>;
+}
+
+impl StreamingOrPassthrough for FilterSpec {
+    /// The streaming filter, or a pass-through for an offline filter (run
+    /// by the caller over the whole sequence).
+    fn streaming_or_passthrough(&self) -> Result<Box<dyn TemporalFilter>, LightingError> {
+        if self.is_streaming() {
+            Ok(self.streaming()?)
+        } else {
+            Ok(FilterSpec::None.streaming()?)
+        }
+    }
+}
+
+fn build_projection(
+    c: &LightingConfig,
+    spec: MappingSpec,
+    (width, height): (usize, usize),
+    gpu: Option<&Arc<GpuContext>>,
+) -> Result<Projection, LightingError> {
+    let projection = ProjectionConfig {
+        spec,
+        frame: c.frame,
+        width,
+        height,
+        order: c.order,
+        downsample: c.downsample,
+        mode: c.downsample_mode,
+    };
+    let (pw, ph) = projection.projected_size();
+    if pw < 2 || ph < 1 {
+        return Err(LightingError::BadSetting(format!(
+            "downsampling a {width}x{height} probe by {} leaves nothing to project",
+            c.downsample
+        )));
+    }
+    match c.backend.resolve(gpu.map(|g| g.as_ref()))? {
+        ResolvedBackend::Cpu => Ok(Projection::Cpu(Box::new(ProjectionStage::new(
+            &projection,
+        )?))),
+        ResolvedBackend::Gpu => {
+            if c.downsample_mode != DownsampleMode::Area && c.downsample > 1 {
+                return Err(LightingError::BadSetting(
+                    "the GPU projector downsamples area-exactly only: use the area mode or CPU projection".into(),
+                ));
+            }
+            let ctx = Arc::clone(gpu.expect("resolved to the GPU with a context"));
+            let config = ProjectorConfig {
+                spec,
+                frame: c.frame,
+                width,
+                height,
+                order: c.order,
+                downsample: c.downsample,
+                upload: c.gpu.upload,
+                slots: c.gpu.slots,
+            };
+            let mut projector = GpuProjector::new(&ctx, config)?;
+            projector.set_timing(&ctx, c.gpu.timing);
+            Ok(Projection::Gpu {
+                ctx,
+                projector: Box::new(projector),
+            })
+        }
+    }
+}
+
+/// The change detector (if configured): its thumbnail holds about 8 cells
+/// per band across the projected image, fine enough for the detector's
+/// bound to be tight.
+fn build_detector(
+    c: &LightingConfig,
+    spec: MappingSpec,
+    (w, h): (usize, usize),
+    projection: &Projection,
+) -> Result<Option<Detector>, LightingError> {
+    let Some(threshold) = c.skip_threshold else {
+        return Ok(None);
+    };
+    let (pw, ph) = output_size(w, h, c.downsample);
+    let target = (8 * c.order).max(16);
+    let k = (pw / target).max(1);
+    let (factor, size) = match projection {
+        Projection::Cpu(_) => (k, output_size(pw, ph, k)),
+        Projection::Gpu { .. } => (k * c.downsample, output_size(w, h, k * c.downsample)),
+    };
+    let mapping = resampled_mapping(spec, &c.frame, (w, h), size)?;
+    let detector = ChangeDetector::new(threshold, mapping.solid_angles())?;
+    Ok(Some(Detector { detector, factor }))
+}
