@@ -1,5 +1,5 @@
 //! `probelight demo`: no arguments, nothing downloaded. The built-in
-//! procedural scene ([`probelight_live::demo`]: a trefoil knot over three
+//! procedural scene ([`crate::demo_scene`]: a trefoil knot over three
 //! spheres on a ground plane) is baked once per transfer kind — unshadowed,
 //! shadowed, interreflected — and cached (`$XDG_CACHE_HOME/probelight` or
 //! `~/.cache/probelight`), then lit by the built-in synthetic probe
@@ -9,20 +9,19 @@
 //! where they went.
 
 use std::path::PathBuf;
-use std::sync::Arc;
 use std::time::Instant;
 
 use anyhow::{bail, Context, Result};
 use clap::{Args, ValueEnum};
-use probelight_live::demo::{cache_dir, DemoScene};
-use probelight_live::headless::{check_writable, render_sequence, OutputSpec};
+use probelight_live::headless::{check_writable, render_sequence, OutputSpec, Plates};
 use probelight_live::render::{Backdrop, ToneCurve};
-use probelight_live::{LivePipeline, LiveSettings, LiveSource, Pacing, SourceSpec};
-use probelight_probe::mapping::{Frame, MappingKind, MappingSpec};
+use probelight_live::{LightingConfig, LivePipeline, LiveSettings, LiveSource, Pacing, PipelineParts, RenderSize, SourceSpec};
+use probelight_probe::mapping::{MappingKind, MappingSpec};
 use probelight_probe::synth::SynthParams;
 use probelight_transfer::bake::TransferKind;
 use probelight_transfer::PrtScene;
 
+use crate::demo_scene::{cache_dir, DemoScene};
 use crate::util::Size;
 
 /// Transfer kind on the command line.
@@ -107,7 +106,8 @@ pub fn demo(a: DemoArgs) -> Result<()> {
         None => bail!("no cache directory: set XDG_CACHE_HOME or HOME, or pass --cache-dir"),
     };
     let Size(sw, sh) = a.synth_size;
-    let settings = LiveSettings { specular: a.specular, exposure: a.exposure, order: demo.order, ..LiveSettings::default() };
+    let lighting = LightingConfig { order: demo.order, mapping: Some(MappingSpec::new(MappingKind::Equirect)), ..LightingConfig::default() };
+    let settings = LiveSettings { specular: a.specular, exposure: a.exposure, lighting, ..LiveSettings::default() };
     let display = probelight_viewer::display_available();
     if let (false, Err(_)) = (a.headless, &display) {
         eprintln!("no display (DISPLAY and WAYLAND_DISPLAY unset): rendering frames headless");
@@ -129,7 +129,7 @@ pub fn demo(a: DemoArgs) -> Result<()> {
         ..Default::default()
     };
     let settings = LiveSettings { transfer: start, ..settings };
-    crate::view_cmd::run_viewer(options, scenes, source, Some(MappingSpec::new(MappingKind::Equirect)), Frame::Default, settings)
+    crate::view_cmd::run_viewer(options, scenes, source, settings)
 }
 
 fn headless(a: &DemoArgs, demo: &DemoScene, dir: &std::path::Path, settings: LiveSettings, (sw, sh): (usize, usize)) -> Result<()> {
@@ -139,31 +139,32 @@ fn headless(a: &DemoArgs, demo: &DemoScene, dir: &std::path::Path, settings: Liv
     let Size(w, h) = a.size;
     check_writable(&a.output).with_context(|| format!("output directory {}", a.output.display()))?;
     let scene = load(demo, a.transfer.into(), dir)?;
-    let ctx = Arc::new(probelight_live::gpu::GpuContext::new_headless().context("rendering the demo headless needs a GPU adapter")?);
+    let gpu = crate::gpu_choice::headless_gpu("rendering the demo", false);
     let params = SynthParams { frames: a.frames, ..SynthParams::default() };
     let source = LiveSource::open(SourceSpec::Synthetic { params, width: sw, height: sh }).context("the synthetic probe")?;
     let settings = LiveSettings { backdrop: Backdrop::Environment, ..settings };
-    let mut p = LivePipeline::new(
-        ctx,
-        vec![scene],
+    let parts = PipelineParts {
+        gpu,
+        scenes: vec![scene],
         source,
-        MappingSpec::new(MappingKind::Equirect),
-        Frame::Default,
         settings,
-        Pacing::EveryFrame,
-        (w as u32, h as u32, 2),
-    )?;
-    let out = OutputSpec { dir: a.output.clone(), stem: "frame".into(), exr: a.exr, tone: ToneCurve::Filmic };
+        pacing: Pacing::EveryFrame,
+        size: RenderSize { width: w as u32, height: h as u32, supersample: 2 },
+    };
+    let mut p = LivePipeline::new(parts)?;
+    let out = OutputSpec::in_dir(&a.output, "frame", a.exr, ToneCurve::Filmic);
     let t0 = Instant::now();
     let bar = crate::util::progress_bar(Some(a.frames), false, "demo");
-    let summary = render_sequence(&mut p, &demo.camera(), a.frames, &out, &mut |_, _| bar.inc(1))?;
+    let summary = render_sequence(&mut p, &demo.camera(), a.frames, &out, &Plates::default(), &mut |_, _| bar.inc(1))?;
     bar.finish_and_clear();
     let ext = if a.exr { ".png and .exr" } else { ".png" };
+    let dir = std::fs::canonicalize(&a.output).unwrap_or_else(|_| a.output.clone());
     println!(
-        "wrote {} frames ({w}x{h}, {} transfer) to {}/frame_0000{ext} … frame_{:04}{ext} in {:.1} s",
+        "wrote {} frames ({w}x{h}, {} transfer, rendered on the {}) to {}/frame_0000{ext} … frame_{:04}{ext} in {:.1} s",
         summary.frames,
         TransferKind::from(a.transfer).name(),
-        a.output.display(),
+        if p.renders_on_cpu() { "CPU" } else { "GPU" },
+        dir.display(),
         summary.frames - 1,
         t0.elapsed().as_secs_f64()
     );

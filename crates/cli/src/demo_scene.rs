@@ -1,4 +1,5 @@
-//! The built-in demo scene: a trefoil torus knot over three spheres on a
+//! The built-in demo scene of `probelight demo` (application content: it
+//! lives in the CLI, not in the pipeline libraries): a trefoil torus knot over three spheres on a
 //! ground plane, baked once per transfer kind and cached.
 //!
 //! The knot hovers over a sphere it shadows; coloured albedo (gold knot,
@@ -26,7 +27,7 @@ use probelight_transfer::bake::{BakeOptions, Progress, TransferKind};
 use probelight_transfer::procedural::{uv_sphere, TorusKnot};
 use probelight_transfer::{Backend, GroundPlane, Mesh, PrtScene, SamplePattern, Scene};
 
-use crate::LiveError;
+use anyhow::Context;
 
 /// Bumped when the demo's geometry code changes in a way its parameters
 /// do not capture.
@@ -161,7 +162,7 @@ impl DemoScene {
 
     /// Bakes `kind` (on the global rayon pool). Returns the scene and the
     /// bake time in seconds.
-    pub fn bake(&self, kind: TransferKind) -> Result<(PrtScene, f64), LiveError> {
+    pub fn bake(&self, kind: TransferKind) -> anyhow::Result<(PrtScene, f64)> {
         let t0 = Instant::now();
         let scene = self.scene();
         let caster = if kind.needs_rays() { Some(Backend::best_available().build(&scene.positions, &scene.triangles)?) } else { None };
@@ -178,7 +179,7 @@ impl DemoScene {
     /// The cached bake of `kind` in `dir`, baking and writing it first if
     /// it is missing or unreadable. `on_bake` is called before a bake
     /// starts (for a "baking …" message).
-    pub fn load_or_bake(&self, kind: TransferKind, dir: &Path, on_bake: &mut dyn FnMut(TransferKind)) -> Result<Cached, LiveError> {
+    pub fn load_or_bake(&self, kind: TransferKind, dir: &Path, on_bake: &mut dyn FnMut(TransferKind)) -> anyhow::Result<Cached> {
         let path = dir.join(self.cache_name(kind));
         if path.is_file() {
             if let Ok(scene) = PrtScene::read(&path) {
@@ -187,8 +188,8 @@ impl DemoScene {
         }
         on_bake(kind);
         let (scene, secs) = self.bake(kind)?;
-        std::fs::create_dir_all(dir).map_err(|e| LiveError::Io { path: dir.to_path_buf(), source: e })?;
-        scene.write(&path)?;
+        std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+        scene.write(&path).with_context(|| format!("writing {}", path.display()))?;
         Ok(Cached { scene, path, baked_seconds: Some(secs) })
     }
 }

@@ -6,13 +6,16 @@
 
 use clap::{Parser, Subcommand};
 
+mod args;
 mod bake_cmd;
 mod coeffs_out;
 mod demo_cmd;
-mod lighting;
+mod demo_scene;
+mod gpu_choice;
 mod probe_cmd;
 mod project_cmd;
 mod render_cmd;
+mod source;
 mod util;
 mod view_cmd;
 
@@ -35,7 +38,7 @@ enum Command {
     /// Light-probe tools: synthesise, inspect, reconstruct.
     #[command(subcommand)]
     Probe(probe_cmd::ProbeCommand),
-    /// Render a .prt scene under probe lighting, headless (GPU): EXR (linear + alpha) or PNG frames.
+    /// Render a .prt scene under probe lighting, headless (GPU, or CPU without one): EXR (linear + alpha) or PNG frames.
     Render(render_cmd::RenderArgs),
     /// Bake precomputed radiance transfer for a static scene into a .prt file.
     Bake(bake_cmd::BakeArgs),

@@ -6,7 +6,7 @@ use std::time::Instant;
 
 use anyhow::{Context, Result};
 use clap::Args;
-use probelight_probe::io::raw::RawFormat;
+use probelight_lighting::LightingStage;
 use probelight_probe::mapping::MappingKind;
 use probelight_probe::sequence::{Frame as ProbeFrame, FrameSource};
 use probelight_probe::synth::SynthParams;
@@ -14,55 +14,22 @@ use probelight_probe::ProbeError;
 use probelight_sh::window::Window;
 use probelight_temporal::FilterSpec;
 
+use crate::args::{LightingArgs, ProbeArgs, ProjectionArg};
 use crate::coeffs_out::{CoeffsFile, Format, FrameCoeffs, RepairCounts, CONVENTION};
-use crate::lighting::{DownsampleMode, LightingPipeline, LightingSettings};
-use crate::util::{progress_bar, set_threads, write_output, MappingArgs, Size};
+use crate::util::{progress_bar, set_threads, write_output, Size};
 
 #[derive(Args, Debug)]
 pub struct ProjectArgs {
     /// Probe frames: image files (EXR, .hdr, PFM), a printf pattern
     /// (`frame_%04d.exr`), a directory (natural order), or `-` for raw float32
-    /// frames on stdin (with --raw). Without inputs: the built-in synthetic
-    /// sequence (a sky with a moving sun and a switching coloured lamp).
+    /// frames on stdin (with --raw); the same as --probe. Without inputs: the
+    /// built-in synthetic sequence (a sky with a moving sun and a switching
+    /// coloured lamp).
     pub inputs: Vec<String>,
     #[command(flatten)]
-    pub map: MappingArgs,
-    /// SH order = number of bands (order 4 = 16 coefficients).
-    #[arg(long, short = 'n', default_value_t = 4)]
-    pub order: usize,
-    /// Downsample each frame by this integer factor before projecting.
-    #[arg(long, short = 'd', default_value_t = 1)]
-    pub downsample: usize,
-    /// Downsampling algorithm: area (exact, any factor) or pyramid (the
-    /// thesis' iterated 2x2 box, power-of-two factors).
-    #[arg(long, value_enum, default_value = "area")]
-    pub downsample_mode: DownsampleMode,
-    /// Window against ringing: none, hanning, lanczos, gaussian[:SIGMA], dering.
-    #[arg(long, default_value = "none")]
-    pub window: Window,
-    /// Temporal filter: none, linear, ema:SECONDS, one-euro[:MINCUTOFF[:BETA]],
-    /// gaussian:SIGMA_SECONDS (offline, zero-phase).
-    #[arg(long, default_value = "none")]
-    pub filter: FilterSpec,
-    /// Frame rate of the sequence (time stamps for the temporal filter).
-    #[arg(long, default_value_t = 30.0)]
-    pub fps: f64,
-    /// Skip re-projection when a frame changed by less than this relative
-    /// amount (e.g. 0.002); the previous coefficients are reused.
-    #[arg(long, value_name = "REL")]
-    pub skip_threshold: Option<f64>,
-    /// Raw frame size WxH for `-` (stdin).
-    #[arg(long, value_name = "WxH")]
-    pub raw: Option<Size>,
-    /// Raw pixel layout: rgbf32le (interleaved) or gbrpf32le (ffmpeg planar).
-    #[arg(long, default_value = "rgbf32le")]
-    pub raw_format: RawFormat,
-    /// Synthetic sequence only: frame count.
-    #[arg(long, default_value_t = 120)]
-    pub synth_frames: usize,
-    /// Synthetic sequence only: image size (mapping from --mapping, default equirect).
-    #[arg(long, value_name = "WxH", default_value = "512x256")]
-    pub synth_size: Size,
+    pub probe: ProbeArgs,
+    #[command(flatten)]
+    pub lighting: LightingArgs,
     /// Worker threads (default: all cores).
     #[arg(long)]
     pub threads: Option<usize>,
@@ -80,47 +47,43 @@ enum Source {
     Synth { params: SynthParams, mapping: Box<dyn probelight_probe::Mapping> },
 }
 
-pub fn run(args: ProjectArgs) -> Result<()> {
+pub fn run(mut args: ProjectArgs) -> Result<()> {
     set_threads(args.threads)?;
-    anyhow::ensure!(args.fps.is_finite() && args.fps > 0.0, "--fps must be a positive number, got {}", args.fps);
+    args.probe.probe.splice(0..0, std::mem::take(&mut args.inputs));
+    args.probe.check()?;
     let format = match &args.output {
         Some(p) => Format::from_path(p)?,
         None => Format::Json,
     };
-    if args.raw.is_some() && !args.inputs.iter().any(|i| i == "-") {
-        anyhow::bail!("--raw only applies to `-` (raw frames on stdin)");
-    }
-
-    let synth = args.inputs.is_empty();
-    let spec = args.map.spec(synth.then_some(MappingKind::Equirect))?;
+    let fps = args.probe.fps;
+    let synth = args.probe.synthetic();
+    let config = args.lighting.config(4, synth.then_some(MappingKind::Equirect))?;
     let source = if synth {
-        let Size(w, h) = args.synth_size;
-        let spec = spec.expect("synthetic default mapping");
-        let mapping = spec.build(w, h, &args.map.frame).context("the synthetic probe's mapping")?;
-        let params = SynthParams { frames: args.synth_frames, fps: args.fps, ..SynthParams::default() };
-        anyhow::ensure!(params.frames > 0, "--synth-frames must be at least 1");
+        let Size(w, h) = args.probe.synth_size.unwrap_or(Size(512, 256));
+        let spec = config.mapping.expect("synthetic default mapping");
+        let mapping = spec.build(w, h, &config.frame).context("the synthetic probe's mapping")?;
+        let params = SynthParams { frames: args.probe.synth_frames.unwrap_or(120), fps, ..SynthParams::default() };
         Source::Synth { params, mapping }
     } else {
-        let raw = args.raw.map(|Size(w, h)| (w, h, args.raw_format));
+        let raw = args.probe.raw.map(|Size(w, h)| (w, h, args.probe.raw_format));
         let sources = args
-            .inputs
+            .probe
+            .probe
             .iter()
             .map(|i| FrameSource::open(i, raw).with_context(|| format!("opening probe input {i:?}")))
             .collect::<Result<Vec<_>>>()?;
         Source::Files(sources)
     };
-
-    let settings = LightingSettings {
-        mapping: spec,
-        frame: args.map.frame,
-        order: args.order,
-        downsample: args.downsample,
-        downsample_mode: args.downsample_mode,
-        window: args.window,
-        filter: args.filter,
-        skip_threshold: args.skip_threshold,
+    // the GPU only where it is asked for or a hardware adapter exists
+    let gpu = match args.lighting.projection {
+        ProjectionArg::Cpu => None,
+        ProjectionArg::Gpu => Some(crate::gpu_choice::headless_gpu("projecting", args.quiet).context("--projection gpu needs a GPU adapter")?),
+        ProjectionArg::Auto => probelight_gpu::GpuContext::new_headless()
+            .ok()
+            .filter(|c| !probelight_lighting::is_software(c))
+            .map(std::sync::Arc::new),
     };
-    let mut pipeline = LightingPipeline::new(settings)?;
+    let mut stage: Option<LightingStage> = None;
 
     let total = match &source {
         Source::Synth { params, .. } => Some(params.frames),
@@ -135,10 +98,15 @@ pub fn run(args: ProjectArgs) -> Result<()> {
 
     let mut handle = |f: &ProbeFrame, frames: &mut Vec<FrameCoeffs>| -> Result<()> {
         let index = frames.len();
-        let t = index as f64 / args.fps;
-        let out = pipeline
-            .process(&f.image, t)
-            .with_context(|| format!("projecting frame {index} ({})", f.source))?;
+        let t = index as f64 / fps;
+        let st = match &mut stage {
+            Some(s) => s,
+            None => stage.insert(
+                LightingStage::new(config.clone(), (f.image.width, f.image.height), gpu.clone())
+                    .with_context(|| format!("probe {}", f.source))?,
+            ),
+        };
+        let out = st.process(&f.image, t).with_context(|| format!("projecting frame {index} ({})", f.source))?;
         let counts = RepairCounts { nan: f.stats.nan, inf: f.stats.inf, negative: f.stats.negative };
         repaired.nan += counts.nan;
         repaired.inf += counts.inf;
@@ -148,7 +116,7 @@ pub fn run(args: ProjectArgs) -> Result<()> {
             index,
             source: f.source.clone(),
             time: t,
-            coefficients: out.filtered.into_vec(),
+            coefficients: out.lighting.into_vec(),
             repaired: counts,
             reused: out.reused,
         });
@@ -162,8 +130,8 @@ pub fn run(args: ProjectArgs) -> Result<()> {
                 let image = params.render_frame(mapping.as_ref(), k);
                 let f = ProbeFrame { index: k, source: format!("synth#{k}"), image, stats: Default::default() };
                 handle(&f, &mut frames)?;
-                if matches!(args.window, Window::None) && matches!(args.filter, FilterSpec::None) && args.downsample == 1 {
-                    let reference = params.reference_coefficients(args.order, params.frame_time(k));
+                if matches!(config.window, Window::None) && matches!(config.filter, FilterSpec::None) && config.downsample == 1 {
+                    let reference = params.reference_coefficients(config.order, params.frame_time(k));
                     let got = &frames.last().expect("pushed").coefficients;
                     let l00 = reference.coeffs()[0].iter().cloned().fold(0.0f64, f64::max);
                     for (a, b) in got.iter().zip(reference.coeffs()) {
@@ -198,10 +166,10 @@ pub fn run(args: ProjectArgs) -> Result<()> {
     bar.finish_and_clear();
     anyhow::ensure!(!frames.is_empty(), "the probe sequence holds no frames");
 
-    if !args.filter.is_streaming() {
+    if !config.filter.is_streaming() {
         let times: Vec<f64> = frames.iter().map(|f| f.time).collect();
         let data: Vec<Vec<[f64; 3]>> = frames.iter().map(|f| f.coefficients.clone()).collect();
-        let out = probelight_temporal::filter_offline(&args.filter, &times, &data)?;
+        let out = probelight_temporal::filter_offline(&config.filter, &times, &data)?;
         for (f, c) in frames.iter_mut().zip(out) {
             f.coefficients = c;
         }
@@ -209,12 +177,12 @@ pub fn run(args: ProjectArgs) -> Result<()> {
     let elapsed = started.elapsed().as_secs_f64();
     let n = frames.len();
     let file = CoeffsFile {
-        order: args.order,
+        order: config.order,
         convention: CONVENTION.into(),
-        mapping: pipeline.mapping_kind().map(|k| k.to_string()).unwrap_or_default(),
-        window: window_name(&args.window),
-        filter: filter_name(&args.filter),
-        fps: args.fps,
+        mapping: stage.as_ref().map(|s| s.mapping().kind.to_string()).unwrap_or_default(),
+        window: window_name(&config.window),
+        filter: filter_name(&config.filter),
+        fps,
         frames,
     };
     write_output(args.output.as_deref(), &file.to_bytes(format))?;
@@ -223,8 +191,8 @@ pub fn run(args: ProjectArgs) -> Result<()> {
         eprintln!(
             "probelight project: {n} frames in {elapsed:.2} s ({:.1} frames/s), order {} ({} coefficients), mapping {}, window {}, filter {}",
             n as f64 / elapsed,
-            args.order,
-            args.order * args.order,
+            config.order,
+            config.order * config.order,
             file.mapping,
             file.window,
             file.filter

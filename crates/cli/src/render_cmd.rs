@@ -1,10 +1,9 @@
-//! `probelight render`: the real-time pipeline, headless. For each probe
-//! frame (files given with `--probe`, or the built-in synthetic sequence of
-//! `probelight_probe::synth` as a lat-long when `--probe` is omitted): read,
-//! sanitise, project onto SH (the CPU
-//! [`ProjectionStage`], the
-//! scene's order), render the `.prt` scene on the GPU (crate
-//! `probelight_render`), write the frame.
+//! `probelight render`: the live pipeline, headless — the same path as the
+//! headless `probelight demo` ([`probelight_live::headless::render_sequence`]):
+//! probe frames (`--probe`, or the built-in synthetic sequence) through the
+//! one lighting stage (every lighting option of `project`), the `.prt`
+//! scene rendered on the GPU or, without an adapter, on the CPU, every
+//! frame written.
 //!
 //! Output by extension: `.exr` holds linear radiance and alpha (object
 //! coverage; no exposure, no tone curve), `.png` 8-bit sRGB after
@@ -12,18 +11,16 @@
 //! replaced by the frame number (from 0); without one, only a single
 //! frame may be rendered. Files are written atomically.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use anyhow::{bail, Context};
 use clap::{Args, ValueEnum};
-use probelight_probe::mapping::{guess, Frame, MappingSpec};
-use probelight_probe::synth::SynthParams;
-use probelight_probe::HdrImage;
-use probelight_project::stage::{DownsampleMode, ProjectionStage};
-use probelight_render::output::{write_exr_rgba, write_png};
-use probelight_render::{Backdrop, CameraSpec, DisplayTransform, RenderSettings, Renderer, ToneCurve};
+use probelight_live::headless::{render_sequence, OutputSpec, Plates};
+use probelight_live::render::{Backdrop, CameraSpec, ToneCurve};
+use probelight_live::{LivePipeline, LiveSettings, Pacing, PipelineParts, RenderSize, Scheduling};
 use probelight_transfer::PrtScene;
 
+use crate::args::{LightingArgs, ProbeArgs};
 use crate::util::Size;
 
 /// Backdrop on the command line.
@@ -42,24 +39,10 @@ pub enum BackdropArg {
 pub struct RenderArgs {
     /// The baked scene (`probelight bake`).
     pub scene: PathBuf,
-    /// Probe frames (EXR, Radiance .hdr, PFM), in order; all of one size. One frame is rendered
-    /// per file. Without it, the synthetic sequence (moving sun, switching lamp) is rendered.
-    #[arg(long, num_args = 1..)]
-    pub probe: Vec<PathBuf>,
-    /// Without --probe: number of synthetic frames (30 fps; the sequence lasts 120 frames).
-    #[arg(long, default_value_t = 120)]
-    pub frames: usize,
-    /// Without --probe: size of the synthetic lat-long probe, WIDTHxHEIGHT (width = 2·height).
-    #[arg(long, default_value = "256x128")]
-    pub synth_size: Size,
-    /// Probe mapping: mirror-ball, angular, equirect (latlong), cube-cross, cube-strip.
-    /// Default: guessed from the first frame's aspect (2:1 equirect, 4:3 cube cross, 1:6 strip,
-    /// 1:1 mirror ball).
-    #[arg(long)]
-    pub mapping: Option<String>,
-    /// Probe frame: default, pbrt, openexr or rotate-y:DEGREES.
-    #[arg(long, default_value = "default")]
-    pub probe_frame: String,
+    #[command(flatten)]
+    pub probe: ProbeArgs,
+    #[command(flatten)]
+    pub lighting: LightingArgs,
     /// Output size WIDTHxHEIGHT in pixels.
     #[arg(long, default_value = "640x480")]
     pub size: Size,
@@ -94,89 +77,16 @@ pub struct RenderArgs {
     pub quiet: bool,
 }
 
-/// The output path of frame `i`: the first `%d` / `%0Nd` replaced.
-pub fn frame_path(pattern: &Path, i: usize) -> PathBuf {
-    let s = pattern.to_string_lossy();
-    if let Some(start) = s.find('%') {
-        let rest = &s[start + 1..];
-        let digits: String = rest.chars().take_while(|c| c.is_ascii_digit()).collect();
-        if rest[digits.len()..].starts_with('d') {
-            let width: usize = digits.parse().unwrap_or(0);
-            let end = start + 1 + digits.len() + 1;
-            return PathBuf::from(format!("{}{:0width$}{}", &s[..start], i, &s[end..]));
-        }
-    }
-    pattern.to_path_buf()
-}
-
-fn has_pattern(p: &Path) -> bool {
-    frame_path(p, 0) != frame_path(p, 1)
-}
-
-#[derive(Clone, Copy, PartialEq)]
-enum OutKind {
-    Exr,
-    Png,
-}
-
-/// Where the probe frames come from.
-enum Source {
-    Files(Vec<PathBuf>),
-    Synthetic { params: SynthParams, mapping: Box<dyn probelight_probe::Mapping> },
-}
-
-impl Source {
-    fn len(&self) -> usize {
-        match self {
-            Source::Files(f) => f.len(),
-            Source::Synthetic { params, .. } => params.frames,
-        }
-    }
-    fn name(&self, i: usize) -> String {
-        match self {
-            Source::Files(f) => f[i].display().to_string(),
-            Source::Synthetic { .. } => format!("synthetic frame {i}"),
-        }
-    }
-    fn frame(&self, i: usize) -> anyhow::Result<HdrImage> {
-        match self {
-            Source::Files(f) => read_frame(&f[i]),
-            Source::Synthetic { params, mapping } => Ok(params.render_frame(mapping.as_ref(), i)),
-        }
-    }
-}
-
-fn read_frame(path: &Path) -> anyhow::Result<HdrImage> {
-    let mut im = probelight_probe::io::read_image(path).with_context(|| format!("reading probe {}", path.display()))?;
-    probelight_probe::sanitize::sanitize(&mut im);
-    Ok(im)
-}
-
 /// Runs `probelight render`.
 pub fn render(a: RenderArgs) -> anyhow::Result<()> {
-    let out_kind = match a.output.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase).as_deref() {
-        Some("exr") => OutKind::Exr,
-        Some("png") => OutKind::Png,
+    let exr = match a.output.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase).as_deref() {
+        Some("exr") => true,
+        Some("png") => false,
         _ => bail!("output {}: the extension must be .exr (linear HDR + alpha) or .png (tone-mapped sRGB)", a.output.display()),
     };
-    let source = if a.probe.is_empty() {
-        let Size(w, h) = a.synth_size;
-        if a.frames == 0 {
-            bail!("--frames must be at least 1");
-        }
-        let mapping = MappingSpec::new(probelight_probe::mapping::MappingKind::Equirect)
-            .build(w, h, &Frame::Default)
-            .context("--synth-size")?;
-        Source::Synthetic { params: SynthParams { frames: a.frames, ..SynthParams::default() }, mapping }
-    } else {
-        Source::Files(a.probe.clone())
-    };
-    let n_frames = source.len();
-    if n_frames > 1 && !has_pattern(&a.output) {
-        bail!("{n_frames} probe frames but the output name {} has no %d or %04d for the frame number", a.output.display());
-    }
-    if !a.plate.is_empty() && a.plate.len() != 1 && a.plate.len() != n_frames {
-        bail!("{} plates for {n_frames} probe frames: give one plate, or one per frame", a.plate.len());
+    a.probe.check()?;
+    if !a.lighting.filter.is_streaming() {
+        bail!("--filter {}: an offline filter needs the whole sequence before the first frame; use `project` for it", a.lighting.filter);
     }
     let backdrop = match (a.backdrop, a.plate.is_empty()) {
         (BackdropArg::Plate, true) => bail!("--backdrop plate needs --plate IMAGE"),
@@ -184,101 +94,33 @@ pub fn render(a: RenderArgs) -> anyhow::Result<()> {
         (BackdropArg::Env, true) => Backdrop::Environment,
         (BackdropArg::None, _) => Backdrop::Transparent,
     };
-    let (width, height) = a.size.to_u32();
-    let camera_spec: CameraSpec = match &a.camera {
+    anyhow::ensure!(a.exposure.is_finite(), "--exposure must be a finite number of stops");
+    anyhow::ensure!((1..=8).contains(&a.supersample), "--supersample must be 1 ..= 8");
+    let camera: CameraSpec = match &a.camera {
         Some(c) => c.parse()?,
         None => CameraSpec::default(),
     };
-    let display = DisplayTransform { exposure: a.exposure, curve: a.tonemap.parse::<ToneCurve>()? };
-    if !a.exposure.is_finite() {
-        bail!("--exposure must be a finite number of stops");
-    }
-    let frame: Frame = match &source {
-        Source::Files(_) => a.probe_frame.parse().with_context(|| "--probe-frame")?,
-        Source::Synthetic { .. } => Frame::Default,
-    };
+    let tone: ToneCurve = a.tonemap.parse()?;
 
     let scene = PrtScene::read(&a.scene).with_context(|| format!("reading scene {}", a.scene.display()))?;
-    let order = scene.transfer.order;
-
-    let first = source.frame(0)?;
-    let (pw, ph) = (first.width, first.height);
-    let spec: MappingSpec = match (&a.mapping, &source) {
-        (_, Source::Synthetic { .. }) => MappingSpec::new(probelight_probe::mapping::MappingKind::Equirect),
-        (Some(m), _) => m.parse()?,
-        (None, _) => MappingSpec::new(guess(pw, ph).with_context(|| {
-            format!("cannot guess the mapping of a {pw}x{ph} probe ({}): pass --mapping", source.name(0))
-        })?),
+    let lighting = a.lighting.config(scene.transfer.order, None)?;
+    let source = crate::source::open(&a.probe, lighting.mapping, (256, 128), 120)?;
+    let frames = source.len().unwrap_or(usize::MAX);
+    let gpu = crate::gpu_choice::headless_gpu("rendering", a.quiet);
+    let (width, height) = a.size.to_u32();
+    let settings = LiveSettings { lighting, specular: a.specular, backdrop, exposure: a.exposure, transfer: 0, scheduling: Scheduling::Overlapped };
+    let parts = PipelineParts {
+        gpu,
+        scenes: vec![scene],
+        source,
+        settings,
+        pacing: Pacing::EveryFrame,
+        size: RenderSize { width, height, supersample: a.supersample },
     };
-    // the CPU lighting stage at full resolution (the separable path for a lat-long)
-    let mut projection = ProjectionStage::new(spec, &frame, pw, ph, order, 1, DownsampleMode::Area)
-        .with_context(|| format!("probe {} as {}", source.name(0), spec.kind))?;
-
-    let ctx = probelight_gpu::GpuContext::new_headless().context("the renderer needs a GPU adapter")?;
-    let settings = RenderSettings { width, height, supersample: a.supersample, specular: a.specular, backdrop };
-    let mut renderer = Renderer::new(&ctx, &scene, settings).with_context(|| format!("preparing {}", a.scene.display()))?;
-    let camera = renderer.camera(&camera_spec);
-
-    let bar = if a.quiet { indicatif::ProgressBar::hidden() } else { indicatif::ProgressBar::new(n_frames as u64) };
-    bar.set_style(
-        indicatif::ProgressStyle::with_template("render [{bar:30}] {pos}/{len} frames  {per_sec}  ETA {eta}")
-            .expect("valid template")
-            .progress_chars("=> "),
-    );
-    let mut plate_loaded = None;
-    let mut first = Some(first);
-    for i in 0..n_frames {
-        let probe = match first.take() {
-            Some(f) => f,
-            None => source.frame(i)?,
-        };
-        if (probe.width, probe.height) != (pw, ph) {
-            bail!(
-                "probe frame {i} ({}) is {}x{} but the sequence started at {pw}x{ph} ({}): all frames must share one size",
-                source.name(i),
-                probe.width,
-                probe.height,
-                source.name(0)
-            );
-        }
-        let sh = projection.project(&probe).with_context(|| format!("projecting {}", source.name(i)))?;
-        renderer.set_lighting(sh);
-        renderer.set_probe_frame(&probe, &spec, &frame)?;
-        if !a.plate.is_empty() {
-            let k = if a.plate.len() == 1 { 0 } else { i };
-            if plate_loaded != Some(k) {
-                let p = &a.plate[k];
-                let plate = probelight_probe::io::read_image(p).with_context(|| format!("reading plate {}", p.display()))?;
-                renderer.set_plate(&plate)?;
-                plate_loaded = Some(k);
-            }
-        }
-        let image = renderer.render(&camera)?;
-        let out = frame_path(&a.output, i);
-        if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
-            std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
-        }
-        match out_kind {
-            OutKind::Exr => write_exr_rgba(&out, &image),
-            OutKind::Png => write_png(&out, &image, &display, backdrop == Backdrop::Transparent),
-        }
-        .with_context(|| format!("writing {}", out.display()))?;
-        bar.inc(1);
-    }
+    let mut p = LivePipeline::new(parts).with_context(|| format!("preparing {}", a.scene.display()))?;
+    let out = OutputSpec { pattern: a.output.clone(), png: !exr, exr, tone };
+    let bar = crate::util::progress_bar(p.source().len(), a.quiet, "render");
+    render_sequence(&mut p, &camera, frames, &out, &Plates(a.plate.clone()), &mut |_, _| bar.inc(1))?;
     bar.finish_and_clear();
     Ok(())
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn frame_patterns() {
-        assert_eq!(frame_path(Path::new("out/f_%04d.exr"), 7), PathBuf::from("out/f_0007.exr"));
-        assert_eq!(frame_path(Path::new("f%d.png"), 12), PathBuf::from("f12.png"));
-        assert_eq!(frame_path(Path::new("single.exr"), 3), PathBuf::from("single.exr"));
-        assert!(!has_pattern(Path::new("100%.png")));
-        assert!(has_pattern(Path::new("a_%3d.png")));
-    }
 }

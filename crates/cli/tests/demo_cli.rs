@@ -37,15 +37,14 @@ fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
-/// Whether a GPU adapter exists (the demo renders on one); `false` skips
-/// locally, and under CI=true the adapter must be there.
+/// Whether a GPU adapter exists (`WGPU_BACKEND` as set for the test
+/// process); `false` skips visibly locally, and under CI=true the adapter
+/// must be there.
 fn have_gpu() -> bool {
-    let ci = matches!(std::env::var("CI").as_deref(), Ok("true") | Ok("1"));
     match probelight_live::gpu::GpuContext::new_headless() {
         Ok(_) => true,
-        Err(e) if ci => panic!("CI=true but no GPU adapter: {e}"),
         Err(e) => {
-            eprintln!("skipping: {e}");
+            probelight_testkit::skip("a GPU adapter", &e.to_string());
             false
         }
     }
@@ -96,6 +95,48 @@ fn headless_demo_renders_deterministic_non_empty_frames() {
     }
 }
 
+/// The headless demo on every path a user's machine may give it: the
+/// default adapter, llvmpipe through GL (no float32 render targets: the
+/// f16 fallback) and no adapter at all (`WGPU_BACKEND=dx12` finds none on
+/// Linux: the CPU renderer). Each says where it rendered, writes its frames,
+/// and the linear EXR frames agree: GPU and CPU renderers shade alike (the
+/// CPU renderer is the GPU renderer's specification) and an f16 target
+/// rounds each value by at most 2⁻¹¹ relative, so the mean absolute
+/// difference stays below 1 % of the mean radiance (edge pixels, where a
+/// rasteriser and a ray tracer may cover a pixel differently, included).
+#[test]
+fn headless_demo_runs_on_gl_and_without_an_adapter() {
+    let cache = tempfile::tempdir().unwrap();
+    let mut frames = Vec::new();
+    for backend in ["vulkan", "gl", "dx12"] {
+        let out = tempfile::tempdir().unwrap();
+        let r = run(bin()
+            .args(["demo", "--headless", "--preview", "--frames", "2", "--size", "160x90", "--exr", "-o"])
+            .arg(out.path())
+            .env("XDG_CACHE_HOME", cache.path())
+            .env("WGPU_BACKEND", backend));
+        let e = stderr(&r);
+        assert!(r.status.success(), "WGPU_BACKEND={backend}: {e}");
+        let on_cpu = e.contains("rendering the demo on the CPU");
+        if backend == "dx12" {
+            assert!(on_cpu && e.contains("no usable GPU adapter"), "says why it renders on the CPU: {e}");
+        } else if on_cpu {
+            probelight_testkit::skip(&format!("a GPU adapter on WGPU_BACKEND={backend}"), &e);
+            continue;
+        }
+        assert_eq!(pngs(out.path()).len(), 2, "{backend}");
+        let img = probelight_live::render::output::read_exr_rgba(&out.path().join("frame_0001.exr")).unwrap();
+        frames.push((backend, img));
+    }
+    let (_, reference) = frames.last().expect("the CPU renderer always runs");
+    let mean = reference.pixels.iter().map(|p| (p[0] + p[1] + p[2]) as f64).sum::<f64>() / (3 * reference.pixels.len()) as f64;
+    for (backend, img) in &frames {
+        let diff = img.pixels.iter().zip(&reference.pixels).map(|(a, b)| (0..3).map(|c| (a[c] - b[c]).abs() as f64).sum::<f64>()).sum::<f64>()
+            / (3 * img.pixels.len()) as f64;
+        assert!(diff < 0.01 * mean, "{backend} vs CPU renderer: mean |diff| {diff} vs mean {mean}");
+    }
+}
+
 #[test]
 fn demo_rejects_bad_options_clearly() {
     let out = tempfile::tempdir().unwrap();
@@ -138,19 +179,24 @@ fn view_opens_a_window_and_presents_frames() {
     let ci = matches!(std::env::var("CI").as_deref(), Ok("true") | Ok("1"));
     let has_xvfb = Command::new("xvfb-run").arg("--help").output().is_ok();
     if !has_xvfb {
-        assert!(!ci, "CI=true but xvfb-run (package xvfb) is missing");
-        eprintln!("skipping: no xvfb-run");
+        probelight_testkit::skip("a virtual display (xvfb-run, package xvfb)", "xvfb-run is not installed");
         return;
     }
+    // the preview demo's shadowed bake, through the demo's own cache
     let cache = tempfile::tempdir().unwrap();
-    let demo = probelight_live::demo::DemoScene::preview()
-        .load_or_bake(probelight_transfer::bake::TransferKind::Shadowed, cache.path(), &mut |_| {})
-        .unwrap();
+    let frames = tempfile::tempdir().unwrap();
+    let r = run(bin()
+        .args(["demo", "--headless", "--preview", "--transfer", "shadowed", "--frames", "1", "--size", "32x18", "-o"])
+        .arg(frames.path())
+        .arg("--cache-dir")
+        .arg(cache.path()));
+    assert!(r.status.success(), "{}", stderr(&r));
+    let prt = std::fs::read_dir(cache.path()).unwrap().map(|e| e.unwrap().path()).find(|p| p.extension().is_some_and(|e| e == "prt")).unwrap();
     // xvfb-run starts the server and runs the binary with DISPLAY set;
     // everything else as the other tests run it (bin()'s environment)
     let mut x = Command::new("xvfb-run");
     x.arg("-a").arg(exe());
-    x.args(["view", demo.path.to_str().unwrap(), "--exit-after", "4", "--size", "320x200", "--specular", "0.2"]);
+    x.args(["view", prt.to_str().unwrap(), "--exit-after", "4", "--size", "320x200", "--specular", "0.2"]);
     for (k, v) in bin().get_envs() {
         match v {
             Some(v) => x.env(k, v),

@@ -39,7 +39,8 @@
 use std::path::PathBuf;
 use std::sync::Arc;
 
-use probelight_live::{LivePipeline, LiveSettings, LiveSource, Pacing, ProjectionBackend, Scheduling, SourceSpec, StageTimings, UploadFormat};
+use probelight_live::lighting::GpuOptions;
+use probelight_live::{Backend as ProjectionBackend, LightingConfig, LivePipeline, LiveSettings, LiveSource, Pacing, PipelineParts, RenderSize, Scheduling, SourceSpec, StageTimings, UploadFormat};
 use probelight_probe::HdrImage;
 use probelight_probe::io::exr::{ExrWriteOptions, WriteCompression, WriteSample};
 use probelight_probe::mapping::{BallCircle, Frame, MappingKind, MappingSpec};
@@ -220,17 +221,18 @@ fn main() -> Result<()> {
             };
             // timestamps only where nothing overlaps anyway (some drivers serialise timed submissions)
             let gpu_timing = a.gpu_timing || scheduling == Scheduling::Serial;
-            let settings = LiveSettings { order: 4, downsample: k, backend: a.backend, scheduling, upload: a.upload, gpu_timing, ..LiveSettings::default() };
-            let mut p = LivePipeline::new(
-                Arc::clone(&ctx),
-                vec![scene.clone()],
-                source,
-                spec,
-                Frame::Default,
-                settings,
-                Pacing::EveryFrame,
-                (a.size.0, a.size.1, 1),
-            )?;
+            let lighting = LightingConfig {
+                mapping: Some(spec),
+                order: 4,
+                downsample: k,
+                backend: a.backend,
+                gpu: GpuOptions { upload: a.upload, timing: gpu_timing, ..GpuOptions::default() },
+                ..LightingConfig::default()
+            };
+            let settings = LiveSettings { lighting, scheduling, ..LiveSettings::default() };
+            let size = RenderSize { width: a.size.0, height: a.size.1, supersample: 1 };
+            let parts = PipelineParts { gpu: Some(Arc::clone(&ctx)), scenes: vec![scene.clone()], source, settings, pacing: Pacing::EveryFrame, size };
+            let mut p = LivePipeline::new(parts)?;
             p.pacer_mut().set_looping(distinct < n);
             let camera = p.camera(&CameraSpec::default());
             let mut sum = StageTimings::default();

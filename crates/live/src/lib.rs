@@ -17,15 +17,12 @@
 //!   window, filter, transfer, `k_s`, backdrop, exposure), rebuilding only
 //!   what depends on the change, and per-stage [`StageTimings`].
 //! * [`headless`] — offline rendering of a whole sequence to PNG / EXR.
-//! * [`demo`] — the built-in procedural demo scene, baked once per
-//!   transfer kind and cached.
 //!
 //! SH conventions (order = bands, index, axes) are
 //! [`probelight_sh`'s](probelight_sh#conventions).
 
 #![deny(rustdoc::broken_intra_doc_links)]
 
-pub mod demo;
 pub mod headless;
 pub mod pacer;
 pub mod pipeline;
@@ -36,7 +33,10 @@ pub use pacer::{Pacer, Pacing, Tick};
 pub use probelight_gpu as gpu;
 /// The renderer crate (re-exported: cameras, backdrops, tone curves).
 pub use probelight_render as render;
-pub use pipeline::{LivePipeline, LiveSettings, ProjectionBackend, Rebuilds, Scheduling, StageTimings, StepOutcome};
+pub use pipeline::{LivePipeline, LiveSettings, PipelineParts, Rebuilds, RenderSize, Scheduling, StageTimings, StepOutcome};
+/// The lighting stage the pipeline runs (re-exported: its configuration is part of [`LiveSettings`]).
+pub use probelight_lighting as lighting;
+pub use probelight_lighting::{Backend, LightingConfig};
 pub use probelight_gpu::UploadFormat;
 pub use source::{LiveSource, SourceFrame, SourceSpec};
 
@@ -54,30 +54,15 @@ pub enum LiveError {
     /// Downsampling.
     #[error(transparent)]
     Downsample(#[from] probelight_probe::downsample::DownsampleError),
-    /// The CPU projector.
+    /// The lighting stage (projection, window, filter, change detector).
     #[error(transparent)]
-    Project(#[from] probelight_project::ProjectError),
-    /// The CPU projection stage.
-    #[error(transparent)]
-    Stage(#[from] probelight_project::stage::StageError),
-    /// SH parameters.
-    #[error(transparent)]
-    Sh(#[from] probelight_sh::ShError),
-    /// A temporal filter.
-    #[error(transparent)]
-    Temporal(#[from] probelight_temporal::TemporalError),
+    Lighting(#[from] probelight_lighting::LightingError),
     /// The GPU projector or device.
     #[error(transparent)]
     Gpu(#[from] probelight_gpu::GpuError),
     /// The renderer.
     #[error(transparent)]
     Render(#[from] probelight_render::RenderError),
-    /// Baking the demo scene.
-    #[error(transparent)]
-    Bake(#[from] probelight_transfer::BakeError),
-    /// Reading or writing a `.prt` file.
-    #[error(transparent)]
-    Prt(#[from] probelight_transfer::PrtError),
     /// A file-system failure on a named path.
     #[error("\"{}\": {source}", path.display())]
     Io {

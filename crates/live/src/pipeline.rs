@@ -4,29 +4,28 @@
 //! Per fresh frame (the [`Pacer`] says which):
 //!
 //! 1. **decode** — taken from the [`LiveSource`]'s decode-ahead thread;
-//! 2. **upload / downsample / project** — on the GPU ([`GpuProjector`]:
-//!    the frame uploaded once, area-exact downsampling by `K`, the compute
-//!    projection, coefficients read back) or on the CPU
-//!    ([`ProjectionStage`]: the disc mask, [`probelight_probe::downsample::downsample`],
-//!    the fastest projector); both compute `L_lm = Σ_p L_p Y_lm(ω_p) Ω_p` with the
-//!    same exact solid angles (the GPU is tested against the CPU in
-//!    `probelight_gpu`);
-//! 3. **filter** — the SH window ([`Window`], against ringing) and the
-//!    streaming temporal filter ([`probelight_temporal`]) at media time
-//!    `t = k / fps`, so dropped frames are seen as a longer time step;
-//! 4. **render** — the PRT renderer ([`Renderer`]): the lighting written,
-//!    the probe image bound (reflections, backdrop: the projector's slot on
-//!    the GPU backend, the renderer's own upload on the CPU backend), the
-//!    scene drawn; its **readback** (headless only) copies the image to the
-//!    CPU.
+//! 2. **light** — the one [`LightingStage`] of `probelight_lighting`
+//!    (shared with every front end): on the GPU (`GpuProjector`: the frame
+//!    uploaded once, area-exact downsampling by `K`, the compute projection,
+//!    coefficients read back) or on the CPU (`ProjectionStage`: the disc
+//!    mask, area-exact downsampling, the fastest projector), then the SH
+//!    window and the streaming temporal filter at media time `t = k / fps`
+//!    (so dropped frames are seen as a longer time step) and, if set, the
+//!    change detector;
+//! 3. **render** — the PRT renderer ([`Renderer`] on the GPU, or
+//!    [`CpuRenderer`] where no GPU adapter could be opened): the lighting
+//!    written, the probe image bound (reflections, backdrop: the
+//!    projector's slot on the GPU backend, the renderer's own upload
+//!    otherwise), the scene drawn; its **readback** (headless only) copies
+//!    the image to the CPU.
 //!
-//! Repeated frames (pipeline ahead of the probe) skip 1–3 and only render
+//! Repeated frames (pipeline ahead of the probe) skip 1–2 and only render
 //! when the camera or a setting changed.
 //!
 //! # Scheduling
 //!
 //! With the GPU backend each frame is uploaded **once**, into a
-//! [`GpuProjector`] frame slot that the projection reads and the renderer
+//! `GpuProjector` frame slot that the projection reads and the renderer
 //! binds for reflections and the backdrop ([`Renderer::set_probe_view`]).
 //! [`Scheduling::Overlapped`] (the default) gives the projector two slots
 //! and works one frame ahead: right after frame `k`'s render is submitted
@@ -40,15 +39,15 @@
 //! [`Scheduling::Serial`] waits for every stage in turn, so that
 //! [`StageTimings`] are the stages' wall-clock times and add up (the
 //! benchmark's per-stage table); overlapped, they are the CPU-side costs
-//! and the stalls ([`StageTimings`]). With [`LiveSettings::gpu_timing`] the
+//! and the stalls ([`StageTimings`]). With `LightingConfig::gpu`'s `timing` the
 //! passes are also timed on the GPU itself (timestamp queries).
 //!
 //! # Live settings
 //!
 //! [`LivePipeline::set_settings`] compares the new [`LiveSettings`] with
 //! the applied ones and rebuilds only what depends on the change
-//! ([`Rebuilds`] counts it): the projector for order, downsampling factor,
-//! backend, scheduling or upload format; the temporal filter (its state
+//! ([`Rebuilds`] counts it): the projector for order, downsampling,
+//! backend, scheduling or upload format ([`LightingStage::reconfigure`]); the temporal filter (its state
 //! reset) for the filter; the renderer for the transfer; nothing for the
 //! window, `k_s`, the backdrop, GPU timing or the exposure. A change of the lighting re-lights the
 //! current frame, any change redraws it, so it shows while paused.
@@ -62,41 +61,28 @@
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
-use probelight_gpu::{GpuContext, GpuProjector, ProjectorConfig, UploadFormat};
-use probelight_probe::mapping::{Frame, MappingSpec};
+use probelight_gpu::GpuContext;
+use probelight_lighting::{Backend, LightingConfig, LightingStage, Pending, ResolvedBackend, Wait};
 use probelight_probe::HdrImage;
-use probelight_project::stage::ProjectionStage;
-use probelight_render::{Backdrop, Camera, CameraSpec, RenderSettings, Renderer};
-use probelight_sh::{RadianceSh, Window};
-use probelight_temporal::{FilterSpec, TemporalFilter};
+use probelight_render::{Backdrop, Camera, CameraSpec, CpuRenderer, RenderSettings, Renderer, RgbaImage};
+use probelight_sh::RadianceSh;
 use probelight_transfer::PrtScene;
 
 use crate::pacer::{Pacer, Pacing, Tick};
 use crate::source::{LiveSource, SourceFrame};
 use crate::LiveError;
 
-/// Where the SH projection runs.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum ProjectionBackend {
-    /// Compute shaders ([`GpuProjector`]).
-    #[default]
-    Gpu,
-    /// The CPU projection stage ([`ProjectionStage`]: SIMD, rayon).
-    Cpu,
-}
-
 /// The settings a user changes while the pipeline runs.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LiveSettings {
-    /// SH order (bands) of the projection, `1 ..= 8`; bands beyond the
-    /// baked transfer's order are ignored by the renderer.
-    pub order: usize,
-    /// Downsampling factor `K ≥ 1` before projection.
-    pub downsample: usize,
-    /// SH window.
-    pub window: Window,
-    /// Streaming temporal filter.
-    pub filter: FilterSpec,
+    /// The lighting stage: mapping, frame, SH order (`1 ..= 8`; bands
+    /// beyond the baked transfer's order are ignored by the renderer),
+    /// downsampling, window, streaming temporal filter, change detector,
+    /// projection backend and GPU upload format / timing. The pipeline
+    /// sets the GPU frame slots from [`LiveSettings::scheduling`], and
+    /// resolves [`Backend::Auto`] when it is built: the applied settings
+    /// ([`LivePipeline::settings`]) name the backend in use.
+    pub lighting: LightingConfig,
     /// Index of the transfer ([`LivePipeline::scenes`]) rendered.
     pub transfer: usize,
     /// Specular weight `k_s`.
@@ -105,19 +91,8 @@ pub struct LiveSettings {
     pub backdrop: Backdrop,
     /// Exposure (stops) for display and PNG output.
     pub exposure: f32,
-    /// Projection backend.
-    pub backend: ProjectionBackend,
     /// How consecutive frames are scheduled (module docs).
     pub scheduling: Scheduling,
-    /// Texel format of the frame upload (GPU backend): f32 is exact, f16
-    /// halves the bytes per frame (texels rounded to 11 significant bits,
-    /// clamped at ±65504; [`UploadFormat`]).
-    pub upload: UploadFormat,
-    /// GPU timestamps of the passes ([`StageTimings::gpu_project`] …; where
-    /// the adapter has timestamp queries). Off by default: some drivers
-    /// (lavapipe) serialise submissions that write timestamps, which
-    /// defeats the overlap.
-    pub gpu_timing: bool,
 }
 
 /// How the stages of consecutive frames are scheduled (module docs,
@@ -136,18 +111,12 @@ pub enum Scheduling {
 impl Default for LiveSettings {
     fn default() -> Self {
         LiveSettings {
-            order: 4,
-            downsample: 1,
-            window: Window::None,
-            filter: FilterSpec::None,
+            lighting: LightingConfig::default(),
             transfer: 0,
             specular: 0.0,
             backdrop: Backdrop::Environment,
             exposure: 0.0,
-            backend: ProjectionBackend::Gpu,
             scheduling: Scheduling::Overlapped,
-            upload: UploadFormat::F32,
-            gpu_timing: false,
         }
     }
 }
@@ -184,7 +153,7 @@ pub struct StageTimings {
     /// Copying the rendered image to the CPU (headless output only).
     pub readback: f64,
     /// GPU time of the downsampling pass (timestamp queries, with
-    /// [`LiveSettings::gpu_timing`]; 0 without it, when the adapter has
+    /// `LightingConfig::gpu.timing`; 0 without it, when the adapter has
     /// none, for the CPU backend, or at K = 1).
     pub gpu_downsample: f64,
     /// GPU time of the projection passes (timestamps, as above).
@@ -264,38 +233,22 @@ pub struct StepOutcome {
     pub rendered: bool,
 }
 
-/// The CPU backend: [`ProjectionStage`] (mask, area-exact downsampling,
-/// the fastest projector), timed in its two halves.
-struct CpuProjection(ProjectionStage);
-
-impl CpuProjection {
-    fn new(config: ProjectorConfig) -> Result<Self, LiveError> {
-        Ok(CpuProjection(config.cpu_stage()?))
-    }
-
-    /// (coefficients, downsample ms, project ms)
-    fn project(&mut self, image: &HdrImage) -> Result<(RadianceSh, f64, f64), LiveError> {
-        let t0 = Instant::now();
-        let prepared = self.0.prepare(image)?;
-        let t1 = Instant::now();
-        let sh = prepared.project()?.clone();
-        Ok((sh, ms(t1 - t0), ms(t1.elapsed())))
-    }
+/// The renderer: on the GPU, or the CPU renderer where no GPU adapter
+/// could be opened (the same shading, reflections, backdrop and shadow
+/// catcher; `probelight_render::cpu`).
+enum Draw {
+    Gpu(Box<Renderer>),
+    Cpu { renderer: Box<CpuRenderer>, image: Option<RgbaImage> },
 }
 
-enum Projection {
-    Gpu(Box<GpuProjector>),
-    Cpu(Box<CpuProjection>),
-}
-
-/// A frame handed to the projection: its coefficients are ready (CPU,
+/// A frame handed to the lighting stage, its coefficients ready (CPU,
 /// serial) or being computed in its GPU slot.
 struct InFlight {
     index: usize,
     image: Arc<HdrImage>,
-    slot: usize,
-    timings: StageTimings,
-    ready: Option<RadianceSh>,
+    pending: Pending,
+    decode_ms: f64,
+    wait_ms: f64,
 }
 
 /// The frame lit now, and the projector slot holding its texture.
@@ -305,19 +258,44 @@ struct Current {
     slot: usize,
 }
 
+/// What a [`LivePipeline`] is built from.
+pub struct PipelineParts {
+    /// The GPU context for projection and rendering; `None` renders on the
+    /// CPU (no adapter) and projects there.
+    pub gpu: Option<Arc<GpuContext>>,
+    /// The switchable transfers (at least one; [`LiveSettings::transfer`] picks).
+    pub scenes: Vec<PrtScene>,
+    /// The probe frames.
+    pub source: LiveSource,
+    /// The settings to start with.
+    pub settings: LiveSettings,
+    /// Real time (drop/repeat) or every frame once.
+    pub pacing: Pacing,
+    /// The render target: `width × height` pixels supersampled by `supersample` per axis.
+    pub size: RenderSize,
+}
+
+/// A render target size.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct RenderSize {
+    /// Width in pixels.
+    pub width: u32,
+    /// Height in pixels.
+    pub height: u32,
+    /// Supersampling factor per axis.
+    pub supersample: u32,
+}
+
 /// The live pipeline (module docs).
 pub struct LivePipeline {
-    ctx: Arc<GpuContext>,
+    ctx: Option<Arc<GpuContext>>,
     scenes: Vec<PrtScene>,
     source: LiveSource,
     pacer: Pacer,
-    spec: MappingSpec,
-    probe_frame: Frame,
     settings: LiveSettings,
-    projection: Projection,
-    filter: Box<dyn TemporalFilter>,
-    renderer: Renderer,
-    size: (u32, u32, u32),
+    stage: LightingStage,
+    draw: Draw,
+    size: RenderSize,
     current: Option<Current>,
     inflight: Option<InFlight>,
     lighting: RadianceSh,
@@ -336,46 +314,38 @@ fn ms(d: Duration) -> f64 {
 }
 
 impl LivePipeline {
-    /// Builds the pipeline: `scenes` are the switchable transfers (at least
-    /// one; [`LiveSettings::transfer`] picks), `spec`/`probe_frame` the probe's
-    /// mapping, the render target `width × height` supersampled by
-    /// `supersample` per axis.
-    #[allow(clippy::too_many_arguments)]
-    pub fn new(
-        ctx: Arc<GpuContext>,
-        scenes: Vec<PrtScene>,
-        source: LiveSource,
-        spec: MappingSpec,
-        probe_frame: Frame,
-        settings: LiveSettings,
-        pacing: Pacing,
-        (width, height, supersample): (u32, u32, u32),
-    ) -> Result<Self, LiveError> {
+    /// Builds the pipeline ([`PipelineParts`]).
+    pub fn new(parts: PipelineParts) -> Result<Self, LiveError> {
+        let PipelineParts { gpu, scenes, source, mut settings, pacing, size } = parts;
         if scenes.is_empty() {
             return Err(LiveError::BadSetting("the live pipeline needs at least one baked scene".into()));
         }
         check(&settings, scenes.len())?;
         let (w, h) = source.size();
-        // validate the mapping against the frame size with the CPU's rules
-        spec.build(w, h, &probe_frame)?;
+        let mut config = stage_config(&settings);
+        // a source that knows its mapping (the synthetic lat-long) gives it
+        if config.mapping.is_none() {
+            config.mapping = source.mapping();
+        }
+        let stage = LightingStage::new(config, (w, h), gpu.clone())?;
+        settings.lighting.mapping = Some(stage.mapping());
+        settings.lighting.backend = match stage.backend() {
+            ResolvedBackend::Cpu => Backend::Cpu,
+            ResolvedBackend::Gpu => Backend::Gpu,
+        };
         let epoch = Instant::now();
         let pacer = Pacer::new(source.fps(), source.len(), pacing, Duration::ZERO);
-        let projection = build_projection(&ctx, &settings, spec, probe_frame, (w, h))?;
-        let filter = settings.filter.streaming()?;
-        let renderer = build_renderer(&ctx, &scenes[settings.transfer], &settings, (width, height, supersample))?;
+        let draw = build_draw(gpu.as_deref(), &scenes[settings.transfer], &settings, size)?;
         Ok(LivePipeline {
-            lighting: RadianceSh::zeros(settings.order),
-            ctx,
+            lighting: RadianceSh::zeros(settings.lighting.order),
+            ctx: gpu,
             scenes,
             source,
             pacer,
-            spec,
-            probe_frame,
             settings,
-            projection,
-            filter,
-            renderer,
-            size: (width, height, supersample),
+            stage,
+            draw,
+            size,
             current: None,
             inflight: None,
             timings: StageTimings::default(),
@@ -392,9 +362,9 @@ impl LivePipeline {
         self.epoch.elapsed()
     }
 
-    /// The GPU context.
-    pub fn context(&self) -> &Arc<GpuContext> {
-        &self.ctx
+    /// The GPU context (`None`: rendering and projecting on the CPU).
+    pub fn context(&self) -> Option<&Arc<GpuContext>> {
+        self.ctx.as_ref()
     }
 
     /// The switchable scenes.
@@ -417,9 +387,14 @@ impl LivePipeline {
         &self.pacer
     }
 
-    /// The applied settings.
+    /// The applied settings (the backend resolved, the mapping known).
     pub fn settings(&self) -> &LiveSettings {
         &self.settings
+    }
+
+    /// The lighting stage.
+    pub fn lighting_stage(&self) -> &LightingStage {
+        &self.stage
     }
 
     /// Timings of the last processed frame.
@@ -448,51 +423,89 @@ impl LivePipeline {
         self.inflight.as_ref().map(|f| f.index)
     }
 
-    /// The renderer (its target texture is the rendered frame).
-    pub fn renderer(&self) -> &Renderer {
-        &self.renderer
+    /// The GPU renderer (its target texture is the rendered frame); `None`
+    /// when rendering on the CPU.
+    pub fn renderer(&self) -> Option<&Renderer> {
+        match &self.draw {
+            Draw::Gpu(r) => Some(r),
+            Draw::Cpu { .. } => None,
+        }
+    }
+
+    /// Whether frames are rendered on the CPU (no GPU adapter).
+    pub fn renders_on_cpu(&self) -> bool {
+        matches!(self.draw, Draw::Cpu { .. })
     }
 
     /// The camera `spec` gives for the current scene and output size.
     pub fn camera(&self, spec: &CameraSpec) -> Camera {
-        self.renderer.camera(spec)
+        match &self.draw {
+            Draw::Gpu(r) => r.camera(spec),
+            Draw::Cpu { renderer, .. } => renderer.camera(spec),
+        }
+    }
+
+    /// Sets the background plate ([`Backdrop::Plate`]).
+    pub fn set_plate(&mut self, plate: &HdrImage) -> Result<(), LiveError> {
+        match &mut self.draw {
+            Draw::Gpu(r) => r.set_plate(plate)?,
+            Draw::Cpu { renderer, .. } => renderer.set_plate(plate)?,
+        }
+        self.redraw = true;
+        Ok(())
     }
 
     /// Applies new settings, rebuilding only what depends on the change
     /// (module docs); the current frame is re-lit or redrawn on the next
     /// step.
-    pub fn set_settings(&mut self, new: LiveSettings) -> Result<(), LiveError> {
+    pub fn set_settings(&mut self, mut new: LiveSettings) -> Result<(), LiveError> {
         check(&new, self.scenes.len())?;
+        if new.lighting.mapping.is_none() {
+            new.lighting.mapping = self.settings.lighting.mapping;
+        }
         let old = self.settings.clone();
-        let projector_key = |s: &LiveSettings| (s.order, s.downsample, s.backend, s.scheduling, s.upload);
-        if projector_key(&new) != projector_key(&old) {
-            self.projection = build_projection(&self.ctx, &new, self.spec, self.probe_frame, self.source.size())?;
-            self.rebuilds.projector += 1;
-            // its slots went with the old projector; the renderer must not
-            // keep their textures alive either
-            self.inflight = None;
-            self.renderer.forget_probe_views();
-            self.relight = true;
-        }
-        if new.filter != old.filter {
-            self.filter = new.filter.streaming()?;
-            self.rebuilds.filter += 1;
-            self.relight = true;
-        }
-        if new.window != old.window {
-            self.relight = true;
+        let config = stage_config(&new);
+        if config != *self.stage.config() {
+            // a frame in flight belongs to the projector about to change
+            if let Some(f) = self.inflight.take() {
+                self.stage.discard(f.pending)?;
+            }
+            let rebuilt = self.stage.reconfigure(config)?;
+            if rebuilt.projector {
+                self.rebuilds.projector += 1;
+                // its slots went with the old projector; the renderer must
+                // not keep their textures alive either
+                if let Draw::Gpu(r) = &mut self.draw {
+                    r.forget_probe_views();
+                }
+            }
+            if rebuilt.filter {
+                self.rebuilds.filter += 1;
+            }
+            if new.lighting.window != old.lighting.window || rebuilt.projector || rebuilt.filter {
+                self.relight = true;
+            }
+            new.lighting.backend = match self.stage.backend() {
+                ResolvedBackend::Cpu => Backend::Cpu,
+                ResolvedBackend::Gpu => Backend::Gpu,
+            };
         }
         if new.transfer != old.transfer {
-            self.renderer = build_renderer(&self.ctx, &self.scenes[new.transfer], &new, self.size)?;
+            self.draw = build_draw(self.ctx.as_deref(), &self.scenes[new.transfer], &new, self.size)?;
             self.rebuilds.renderer += 1;
             self.restore_renderer()?;
         }
-        self.renderer.set_specular(new.specular)?;
-        self.renderer.set_backdrop(new.backdrop);
-        if new.gpu_timing != old.gpu_timing {
-            self.renderer.set_timing(&self.ctx, new.gpu_timing);
-            if let Projection::Gpu(p) = &mut self.projection {
-                p.set_timing(&self.ctx, new.gpu_timing);
+        match &mut self.draw {
+            Draw::Gpu(r) => {
+                r.set_specular(new.specular)?;
+                r.set_backdrop(new.backdrop);
+                if let Some(ctx) = &self.ctx {
+                    r.set_timing(ctx, new.lighting.gpu.timing);
+                }
+            }
+            Draw::Cpu { renderer, .. } => {
+                renderer.set_specular(new.specular)?;
+                renderer.set_backdrop(new.backdrop);
             }
         }
         if new != old {
@@ -503,10 +516,10 @@ impl LivePipeline {
     }
 
     /// Changes the render size (a viewer's window was resized).
-    pub fn set_render_size(&mut self, width: u32, height: u32, supersample: u32) -> Result<(), LiveError> {
-        if (width, height, supersample) != self.size {
-            self.size = (width, height, supersample);
-            self.renderer = build_renderer(&self.ctx, &self.scenes[self.settings.transfer], &self.settings, self.size)?;
+    pub fn set_render_size(&mut self, size: RenderSize) -> Result<(), LiveError> {
+        if size != self.size {
+            self.size = size;
+            self.draw = build_draw(self.ctx.as_deref(), &self.scenes[self.settings.transfer], &self.settings, self.size)?;
             self.rebuilds.renderer += 1;
             self.restore_renderer()?;
             self.redraw = true;
@@ -516,13 +529,24 @@ impl LivePipeline {
 
     /// Gives a new renderer the current lighting and probe.
     fn restore_renderer(&mut self) -> Result<(), LiveError> {
-        self.renderer.set_lighting(&self.lighting);
-        if let Some(c) = &self.current {
-            match &self.projection {
-                Projection::Gpu(p) if c.slot < p.slots() => self.renderer.set_probe_view(p.frame_view(c.slot), p.mapping_uniform()),
-                // the projector was rebuilt too: re-lit before the next draw
-                Projection::Gpu(_) => self.relight = true,
-                Projection::Cpu(_) => self.renderer.set_probe_frame(&c.image, &self.spec, &self.probe_frame)?,
+        let Some(c) = &self.current else {
+            return Ok(());
+        };
+        let spec = self.stage.mapping();
+        let frame = self.stage.config().frame;
+        match &mut self.draw {
+            Draw::Gpu(r) => {
+                r.set_lighting(&self.lighting);
+                match self.stage.gpu_projector() {
+                    Some(p) if c.slot < p.slots() => r.set_probe_view(p.frame_view(c.slot), p.mapping_uniform()),
+                    // the projector was rebuilt too: re-lit before the next draw
+                    Some(_) => self.relight = true,
+                    None => r.set_probe_frame(&c.image, &spec, &frame)?,
+                }
+            }
+            Draw::Cpu { renderer, .. } => {
+                renderer.set_lighting(&self.lighting);
+                renderer.set_probe_frame_shared(Arc::clone(&c.image), &spec, &frame)?;
             }
         }
         Ok(())
@@ -531,7 +555,7 @@ impl LivePipeline {
     /// One iteration at wall time `now` ([`now`](Self::now)): asks the pacer
     /// which frame is due, lights it if it is new (or the lighting settings
     /// changed), draws the scene with `camera` if anything changed, and
-    /// (overlapped) starts the next frame. The image stays in
+    /// (overlapped) starts the next frame. On the GPU the image stays in
     /// [`Renderer::target`]; [`read_back`](Self::read_back) copies it.
     pub fn step(&mut self, now: Duration, camera: &Camera) -> Result<StepOutcome, LiveError> {
         let tick = self.pacer.tick(now);
@@ -541,7 +565,7 @@ impl LivePipeline {
                 Some(f) if f.index == tick.index => f,
                 stale => {
                     if let Some(f) = stale {
-                        self.discard(f)?;
+                        self.stage.discard(f.pending)?;
                     }
                     let looping = self.pacer.looping();
                     let frame = self.source.fetch(tick.index, looping)?;
@@ -553,10 +577,7 @@ impl LivePipeline {
             lit = true;
         } else if self.relight {
             if let Some(c) = self.current.take() {
-                let slot = match &self.projection {
-                    Projection::Gpu(p) => c.slot.min(p.slots() - 1),
-                    Projection::Cpu(_) => 0,
-                };
+                let slot = c.slot.min(self.stage.slots() - 1);
                 let frame = SourceFrame { index: c.index, name: String::new(), image: c.image, decode_ms: 0.0, wait_ms: 0.0 };
                 let f = self.start(frame, slot)?;
                 self.finish(f)?;
@@ -567,9 +588,16 @@ impl LivePipeline {
         let rendered = lit || self.redraw || self.last_camera.as_ref() != Some(camera);
         if rendered {
             let t = Instant::now();
-            self.renderer.render_to_texture(camera);
-            if !self.overlapped() {
-                self.ctx.wait_idle()?;
+            match &mut self.draw {
+                Draw::Gpu(r) => {
+                    r.render_to_texture(camera);
+                    if !(self.settings.scheduling == Scheduling::Overlapped && self.stage.backend() == ResolvedBackend::Gpu) {
+                        if let Some(ctx) = &self.ctx {
+                            ctx.wait_idle()?;
+                        }
+                    }
+                }
+                Draw::Cpu { renderer, image } => *image = Some(renderer.render(camera)),
             }
             self.timings.render = ms(t.elapsed());
             self.last_camera = Some(*camera);
@@ -583,33 +611,38 @@ impl LivePipeline {
     }
 
     /// Copies the last rendered image to the CPU (linear RGB + coverage).
-    pub fn read_back(&mut self) -> Result<probelight_render::RgbaImage, LiveError> {
+    pub fn read_back(&mut self) -> Result<RgbaImage, LiveError> {
         let t = Instant::now();
-        let img = self.renderer.read_back_rgba_f32()?;
+        let img = match &self.draw {
+            Draw::Gpu(r) => r.read_back_rgba_f32()?,
+            Draw::Cpu { image, .. } => {
+                image.clone().ok_or_else(|| LiveError::BadSetting("read_back before the first rendered frame".into()))?
+            }
+        };
         self.timings.readback = ms(t.elapsed());
         Ok(img)
     }
 
     /// The latest GPU timestamps (without waiting).
     fn collect_gpu_times(&mut self) -> Result<(), LiveError> {
-        if let Projection::Gpu(p) = &mut self.projection {
-            let (d, pr) = p.gpu_times(&self.ctx)?;
-            self.timings.gpu_downsample = if self.settings.downsample > 1 { d.unwrap_or(0.0) } else { 0.0 };
-            self.timings.gpu_project = pr.unwrap_or(0.0);
+        let (d, pr) = self.stage.gpu_times()?;
+        self.timings.gpu_downsample = if self.settings.lighting.downsample > 1 { d.unwrap_or(0.0) } else { 0.0 };
+        self.timings.gpu_project = pr.unwrap_or(0.0);
+        if let (Draw::Gpu(r), Some(ctx)) = (&mut self.draw, &self.ctx) {
+            self.timings.gpu_render = r.gpu_render_ms(ctx)?.unwrap_or(0.0);
         }
-        self.timings.gpu_render = self.renderer.gpu_render_ms(&self.ctx)?.unwrap_or(0.0);
         Ok(())
     }
 
     fn overlapped(&self) -> bool {
-        self.settings.scheduling == Scheduling::Overlapped && matches!(self.projection, Projection::Gpu(_))
+        self.settings.scheduling == Scheduling::Overlapped && self.stage.backend() == ResolvedBackend::Gpu
     }
 
     /// A projector slot not holding the current frame.
     fn free_slot(&self) -> usize {
-        match (&self.projection, &self.current) {
-            (Projection::Gpu(p), Some(c)) => (c.slot + 1) % p.slots(),
-            _ => 0,
+        match &self.current {
+            Some(c) => (c.slot + 1) % self.stage.slots(),
+            None => 0,
         }
     }
 
@@ -634,91 +667,76 @@ impl LivePipeline {
         Ok(())
     }
 
-    /// Drops a frame the pacer skipped (collecting its coefficients so
-    /// that its slot is free again).
-    fn discard(&mut self, f: InFlight) -> Result<(), LiveError> {
-        if let (Projection::Gpu(p), None) = (&mut self.projection, &f.ready) {
-            p.read_coefficients(&self.ctx, f.slot)?;
-        }
-        Ok(())
-    }
-
-    /// Hands `frame` to the projection in `slot`: overlapped, uploaded and
-    /// submitted; otherwise projected at once.
+    /// Hands `frame` to the lighting stage in `slot`: overlapped, uploaded
+    /// and submitted; otherwise projected at once.
     fn start(&mut self, frame: SourceFrame, slot: usize) -> Result<InFlight, LiveError> {
         let (got, expected) = ((frame.image.width, frame.image.height), self.source.size());
         if got != expected {
             return Err(LiveError::FrameSize { name: frame.name, got, expected });
         }
-        let overlapped = self.overlapped();
-        let mut t = StageTimings { overlapped, decode: frame.decode_ms, wait: frame.wait_ms, ..StageTimings::default() };
-        let image = frame.image;
-        let ready = match &mut self.projection {
-            Projection::Gpu(p) if overlapped => {
-                let t0 = Instant::now();
-                p.upload(&self.ctx, slot, &image)?;
-                p.submit(&self.ctx, slot)?;
-                t.upload = ms(t0.elapsed());
-                None
-            }
-            Projection::Gpu(p) => {
-                let (sh, st) = p.project_timed(&self.ctx, slot, &image)?;
-                t.upload = st.upload_ms;
-                t.downsample = st.downsample_ms;
-                t.project = st.project_ms + st.readback_ms;
-                Some(sh)
-            }
-            Projection::Cpu(p) => {
-                let (sh, d, pr) = p.project(&image)?;
-                t.downsample = d;
-                t.project = pr;
-                Some(sh)
-            }
-        };
-        Ok(InFlight { index: frame.index, image, slot, timings: t, ready })
+        let wait = if self.overlapped() { Wait::Async } else { Wait::Stages };
+        let pending = self.stage.submit(slot, &frame.image, wait)?;
+        Ok(InFlight { index: frame.index, image: frame.image, pending, decode_ms: frame.decode_ms, wait_ms: frame.wait_ms })
     }
 
     /// Lights a started frame: its coefficients (waiting for its own
     /// projection only), window, filter, lighting and probe to the renderer.
     fn finish(&mut self, f: InFlight) -> Result<(), LiveError> {
-        let mut t = f.timings;
-        let sh = match (f.ready, &mut self.projection) {
-            (Some(sh), _) => sh,
-            (None, Projection::Gpu(p)) => {
-                let t0 = Instant::now();
-                let sh = p.read_coefficients(&self.ctx, f.slot)?;
-                t.project = ms(t0.elapsed());
-                sh
-            }
-            (None, Projection::Cpu(_)) => unreachable!("the CPU projection finishes in start"),
-        };
-        let t0 = Instant::now();
-        let windowed = self.settings.window.apply(&sh);
         let time = f.index as f64 / self.source.fps();
-        let filtered = RadianceSh::from_vec(self.filter.push(time, windowed.coeffs()).to_vec())?;
-        t.filter = ms(t0.elapsed());
+        let lit = self.stage.complete(f.pending, time)?;
+        let lt = lit.timings;
+        let mut t = StageTimings {
+            overlapped: self.overlapped(),
+            decode: f.decode_ms,
+            wait: f.wait_ms,
+            upload: lt.upload,
+            downsample: lt.downsample,
+            project: lt.project + lt.detect,
+            filter: lt.filter,
+            ..StageTimings::default()
+        };
         let t1 = Instant::now();
-        self.renderer.set_lighting(&filtered);
-        match &self.projection {
-            Projection::Gpu(p) => self.renderer.set_probe_view(p.frame_view(f.slot), p.mapping_uniform()),
-            Projection::Cpu(_) => {
-                self.renderer.set_probe_frame(&f.image, &self.spec, &self.probe_frame)?;
-                self.ctx.wait_idle()?;
-                t.upload += ms(t1.elapsed());
+        let spec = self.stage.mapping();
+        let frame = self.stage.config().frame;
+        match &mut self.draw {
+            Draw::Gpu(r) => {
+                r.set_lighting(&lit.lighting);
+                match self.stage.gpu_projector() {
+                    Some(p) => r.set_probe_view(p.frame_view(lit.slot), p.mapping_uniform()),
+                    None => {
+                        r.set_probe_frame(&f.image, &spec, &frame)?;
+                        if let Some(ctx) = &self.ctx {
+                            ctx.wait_idle()?;
+                        }
+                        t.upload += ms(t1.elapsed());
+                    }
+                }
+            }
+            Draw::Cpu { renderer, .. } => {
+                renderer.set_lighting(&lit.lighting);
+                renderer.set_probe_frame_shared(Arc::clone(&f.image), &spec, &frame)?;
             }
         }
-        self.lighting = filtered;
-        self.current = Some(Current { index: f.index, image: f.image, slot: f.slot });
+        self.lighting = lit.lighting;
+        self.current = Some(Current { index: f.index, image: f.image, slot: lit.slot });
         self.timings = t;
         Ok(())
     }
 }
 
+/// The lighting stage's configuration for `s`: two GPU frame slots when
+/// overlapped (module docs, "Scheduling"), one otherwise.
+fn stage_config(s: &LiveSettings) -> LightingConfig {
+    let mut c = s.lighting.clone();
+    c.gpu.slots = if s.scheduling == Scheduling::Overlapped { 2 } else { 1 };
+    c
+}
+
 fn check(s: &LiveSettings, scenes: usize) -> Result<(), LiveError> {
-    if !(1..=probelight_gpu::project::MAX_GPU_ORDER).contains(&s.order) {
-        return Err(LiveError::BadSetting(format!("SH order {} is out of range 1 ..= 8", s.order)));
+    if !(1..=probelight_gpu::project::MAX_GPU_ORDER).contains(&s.lighting.order) {
+        return Err(LiveError::BadSetting(format!("SH order {} is out of range 1 ..= 8", s.lighting.order)));
     }
-    if s.downsample == 0 {
+    if s.lighting.downsample == 0 {
         return Err(LiveError::BadSetting("the downsampling factor must be at least 1".into()));
     }
     if s.transfer >= scenes {
@@ -730,37 +748,21 @@ fn check(s: &LiveSettings, scenes: usize) -> Result<(), LiveError> {
     if !s.exposure.is_finite() {
         return Err(LiveError::BadSetting("the exposure must be a finite number of stops".into()));
     }
-    if !s.filter.is_streaming() {
-        return Err(LiveError::BadSetting(format!("the {} filter needs the whole sequence: it cannot run live", s.filter)));
+    if !s.lighting.filter.is_streaming() {
+        return Err(LiveError::BadSetting(format!("the {} filter needs the whole sequence: it cannot run live", s.lighting.filter)));
     }
     Ok(())
 }
 
-fn build_projection(
-    ctx: &GpuContext,
-    s: &LiveSettings,
-    spec: MappingSpec,
-    frame: Frame,
-    (w, h): (usize, usize),
-) -> Result<Projection, LiveError> {
-    let slots = if s.scheduling == Scheduling::Overlapped { 2 } else { 1 };
-    let config = ProjectorConfig { spec, frame, width: w, height: h, order: s.order, downsample: s.downsample, upload: s.upload, slots };
-    if config.projected_size().0 < 2 || config.projected_size().1 < 1 {
-        return Err(LiveError::BadSetting(format!("downsampling a {w}x{h} probe by {} leaves nothing to project", s.downsample)));
-    }
-    Ok(match s.backend {
-        ProjectionBackend::Gpu => {
-            let mut p = GpuProjector::new(ctx, config)?;
-            p.set_timing(ctx, s.gpu_timing);
-            Projection::Gpu(Box::new(p))
+fn build_draw(ctx: Option<&GpuContext>, scene: &PrtScene, s: &LiveSettings, size: RenderSize) -> Result<Draw, LiveError> {
+    let settings =
+        RenderSettings { width: size.width, height: size.height, supersample: size.supersample, specular: s.specular, backdrop: s.backdrop };
+    Ok(match ctx {
+        Some(ctx) => {
+            let mut r = Renderer::new(ctx, scene, settings)?;
+            r.set_timing(ctx, s.lighting.gpu.timing);
+            Draw::Gpu(Box::new(r))
         }
-        ProjectionBackend::Cpu => Projection::Cpu(Box::new(CpuProjection::new(config)?)),
+        None => Draw::Cpu { renderer: Box::new(CpuRenderer::new(scene, settings)?), image: None },
     })
-}
-
-fn build_renderer(ctx: &GpuContext, scene: &PrtScene, s: &LiveSettings, (width, height, supersample): (u32, u32, u32)) -> Result<Renderer, LiveError> {
-    let settings = RenderSettings { width, height, supersample, specular: s.specular, backdrop: s.backdrop };
-    let mut r = Renderer::new(ctx, scene, settings)?;
-    r.set_timing(ctx, s.gpu_timing);
-    Ok(r)
 }

@@ -2,13 +2,18 @@
 //! frames, backend agreement, live settings. Skips locally without an
 //! adapter; under `CI=true` a missing adapter fails ([`test_context`]).
 
+mod common;
+
 use std::sync::Arc;
 
 use probelight_gpu::test_context;
-use probelight_live::demo::DemoScene;
 use probelight_live::headless::{coverage, render_sequence, OutputSpec};
-use probelight_live::{LivePipeline, Rebuilds as LiveRebuilds, LiveSettings, LiveSource, Pacing, ProjectionBackend, Scheduling, SourceSpec, UploadFormat};
-use probelight_probe::mapping::{Frame, MappingKind, MappingSpec};
+use probelight_live::lighting::GpuOptions;
+use probelight_live::{
+    Backend, LightingConfig, LivePipeline, LiveSettings, LiveSource, Pacing, PipelineParts, Rebuilds as LiveRebuilds, RenderSize, Scheduling,
+    SourceSpec, UploadFormat,
+};
+use probelight_probe::mapping::{MappingKind, MappingSpec};
 use probelight_probe::synth::SynthParams;
 use probelight_render::{Backdrop, CameraSpec, ToneCurve};
 use probelight_sh::Window;
@@ -21,61 +26,49 @@ fn synth_source(frames: usize) -> LiveSource {
     LiveSource::open(SourceSpec::Synthetic { params, width: 128, height: 64 }).unwrap()
 }
 
+/// Settings with the projection on the GPU (`Backend::Auto` would pick the
+/// CPU on lavapipe) and `f` applied to the lighting configuration.
+fn on_gpu(f: impl FnOnce(&mut LightingConfig)) -> LiveSettings {
+    let mut lighting = LightingConfig { backend: Backend::Gpu, ..LightingConfig::default() };
+    f(&mut lighting);
+    LiveSettings { lighting, ..LiveSettings::default() }
+}
+
+fn size(width: u32, height: u32) -> RenderSize {
+    RenderSize { width, height, supersample: 1 }
+}
+
 fn pipeline(ctx: &Arc<probelight_gpu::GpuContext>, scenes: Vec<PrtScene>, settings: LiveSettings, frames: usize) -> LivePipeline {
-    LivePipeline::new(
-        Arc::clone(ctx),
-        scenes,
-        synth_source(frames),
-        MappingSpec::new(MappingKind::Equirect),
-        Frame::Default,
-        settings,
-        Pacing::EveryFrame,
-        (160, 90, 1),
-    )
-    .unwrap()
+    let parts = PipelineParts { gpu: Some(Arc::clone(ctx)), scenes, source: synth_source(frames), settings, pacing: Pacing::EveryFrame, size: size(160, 90) };
+    LivePipeline::new(parts).unwrap()
 }
 
-/// The test adapter and the preview demo scene baked with `kind` (in a
-/// temporary cache); `None` without an adapter (outside CI).
-fn gpu_and_demo(kind: TransferKind) -> Option<(Arc<probelight_gpu::GpuContext>, PrtScene)> {
+/// The test adapter and the test scene baked with `kind`; `None` without
+/// an adapter (outside CI).
+fn gpu_and_scene(kind: TransferKind) -> Option<(Arc<probelight_gpu::GpuContext>, PrtScene)> {
     let ctx = Arc::new(test_context()?);
-    let cache = tempfile::tempdir().unwrap();
-    Some((ctx, demo_scene(cache.path(), kind)))
+    Some((ctx, common::scene(kind)))
 }
 
-/// The preview demo bake, cached in `dir`.
-fn demo_scene(dir: &std::path::Path, kind: TransferKind) -> PrtScene {
-    DemoScene::preview().load_or_bake(kind, dir, &mut |_| {}).unwrap().scene
-}
-
-/// Headless demo frames: the scene covers a good part of the frame (not all
-/// backdrop), the frames change over the sequence, and two runs from a
-/// cold and a warm cache write byte-identical PNGs (lavapipe and the bake
-/// are deterministic; the cache must not change the result).
+/// Headless frames: the scene covers a good part of the frame (not all
+/// backdrop), the frames change over the sequence, and two runs write
+/// byte-identical PNGs (lavapipe and the bake are deterministic).
 #[test]
-fn headless_demo_frames_are_non_empty_and_deterministic() {
-    let Some(ctx) = test_context() else { return };
-    let ctx = Arc::new(ctx);
-    let cache = tempfile::tempdir().unwrap();
-    let first = DemoScene::preview().load_or_bake(TransferKind::Interreflected, cache.path(), &mut |_| {}).unwrap();
-    assert!(first.baked_seconds.is_some(), "cold cache bakes");
-    let second = DemoScene::preview().load_or_bake(TransferKind::Interreflected, cache.path(), &mut |_| {}).unwrap();
-    assert!(second.baked_seconds.is_none(), "warm cache reads {}", second.path.display());
-    assert_eq!(first.scene.transfer.data, second.scene.transfer.data);
-
+fn headless_frames_are_non_empty_and_deterministic() {
+    let Some((ctx, scene)) = gpu_and_scene(TransferKind::Interreflected) else { return };
     let run = |scene: PrtScene, dir: &std::path::Path| {
-        let mut p = pipeline(&ctx, vec![scene], LiveSettings { specular: 0.1, ..LiveSettings::default() }, 3);
+        let mut p = pipeline(&ctx, vec![scene], LiveSettings { specular: 0.1, ..on_gpu(|_| {}) }, 3);
         let out = OutputSpec { dir: dir.to_path_buf(), stem: "frame".into(), exr: false, tone: ToneCurve::Filmic };
         let mut covered = Vec::new();
-        let s = render_sequence(&mut p, &DemoScene::preview().camera(), 3, &out, &mut |_, img| covered.push(coverage(img))).unwrap();
+        let s = render_sequence(&mut p, &common::camera(), 3, &out, &mut |_, img| covered.push(coverage(img))).unwrap();
         (s, covered)
     };
     let (d1, d2) = (tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap());
-    let (s1, cov) = run(first.scene, d1.path());
-    let (s2, _) = run(second.scene, d2.path());
+    let (s1, cov) = run(scene.clone(), d1.path());
+    let (s2, _) = run(scene, d2.path());
     assert_eq!(s1.frames, 3);
     for c in &cov {
-        // the demo camera: the knot and spheres cover ~13 % (measured)
+        // the test camera: the sphere covers ~20 % of the frame
         assert!(*c > 0.08, "object coverage {c}");
     }
     let bytes: Vec<Vec<u8>> = s1.files.iter().map(|f| std::fs::read(f).unwrap()).collect();
@@ -89,11 +82,15 @@ fn headless_demo_frames_are_non_empty_and_deterministic() {
 /// reference quadrature; f32 accumulation differs at ~1e-6 of L00, 1e-4 allowed).
 #[test]
 fn gpu_and_cpu_backends_agree() {
-    let Some((ctx, scene)) = gpu_and_demo(TransferKind::Unshadowed) else { return };
+    let Some((ctx, scene)) = gpu_and_scene(TransferKind::Unshadowed) else { return };
     for k in [1, 4] {
         let mut lights = Vec::new();
-        for backend in [ProjectionBackend::Gpu, ProjectionBackend::Cpu] {
-            let mut p = pipeline(&ctx, vec![scene.clone()], LiveSettings { backend, downsample: k, ..LiveSettings::default() }, 2);
+        for backend in [Backend::Gpu, Backend::Cpu] {
+            let settings = on_gpu(|l| {
+                l.backend = backend;
+                l.downsample = k;
+            });
+            let mut p = pipeline(&ctx, vec![scene.clone()], settings, 2);
             let cam = p.camera(&CameraSpec::default());
             p.step(p.now(), &cam).unwrap();
             lights.push(p.lighting().clone());
@@ -113,9 +110,8 @@ fn gpu_and_cpu_backends_agree() {
 fn settings_changes_rebuild_only_what_depends_on_them() {
     let Some(ctx) = test_context() else { return };
     let ctx = Arc::new(ctx);
-    let cache = tempfile::tempdir().unwrap();
-    let scenes = vec![demo_scene(cache.path(), TransferKind::Unshadowed), demo_scene(cache.path(), TransferKind::Shadowed)];
-    let mut p = pipeline(&ctx, scenes, LiveSettings::default(), 4);
+    let scenes = vec![common::scene(TransferKind::Unshadowed), common::scene(TransferKind::Shadowed)];
+    let mut p = pipeline(&ctx, scenes, on_gpu(|_| {}), 4);
     p.pacer_mut().pause(std::time::Duration::ZERO);
     let cam = p.camera(&CameraSpec::default());
     let step = p.step(p.now(), &cam).unwrap();
@@ -129,7 +125,7 @@ fn settings_changes_rebuild_only_what_depends_on_them() {
 
     let base = p.rebuilds();
     let mut s = p.settings().clone();
-    s.window = Window::Hanning;
+    s.lighting.window = Window::Hanning;
     p.set_settings(s.clone()).unwrap();
     assert_eq!(p.rebuilds(), base, "a window change rebuilds nothing");
     let step = p.step(p.now(), &cam).unwrap();
@@ -146,13 +142,13 @@ fn settings_changes_rebuild_only_what_depends_on_them() {
     p.set_settings(s.clone()).unwrap();
     assert_eq!(p.rebuilds(), base, "exposure is a display setting");
 
-    s.order = 3;
+    s.lighting.order = 3;
     p.set_settings(s.clone()).unwrap();
     assert_eq!(p.rebuilds().projector, base.projector + 1);
     p.step(p.now(), &cam).unwrap();
     assert_eq!(p.lighting().order(), 3);
 
-    s.filter = FilterSpec::Ema { tau: 0.5 };
+    s.lighting.filter = FilterSpec::Ema { tau: 0.5 };
     p.set_settings(s.clone()).unwrap();
     assert_eq!((p.rebuilds().filter, p.rebuilds().renderer), (base.filter + 1, base.renderer));
     assert!(p.step(p.now(), &cam).unwrap().lit, "a new filter re-lights");
@@ -174,12 +170,12 @@ fn settings_changes_rebuild_only_what_depends_on_them() {
     // invalid settings are rejected and leave the pipeline as it was
     let before = p.settings().clone();
     for bad in [
-        LiveSettings { order: 0, ..before.clone() },
-        LiveSettings { order: 9, ..before.clone() },
-        LiveSettings { downsample: 0, ..before.clone() },
+        LiveSettings { lighting: LightingConfig { order: 0, ..before.lighting.clone() }, ..before.clone() },
+        LiveSettings { lighting: LightingConfig { order: 9, ..before.lighting.clone() }, ..before.clone() },
+        LiveSettings { lighting: LightingConfig { downsample: 0, ..before.lighting.clone() }, ..before.clone() },
         LiveSettings { transfer: 2, ..before.clone() },
         LiveSettings { specular: -1.0, ..before.clone() },
-        LiveSettings { filter: FilterSpec::Gaussian { sigma: 1.0 }, ..before.clone() },
+        LiveSettings { lighting: LightingConfig { filter: FilterSpec::Gaussian { sigma: 1.0 }, ..before.lighting.clone() }, ..before.clone() },
     ] {
         assert!(p.set_settings(bad).is_err());
         assert_eq!(p.settings(), &before);
@@ -195,12 +191,16 @@ fn settings_changes_rebuild_only_what_depends_on_them() {
 /// flight; a seek discards it and lights the frame asked for.
 #[test]
 fn overlapped_scheduling_renders_what_serial_renders() {
-    let Some((ctx, scene)) = gpu_and_demo(TransferKind::Shadowed) else { return };
+    let Some((ctx, scene)) = gpu_and_scene(TransferKind::Shadowed) else { return };
     let frames = 4;
     for (k, upload) in [(1, UploadFormat::F32), (2, UploadFormat::F32), (1, UploadFormat::F16)] {
         let mut runs = Vec::new();
         for scheduling in [Scheduling::Serial, Scheduling::Overlapped] {
-            let settings = LiveSettings { downsample: k, scheduling, upload, specular: 0.3, ..LiveSettings::default() };
+            let lighting = on_gpu(|l| {
+                l.downsample = k;
+                l.gpu = GpuOptions { upload, ..l.gpu };
+            });
+            let settings = LiveSettings { scheduling, specular: 0.3, ..lighting };
             let mut p = pipeline(&ctx, vec![scene.clone()], settings, frames);
             let cam = p.camera(&CameraSpec::default());
             let mut out = Vec::new();
@@ -212,7 +212,7 @@ fn overlapped_scheduling_renders_what_serial_renders() {
                 assert_eq!(p.timings().overlapped, scheduling == Scheduling::Overlapped);
                 out.push((p.lighting().clone(), p.read_back().unwrap()));
             }
-            assert_eq!(p.renderer().probe_uploads(), 0, "{scheduling:?}: the renderer uploaded a probe itself");
+            assert_eq!(p.renderer().unwrap().probe_uploads(), 0, "{scheduling:?}: the renderer uploaded a probe itself");
             runs.push(out);
         }
         for (f, ((ls, is), (lo, io))) in runs[0].iter().zip(&runs[1]).enumerate() {
@@ -222,7 +222,7 @@ fn overlapped_scheduling_renders_what_serial_renders() {
     }
 
     // a seek while frame 1 is in flight: frame 3 is lit, equal to its serial lighting
-    let mut p = pipeline(&ctx, vec![scene.clone()], LiveSettings::default(), frames);
+    let mut p = pipeline(&ctx, vec![scene.clone()], on_gpu(|_| {}), frames);
     let cam = p.camera(&CameraSpec::default());
     p.step(p.now(), &cam).unwrap();
     assert_eq!(p.prepared_index(), Some(1));
@@ -230,7 +230,7 @@ fn overlapped_scheduling_renders_what_serial_renders() {
     p.pacer_mut().seek(3, now);
     let step = p.step(p.now(), &cam).unwrap();
     assert_eq!((step.tick.index, p.current_index()), (3, Some(3)));
-    let mut serial = pipeline(&ctx, vec![scene], LiveSettings { scheduling: Scheduling::Serial, ..LiveSettings::default() }, frames);
+    let mut serial = pipeline(&ctx, vec![scene], LiveSettings { scheduling: Scheduling::Serial, ..on_gpu(|_| {}) }, frames);
     let now = serial.now();
     serial.pacer_mut().seek(3, now);
     serial.step(serial.now(), &cam).unwrap();
@@ -240,13 +240,13 @@ fn overlapped_scheduling_renders_what_serial_renders() {
 /// The CPU backend uploads each frame once, into the renderer.
 #[test]
 fn cpu_backend_uploads_each_frame_once() {
-    let Some((ctx, scene)) = gpu_and_demo(TransferKind::Unshadowed) else { return };
-    let mut p = pipeline(&ctx, vec![scene], LiveSettings { backend: ProjectionBackend::Cpu, ..LiveSettings::default() }, 3);
+    let Some((ctx, scene)) = gpu_and_scene(TransferKind::Unshadowed) else { return };
+    let mut p = pipeline(&ctx, vec![scene], on_gpu(|l| l.backend = Backend::Cpu), 3);
     let cam = p.camera(&CameraSpec::default());
     for _ in 0..3 {
         p.step(p.now(), &cam).unwrap();
     }
-    assert_eq!(p.renderer().probe_uploads(), 3);
+    assert_eq!(p.renderer().unwrap().probe_uploads(), 3);
     assert_eq!(p.prepared_index(), None, "the CPU backend does not work ahead");
 }
 
@@ -255,7 +255,7 @@ fn cpu_backend_uploads_each_frame_once() {
 /// error naming the file, in both schedulings.
 #[test]
 fn wrong_size_frame_mid_sequence_names_the_file() {
-    let Some((ctx, scene)) = gpu_and_demo(TransferKind::Unshadowed) else { return };
+    let Some((ctx, scene)) = gpu_and_scene(TransferKind::Unshadowed) else { return };
     let dir = tempfile::tempdir().unwrap();
     let mut paths = Vec::new();
     for (k, (w, h)) in [(64, 32), (64, 32), (32, 16)].into_iter().enumerate() {
@@ -265,17 +265,9 @@ fn wrong_size_frame_mid_sequence_names_the_file() {
     }
     for scheduling in [Scheduling::Serial, Scheduling::Overlapped] {
         let source = LiveSource::open(SourceSpec::Files { paths: paths.clone(), fps: 30.0 }).unwrap();
-        let mut p = LivePipeline::new(
-            Arc::clone(&ctx),
-            vec![scene.clone()],
-            source,
-            MappingSpec::new(MappingKind::Equirect),
-            Frame::Default,
-            LiveSettings { scheduling, ..LiveSettings::default() },
-            Pacing::EveryFrame,
-            (32, 24, 1),
-        )
-        .unwrap();
+        let settings = LiveSettings { scheduling, ..on_gpu(|l| l.mapping = Some(MappingSpec::new(MappingKind::Equirect))) };
+        let parts = PipelineParts { gpu: Some(Arc::clone(&ctx)), scenes: vec![scene.clone()], source, settings, pacing: Pacing::EveryFrame, size: size(32, 24) };
+        let mut p = LivePipeline::new(parts).unwrap();
         let cam = p.camera(&CameraSpec::default());
         p.step(p.now(), &cam).unwrap();
         p.step(p.now(), &cam).unwrap();
@@ -289,12 +281,16 @@ fn wrong_size_frame_mid_sequence_names_the_file() {
 /// wall-clock time of the same stage when every stage is waited for.
 #[test]
 fn gpu_stage_times_are_reported_and_bounded_by_the_wall_clock() {
-    let Some((ctx, scene)) = gpu_and_demo(TransferKind::Unshadowed) else { return };
+    let Some((ctx, scene)) = gpu_and_scene(TransferKind::Unshadowed) else { return };
     if !ctx.has_timestamps() {
-        eprintln!("skipping: the adapter has no timestamp queries");
+        probelight_testkit::skip("GPU timestamp queries", "the adapter has none");
         return;
     }
-    let settings = LiveSettings { downsample: 2, scheduling: Scheduling::Serial, gpu_timing: true, ..LiveSettings::default() };
+    let lighting = on_gpu(|l| {
+        l.downsample = 2;
+        l.gpu.timing = true;
+    });
+    let settings = LiveSettings { scheduling: Scheduling::Serial, ..lighting };
     let mut p = pipeline(&ctx, vec![scene], settings, 4);
     let cam = p.camera(&CameraSpec::default());
     let (mut wall_project, mut wall_render) = (0.0f64, 0.0f64);
@@ -310,7 +306,9 @@ fn gpu_stage_times_are_reported_and_bounded_by_the_wall_clock() {
     assert!(t.gpu_render <= wall_render, "{t:?} vs wall {wall_render}");
     // off again: nothing more is measured, and nothing was rebuilt for it
     let rebuilds = p.rebuilds();
-    p.set_settings(LiveSettings { gpu_timing: false, ..p.settings().clone() }).unwrap();
+    let mut s = p.settings().clone();
+    s.lighting.gpu.timing = false;
+    p.set_settings(s).unwrap();
     assert_eq!(p.rebuilds(), rebuilds);
     p.step(p.now(), &cam).unwrap();
     assert_eq!((p.timings().gpu_project, p.timings().gpu_render), (0.0, 0.0));
@@ -322,19 +320,11 @@ fn gpu_stage_times_are_reported_and_bounded_by_the_wall_clock() {
 /// lighting a serial pipeline computes for it.
 #[test]
 fn real_time_overlap_drops_skipped_frames_and_lights_the_due_one() {
-    let Some((ctx, scene)) = gpu_and_demo(TransferKind::Unshadowed) else { return };
+    let Some((ctx, scene)) = gpu_and_scene(TransferKind::Unshadowed) else { return };
     let make = |scheduling| {
-        LivePipeline::new(
-            Arc::clone(&ctx),
-            vec![scene.clone()],
-            synth_source(8),
-            MappingSpec::new(MappingKind::Equirect),
-            Frame::Default,
-            LiveSettings { scheduling, ..LiveSettings::default() },
-            Pacing::RealTime,
-            (64, 36, 1),
-        )
-        .unwrap()
+        let settings = LiveSettings { scheduling, ..on_gpu(|_| {}) };
+        let parts = PipelineParts { gpu: Some(Arc::clone(&ctx)), scenes: vec![scene.clone()], source: synth_source(8), settings, pacing: Pacing::RealTime, size: size(64, 36) };
+        LivePipeline::new(parts).unwrap()
     };
     let mut serial = make(Scheduling::Serial);
     let mut p = make(Scheduling::Overlapped);

@@ -4,7 +4,7 @@ use std::sync::Arc;
 use std::time::Instant;
 
 use probelight_gpu::GpuContext;
-use probelight_live::{LivePipeline, LiveSettings, ProjectionBackend, Scheduling, UploadFormat};
+use probelight_live::{Backend, LivePipeline, LiveSettings, Scheduling, UploadFormat};
 use probelight_render::{Backdrop, ToneCurve};
 use probelight_sh::Window as ShWindow;
 use probelight_temporal::FilterSpec;
@@ -131,8 +131,20 @@ impl App {
             compatible_surface: Some(&surface),
             ..Default::default()
         }))
-        .map_err(|e| ViewerError::Adapter(e.to_string()))?;
+        .map_err(|e| {
+            ViewerError::Adapter(format!(
+                "no GPU adapter can draw into this window ({e}). The viewer needs a Vulkan or OpenGL driver: on \
+                 Debian/Ubuntu `apt install mesa-vulkan-drivers` (lavapipe, software Vulkan) or `libgl1-mesa-dri \
+                 libegl-mesa0` (llvmpipe through GL); without one, `probelight render` and `probelight demo --headless` \
+                 render on the CPU"
+            ))
+        })?;
         let info = adapter.get_info();
+        if self.options.render_scale_auto && info.device_type == wgpu::DeviceType::Cpu {
+            // a software adapter rasterises on the same cores: a smaller
+            // render target keeps the window interactive
+            self.options.render_scale = crate::SOFTWARE_RENDER_SCALE;
+        }
         let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
             label: Some("probelight viewer"),
             required_limits: adapter.limits(),
@@ -155,7 +167,7 @@ impl App {
         let build = self.build.take().expect("init runs once");
         let pipeline = build(Arc::clone(&ctx), self.render_size(size.width, size.height))?;
         self.edit = pipeline.settings().clone();
-        let ps = pipeline.renderer().scene();
+        let ps = pipeline.renderer().ok_or_else(|| ViewerError::Adapter("the pipeline was built without the window's GPU".into()))?.scene();
         let aspect = size.width.max(1) as f32 / size.height.max(1) as f32;
         self.framing = probelight_render::camera::framing_distance(ps.object_sphere.radius, self.orbit.fov_y_deg, aspect);
 
@@ -201,7 +213,7 @@ impl App {
             let s = self.options.render_scale.clamp(0.05, 2.0);
             (((vw as f32 * s) as u32).max(1), ((vh as f32 * s) as u32).max(1))
         };
-        if let Err(e) = gfx.pipeline.set_render_size(rw, rh, 1) {
+        if let Err(e) = gfx.pipeline.set_render_size(probelight_live::RenderSize { width: rw, height: rh, supersample: 1 }) {
             self.message = Some(e.to_string());
         }
         let camera = gfx.pipeline.camera(&self.orbit.spec());
@@ -268,7 +280,7 @@ impl App {
         let mut u = DisplayUniform::new(self.edit.exposure, self.options.tone, !gfx.config.format.is_srgb(), checker);
         u.viewport_origin = [vp.min.x * ppp, vp.min.y * ppp];
         u.viewport_size = [vw.max(1) as f32, vh.max(1) as f32];
-        gfx.display.draw(&gfx.ctx.device, &gfx.ctx.queue, &mut enc, &view, gfx.pipeline.renderer().target(), u);
+        gfx.display.draw(&gfx.ctx.device, &gfx.ctx.queue, &mut enc, &view, gfx.pipeline.renderer().expect("built on the window's GPU (checked in init)").target(), u);
         let screen = egui_wgpu::ScreenDescriptor { size_in_pixels: [gfx.config.width, gfx.config.height], pixels_per_point: full.pixels_per_point };
         let extra = gfx.egui_renderer.update_buffers(&gfx.ctx.device, &gfx.ctx.queue, &mut enc, &paint, &screen);
         {
@@ -329,7 +341,7 @@ impl App {
                 "r" | "R" => self.orbit = self.options.orbit,
                 s => {
                     if let Ok(n @ 1..=8) = s.parse::<usize>() {
-                        self.edit.order = n;
+                        self.edit.lighting.order = n;
                     }
                 }
             },
@@ -389,41 +401,41 @@ fn controls(ui: &mut egui::Ui, pipeline: &mut LivePipeline, s: &mut UiState) {
 
             // lighting
             ui.label("Lighting");
-            ui.add(egui::Slider::new(&mut s.edit.order, 1..=8).text("SH order (bands)"));
+            ui.add(egui::Slider::new(&mut s.edit.lighting.order, 1..=8).text("SH order (bands)"));
             egui::ComboBox::from_label("downsample K")
-                .selected_text(s.edit.downsample.to_string())
+                .selected_text(s.edit.lighting.downsample.to_string())
                 .show_ui(ui, |ui| {
                     for k in FACTORS {
-                        ui.selectable_value(&mut s.edit.downsample, k, k.to_string());
+                        ui.selectable_value(&mut s.edit.lighting.downsample, k, k.to_string());
                     }
                 });
-            let wname = windows().iter().find(|(_, w)| *w == s.edit.window).map_or("custom", |(n, _)| n);
+            let wname = windows().iter().find(|(_, w)| *w == s.edit.lighting.window).map_or("custom", |(n, _)| n);
             egui::ComboBox::from_label("SH window").selected_text(wname).show_ui(ui, |ui| {
                 for (n, w) in windows() {
-                    ui.selectable_value(&mut s.edit.window, w, n);
+                    ui.selectable_value(&mut s.edit.lighting.window, w, n);
                 }
             });
-            let fname = filters().iter().find(|(_, f)| *f == s.edit.filter).map_or("custom", |(n, _)| n);
+            let fname = filters().iter().find(|(_, f)| *f == s.edit.lighting.filter).map_or("custom", |(n, _)| n);
             egui::ComboBox::from_label("temporal filter").selected_text(fname).show_ui(ui, |ui| {
                 for (n, f) in filters() {
-                    ui.selectable_value(&mut s.edit.filter, f, n);
+                    ui.selectable_value(&mut s.edit.lighting.filter, f, n);
                 }
             });
             ui.horizontal(|ui| {
                 ui.label("projection");
-                ui.radio_value(&mut s.edit.backend, ProjectionBackend::Gpu, "GPU");
-                ui.radio_value(&mut s.edit.backend, ProjectionBackend::Cpu, "CPU");
+                ui.radio_value(&mut s.edit.lighting.backend, Backend::Gpu, "GPU");
+                ui.radio_value(&mut s.edit.lighting.backend, Backend::Cpu, "CPU");
             });
-            if s.edit.backend == ProjectionBackend::Gpu {
+            if s.edit.lighting.backend == Backend::Gpu {
                 ui.horizontal(|ui| {
                     let mut overlap = s.edit.scheduling == Scheduling::Overlapped;
                     if ui.checkbox(&mut overlap, "overlap frames").on_hover_text("upload and project the next frame while this one renders; off: every stage waited for, the stage times add up").changed() {
                         s.edit.scheduling = if overlap { Scheduling::Overlapped } else { Scheduling::Serial };
                     }
-                    ui.checkbox(&mut s.edit.gpu_timing, "GPU timestamps").on_hover_text("time each pass on the GPU (may serialise frames on some drivers)");
-                    let mut half = s.edit.upload == UploadFormat::F16;
+                    ui.checkbox(&mut s.edit.lighting.gpu.timing, "GPU timestamps").on_hover_text("time each pass on the GPU (may serialise frames on some drivers)");
+                    let mut half = s.edit.lighting.gpu.upload == UploadFormat::F16;
                     if ui.checkbox(&mut half, "f16 upload").on_hover_text("half the bytes per frame; texels rounded to 11 bits").changed() {
-                        s.edit.upload = if half { UploadFormat::F16 } else { UploadFormat::F32 };
+                        s.edit.lighting.gpu.upload = if half { UploadFormat::F16 } else { UploadFormat::F32 };
                     }
                 });
             }
@@ -481,7 +493,11 @@ fn controls(ui: &mut egui::Ui, pipeline: &mut LivePipeline, s: &mut UiState) {
             }
             let r = pipeline.rebuilds();
             ui.label(format!("rebuilt: projector {}, filter {}, renderer {}", r.projector, r.filter, r.renderer));
-            ui.label(pipeline.context().describe());
+            if let Some(ctx) = pipeline.context() {
+                ui.label(format!("adapter: {}", ctx.describe()));
+            }
+            let projection = if pipeline.lighting_stage().backend() == probelight_live::lighting::ResolvedBackend::Gpu { "GPU" } else { "CPU" };
+            ui.label(format!("projection on the {projection}, rendering on the GPU"));
             if let Some(m) = s.message {
                 ui.colored_label(egui::Color32::from_rgb(255, 110, 90), m);
             }

@@ -73,6 +73,12 @@ pub fn display_available() -> Result<(), ViewerError> {
     Ok(())
 }
 
+/// Render scale on a software adapter (lavapipe, llvmpipe), which
+/// rasterises on the CPU cores: 0.3 of the window per axis (~1/11 of its
+/// pixels) keeps a 1280×720 window interactive; see
+/// [`ViewerOptions::render_scale_auto`].
+pub const SOFTWARE_RENDER_SCALE: f32 = 0.3;
+
 /// What the viewer starts with.
 #[derive(Debug, Clone)]
 pub struct ViewerOptions {
@@ -87,6 +93,9 @@ pub struct ViewerOptions {
     /// Render target size as a fraction of the window (a software adapter
     /// keeps interactive rates at 0.5).
     pub render_scale: f32,
+    /// Use [`SOFTWARE_RENDER_SCALE`] instead of `render_scale` on a software
+    /// adapter (lavapipe, llvmpipe); off when the user chose a scale.
+    pub render_scale_auto: bool,
     /// Tone curve of the display.
     pub tone: probelight_render::ToneCurve,
     /// Loop playback.
@@ -103,6 +112,7 @@ impl Default for ViewerOptions {
             transfer_names: vec!["scene".into()],
             orbit: Orbit::default(),
             render_scale: 0.5,
+            render_scale_auto: true,
             tone: probelight_render::ToneCurve::Filmic,
             looping: true,
             exit_after_frames: None,

@@ -1,0 +1,97 @@
+//! The live pipeline without any GPU: projection and rendering on the CPU
+//! (`PipelineParts::gpu = None`, what `render` and the headless demo do
+//! when no adapter opens). Runs on every machine.
+
+mod common;
+
+use std::sync::Arc;
+
+use probelight_live::headless::{coverage, render_sequence, OutputSpec, Plates};
+use probelight_live::lighting::LightingStage;
+use probelight_live::{Backend, LightingConfig, LivePipeline, LiveSettings, LiveSource, Pacing, PipelineParts, RenderSize, SourceSpec};
+use probelight_probe::mapping::{Frame, MappingKind, MappingSpec};
+use probelight_probe::synth::SynthParams;
+use probelight_render::ToneCurve;
+use probelight_transfer::bake::TransferKind;
+
+fn synth(frames: usize) -> (SynthParams, LiveSource) {
+    let params = SynthParams { frames, supersample: 2, ..SynthParams::default() };
+    (params.clone(), LiveSource::open(SourceSpec::Synthetic { params, width: 128, height: 64 }).unwrap())
+}
+
+fn cpu_pipeline(frames: usize, settings: LiveSettings, size: (u32, u32)) -> LivePipeline {
+    let (_, source) = synth(frames);
+    let parts = PipelineParts {
+        gpu: None,
+        scenes: vec![common::scene(TransferKind::Shadowed)],
+        source,
+        settings,
+        pacing: Pacing::EveryFrame,
+        size: RenderSize { width: size.0, height: size.1, supersample: 1 },
+    };
+    LivePipeline::new(parts).unwrap()
+}
+
+/// Without a GPU the pipeline projects and renders on the CPU: the frames
+/// show the object, change with the lighting, and each frame's lighting is
+/// exactly what the lighting stage computes for that frame on its own.
+#[test]
+fn renders_on_the_cpu_without_a_gpu() {
+    let settings = LiveSettings { specular: 0.2, ..LiveSettings::default() };
+    let mut p = cpu_pipeline(3, settings, (96, 54));
+    assert!(p.renders_on_cpu() && p.context().is_none());
+    assert_eq!(p.settings().lighting.backend, Backend::Cpu, "Auto resolves to the CPU without an adapter");
+    let dir = tempfile::tempdir().unwrap();
+    let out = OutputSpec::in_dir(dir.path(), "frame", true, ToneCurve::Filmic);
+    let mut covered = Vec::new();
+    let s = render_sequence(&mut p, &common::camera(), 3, &out, &Plates::default(), &mut |_, img| covered.push(coverage(img))).unwrap();
+    assert_eq!((s.frames, s.files.len()), (3, 6));
+    assert!(covered.iter().all(|&c| c > 0.05), "object coverage {covered:?}");
+    let bytes: Vec<Vec<u8>> = s.files.iter().step_by(2).map(|f| std::fs::read(f).unwrap()).collect();
+    assert_ne!(bytes[0], bytes[2], "the lighting changes over the sequence");
+
+    // the last frame's lighting is the lighting stage's own
+    let (params, _) = synth(3);
+    let m = MappingSpec::new(MappingKind::Equirect).build(128, 64, &Frame::Default).unwrap();
+    let config = LightingConfig { backend: Backend::Cpu, mapping: Some(MappingKind::Equirect.into()), ..LightingConfig::default() };
+    let mut stage = LightingStage::new(config, (128, 64), None).unwrap();
+    let mut last = None;
+    for k in 0..3 {
+        let f = params.render_frame(m.as_ref(), k);
+        last = Some(stage.process(&f, k as f64 / params.fps).unwrap().lighting);
+    }
+    assert_eq!(p.lighting().coeffs(), last.unwrap().coeffs());
+}
+
+/// The CPU renderer and the GPU renderer draw the same frame (where an
+/// adapter exists): the CPU renderer is the GPU renderer's specification
+/// (same per-vertex shading, bilinear probe lookups, shadow catcher), so
+/// their linear images differ only at silhouettes, where a rasteriser and
+/// a ray caster may cover a pixel differently, and by the GPU target's
+/// rounding (f32 on lavapipe, f16 on llvmpipe: ≤ 2⁻¹¹ relative): the mean
+/// absolute difference stays under 1 % of the mean radiance.
+#[test]
+fn cpu_and_gpu_renderers_draw_the_same_frame() {
+    let Some(ctx) = probelight_gpu::test_context() else { return };
+    let settings = LiveSettings { specular: 0.2, ..LiveSettings::default() };
+    let mut images = Vec::new();
+    for gpu in [None, Some(Arc::new(ctx))] {
+        let (_, source) = synth(2);
+        let parts = PipelineParts {
+            gpu,
+            scenes: vec![common::scene(TransferKind::Shadowed)],
+            source,
+            settings: settings.clone(),
+            pacing: Pacing::EveryFrame,
+            size: RenderSize { width: 96, height: 54, supersample: 2 },
+        };
+        let mut p = LivePipeline::new(parts).unwrap();
+        let cam = p.camera(&common::camera());
+        p.step(p.now(), &cam).unwrap();
+        images.push(p.read_back().unwrap());
+    }
+    let (c, g) = (&images[0], &images[1]);
+    let mean = c.pixels.iter().map(|p| (p[0] + p[1] + p[2]) as f64).sum::<f64>() / (3 * c.pixels.len()) as f64;
+    let diff = c.pixels.iter().zip(&g.pixels).map(|(a, b)| (0..3).map(|k| (a[k] - b[k]).abs() as f64).sum::<f64>()).sum::<f64>() / (3 * c.pixels.len()) as f64;
+    assert!(diff < 0.01 * mean, "mean |CPU - GPU| = {diff}, mean radiance {mean}");
+}
