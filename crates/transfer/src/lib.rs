@@ -38,10 +38,8 @@ pub enum BakeError {
     /// Shadowed or interreflected transfer was asked for without a ray caster.
     #[error("{0} transfer needs a ray caster")]
     NoRayCaster(&'static str),
-    /// The backend was not compiled in.
-    #[error("ray-casting backend '{0}' is not compiled in (rebuild with `--features embree`)")]
-    BackendUnavailable(&'static str),
-    /// The backend failed to initialise.
+    /// The backend is unavailable or failed to initialise (e.g. Embree 3 is
+    /// not installed: the message names what to install).
     #[error("ray-casting backend: {0}")]
     Backend(String),
     /// [`Progress::cancel`] was called.

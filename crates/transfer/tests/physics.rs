@@ -64,11 +64,14 @@ fn run(scene: &Scene, caster: Option<&dyn RayCaster>, o: &BakeOptions) -> probel
     bake(scene, caster, o, &Progress::default()).unwrap()
 }
 
-/// Every fast backend compiled in.
+/// Every fast backend usable here. Without Embree 3 the calling test
+/// still checks obvhs, and reports the Embree half as skipped (a failure
+/// under `CI=true`, where `.ci/run` installs it).
 fn backends() -> Vec<Backend> {
     let mut b = vec![Backend::Obvhs];
-    if cfg!(feature = "embree") {
-        b.push(Backend::Embree);
+    match Backend::Embree.available() {
+        Ok(()) => b.push(Backend::Embree),
+        Err(e) => probelight_testkit::skip("Embree 3", &e.to_string()),
     }
     b
 }

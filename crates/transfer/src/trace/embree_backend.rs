@@ -1,20 +1,21 @@
-//! Embree 3 backend (cargo feature `embree`; links the system `libembree3`,
-//! Debian `libembree-dev`). Rays of one batch share their origin, so they
+//! Embree 3 backend: the system `libembree3` (Debian/Ubuntu `libembree3-3`),
+//! loaded at run time through [`super::embree_ffi`]. Rays of one batch share their origin, so they
 //! are sent as coherent 16-wide packets (`rtcOccluded16`/`rtcIntersect16`
 //! with `RTC_INTERSECT_CONTEXT_FLAG_COHERENT`); the last packet of a batch
 //! masks its unused lanes.
 //!
-//! Why the raw `embree::sys` API rather than the crate's wrappers? The
-//! wrappers tie the scene to borrowed lifetimes and expose only 4-wide
-//! packets; the caster must own its scene and use the widest packets.
+//! Why the raw C API? The caster must own its scene (no borrowed
+//! lifetimes) and use the widest packets; and our own minimal FFI, loaded
+//! with `libloading`, lets one build run with or without Embree installed.
 
-use embree::sys;
+use super::embree_ffi::{self as sys, Api};
 
 use super::{Hit, RayCaster};
 use crate::BakeError;
 
 /// The Embree 3 backend: 16-wide coherent packets (`rtcOccluded16`/`rtcIntersect16`) from one origin per batch; see [`crate::trace`].
 pub struct EmbreeCaster {
+    api: &'static Api,
     device: sys::RTCDevice,
     scene: sys::RTCScene,
 }
@@ -29,69 +30,79 @@ impl Drop for EmbreeCaster {
     fn drop(&mut self) {
         // SAFETY: handles created in `new`, released once.
         unsafe {
-            sys::rtcReleaseScene(self.scene);
-            sys::rtcReleaseDevice(self.device);
+            (self.api.release_scene)(self.scene);
+            (self.api.release_device)(self.device);
         }
     }
 }
 
 impl EmbreeCaster {
+    /// Whether Embree 3 loads here: `Err` carries the one-line reason
+    /// (library missing and what to install, or not Embree 3).
+    pub fn available() -> Result<(), BakeError> {
+        sys::api().map(|_| ()).map_err(|e| BakeError::Backend(e.to_string()))
+    }
+
+    /// `RTC_DEVICE_PROPERTY_VERSION` of the loaded library (e.g. `31305`
+    /// for 3.13.5), or the reason it does not load.
+    pub fn version() -> Result<isize, BakeError> {
+        sys::api().map(|a| a.version).map_err(|e| BakeError::Backend(e.to_string()))
+    }
+
     /// Builds an Embree scene (one triangle geometry, high build quality).
+    /// Fails with [`BakeError::Backend`] when Embree 3 does not load.
     pub fn new(positions: &[[f32; 3]], triangles: &[[u32; 3]]) -> Result<Self, BakeError> {
+        let a = sys::api().map_err(|e| BakeError::Backend(e.to_string()))?;
         // SAFETY: plain Embree 3 C API use; buffers are sized by Embree and
         // written within their bounds.
         unsafe {
-            let device = sys::rtcNewDevice(std::ptr::null());
+            let device = (a.new_device)(std::ptr::null());
             if device.is_null() {
-                return Err(BakeError::Backend("rtcNewDevice failed (is libembree3 installed?)".into()));
+                return Err(BakeError::Backend("Embree 3: rtcNewDevice failed".into()));
             }
-            let scene = sys::rtcNewScene(device);
-            sys::rtcSetSceneBuildQuality(scene, sys::RTCBuildQuality::HIGH);
-            let geom = sys::rtcNewGeometry(device, sys::RTCGeometryType::TRIANGLE);
-            let vb = sys::rtcSetNewGeometryBuffer(
+            let scene = (a.new_scene)(device);
+            (a.set_scene_build_quality)(scene, sys::RTC_BUILD_QUALITY_HIGH);
+            let geom = (a.new_geometry)(device, sys::RTC_GEOMETRY_TYPE_TRIANGLE);
+            let vb = (a.set_new_geometry_buffer)(
                 geom,
-                sys::RTCBufferType::VERTEX,
+                sys::RTC_BUFFER_TYPE_VERTEX,
                 0,
-                sys::RTCFormat::FLOAT3,
+                sys::RTC_FORMAT_FLOAT3,
                 12,
                 positions.len(),
             ) as *mut [f32; 3];
-            let ib = sys::rtcSetNewGeometryBuffer(
+            let ib = (a.set_new_geometry_buffer)(
                 geom,
-                sys::RTCBufferType::INDEX,
+                sys::RTC_BUFFER_TYPE_INDEX,
                 0,
-                sys::RTCFormat::UINT3,
+                sys::RTC_FORMAT_UINT3,
                 12,
                 triangles.len(),
             ) as *mut [u32; 3];
             if vb.is_null() || ib.is_null() {
-                sys::rtcReleaseGeometry(geom);
-                sys::rtcReleaseScene(scene);
-                sys::rtcReleaseDevice(device);
+                (a.release_geometry)(geom);
+                (a.release_scene)(scene);
+                (a.release_device)(device);
                 return Err(BakeError::Backend("Embree could not allocate the geometry buffers".into()));
             }
             std::ptr::copy_nonoverlapping(positions.as_ptr(), vb, positions.len());
             std::ptr::copy_nonoverlapping(triangles.as_ptr(), ib, triangles.len());
-            sys::rtcCommitGeometry(geom);
-            sys::rtcAttachGeometry(scene, geom);
-            sys::rtcReleaseGeometry(geom);
-            sys::rtcCommitScene(scene);
-            let err = sys::rtcGetDeviceError(device);
-            if err != sys::RTCError::NONE {
-                sys::rtcReleaseScene(scene);
-                sys::rtcReleaseDevice(device);
-                return Err(BakeError::Backend(format!("Embree scene build failed: {err:?}")));
+            (a.commit_geometry)(geom);
+            (a.attach_geometry)(scene, geom);
+            (a.release_geometry)(geom);
+            (a.commit_scene)(scene);
+            let err = (a.get_device_error)(device);
+            if err != sys::RTC_ERROR_NONE {
+                (a.release_scene)(scene);
+                (a.release_device)(device);
+                return Err(BakeError::Backend(format!("Embree scene build failed: RTCError {err}")));
             }
-            Ok(EmbreeCaster { device, scene })
+            Ok(EmbreeCaster { api: a, device, scene })
         }
     }
 
     fn context() -> sys::RTCIntersectContext {
-        sys::RTCIntersectContext {
-            flags: sys::RTCIntersectContextFlags::COHERENT,
-            filter: None,
-            instID: [u32::MAX; 1],
-        }
+        sys::RTCIntersectContext { flags: sys::RTC_INTERSECT_CONTEXT_FLAG_COHERENT, ..sys::RTCIntersectContext::new() }
     }
 }
 
@@ -128,7 +139,7 @@ impl RayCaster for EmbreeCaster {
         for (d, o) in dirs.chunks(16).zip(out.chunks_mut(16)) {
             let valid = fill(&mut ray, origin, d, tnear);
             // SAFETY: valid scene, 64-byte aligned packet (the type's alignment).
-            unsafe { sys::rtcOccluded16(valid.as_ptr(), self.scene, &mut ctx, &mut ray) };
+            unsafe { (self.api.occluded16)(valid.as_ptr(), self.scene, &mut ctx, &mut ray) };
             for (k, r) in o.iter_mut().enumerate() {
                 // Embree sets tfar = -inf for occluded rays
                 *r = ray.tfar[k] < 0.0;
@@ -142,13 +153,13 @@ impl RayCaster for EmbreeCaster {
         let mut ctx = Self::context();
         for (d, o) in dirs.chunks(16).zip(out.chunks_mut(16)) {
             let valid = fill(&mut rh.ray, origin, d, tnear);
-            rh.hit.geomID = [u32::MAX; 16];
-            rh.hit.instID = [[u32::MAX; 16]; 1];
+            rh.hit.geom_id = [sys::RTC_INVALID_GEOMETRY_ID; 16];
+            rh.hit.inst_id = [[sys::RTC_INVALID_GEOMETRY_ID; 16]; sys::RTC_MAX_INSTANCE_LEVEL_COUNT];
             // SAFETY: as above.
-            unsafe { sys::rtcIntersect16(valid.as_ptr(), self.scene, &mut ctx, &mut rh) };
+            unsafe { (self.api.intersect16)(valid.as_ptr(), self.scene, &mut ctx, &mut rh) };
             for (k, r) in o.iter_mut().enumerate() {
-                *r = (rh.hit.geomID[k] != u32::MAX).then(|| Hit {
-                    triangle: rh.hit.primID[k],
+                *r = (rh.hit.geom_id[k] != sys::RTC_INVALID_GEOMETRY_ID).then(|| Hit {
+                    triangle: rh.hit.prim_id[k],
                     t: rh.ray.tfar[k],
                     u: rh.hit.u[k],
                     v: rh.hit.v[k],

@@ -5,8 +5,9 @@
 //!   against; only for small scenes.
 //! * [`ObvhsCaster`]: pure Rust, the `obvhs` compressed wide BVH (CWBVH,
 //!   Ylitie et al. 2017). The default, so a plain `cargo build` works anywhere.
-//! * `EmbreeCaster` (cargo feature `embree`): the system Embree 3 through
-//!   its 16-wide packet API (`rtcOccluded16` / `rtcIntersect16`).
+//! * [`EmbreeCaster`]: the system Embree 3, loaded at run time when
+//!   installed (no build-time dependency: [`embree_ffi`]), through its
+//!   16-wide packet API (`rtcOccluded16` / `rtcIntersect16`).
 //!
 //! All of them answer for **batches of rays from one origin** (a vertex
 //! casts all its sample rays from the same point): the packet backends use
@@ -16,11 +17,10 @@
 //! two-sided (no back-face culling: an occluder blocks light whichever way
 //! it faces).
 
-mod obvhs_backend;
-#[cfg(feature = "embree")]
 mod embree_backend;
+pub mod embree_ffi;
+mod obvhs_backend;
 
-#[cfg(feature = "embree")]
 pub use embree_backend::EmbreeCaster;
 pub use obvhs_backend::ObvhsCaster;
 
@@ -54,17 +54,28 @@ pub trait RayCaster: Send + Sync {
 pub enum Backend {
     /// Pure Rust (`obvhs`).
     Obvhs,
-    /// System Embree 3 (needs the `embree` cargo feature).
+    /// System Embree 3, loaded at run time ([`embree_ffi`]; Debian/Ubuntu
+    /// `libembree3-3`).
     Embree,
 }
 
 impl Backend {
-    /// The fastest backend compiled in: Embree with the `embree` feature, else obvhs.
+    /// The fastest backend usable here: Embree when the library loads,
+    /// else obvhs.
     pub fn best_available() -> Backend {
-        if cfg!(feature = "embree") {
+        if Backend::Embree.available().is_ok() {
             Backend::Embree
         } else {
             Backend::Obvhs
+        }
+    }
+
+    /// Whether [`Backend::build`] can work here: `Err` carries the one-line
+    /// reason (for Embree: the library is missing, and what to install).
+    pub fn available(self) -> Result<(), crate::BakeError> {
+        match self {
+            Backend::Obvhs => Ok(()),
+            Backend::Embree => EmbreeCaster::available(),
         }
     }
 
@@ -72,10 +83,7 @@ impl Backend {
     pub fn build(self, positions: &[[f32; 3]], triangles: &[[u32; 3]]) -> Result<Box<dyn RayCaster>, crate::BakeError> {
         match self {
             Backend::Obvhs => Ok(Box::new(ObvhsCaster::new(positions, triangles))),
-            #[cfg(feature = "embree")]
             Backend::Embree => Ok(Box::new(EmbreeCaster::new(positions, triangles)?)),
-            #[cfg(not(feature = "embree"))]
-            Backend::Embree => Err(crate::BakeError::BackendUnavailable("embree")),
         }
     }
 }
@@ -227,9 +235,12 @@ mod tests {
         compare(&ObvhsCaster::new(&p, &t), &BruteForceCaster::new(&p, &t));
     }
 
-    #[cfg(feature = "embree")]
     #[test]
     fn embree_matches_brute_force_and_obvhs() {
+        if let Err(e) = EmbreeCaster::available() {
+            probelight_testkit::skip("Embree 3", &e.to_string());
+            return;
+        }
         let (p, t) = scene();
         let e = EmbreeCaster::new(&p, &t).unwrap();
         compare(&e, &BruteForceCaster::new(&p, &t));
