@@ -17,7 +17,7 @@ both cast the same rays from the same points (its sample jitter differs: the
 mean |ΔT00| is printed as a check that the work is the same).
 
 Usage:
-    cargo build --release -p probelight-cli --features embree
+    cargo build --release -p probelight-cli   # needs libembree3-3 installed at run time
     python3 bench/embree_baseline.py [--bin target/release/probelight] [--threads 2]
 
 Needs numpy and embreex (pip), the shared data directory (../shared/data or
