@@ -63,7 +63,8 @@ pub struct BakeArgs {
     /// Interreflection bounces (interreflected transfer only; default 2).
     #[arg(long)]
     pub bounces: Option<usize>,
-    /// Sphere samples per vertex (stratified: rounded to a square, √N × √N).
+    /// Sphere samples per vertex (stratified: rounded to a square, √N × √N). Shadowed and
+    /// interreflected only: unshadowed transfer is computed exactly (closed form) and records 0 samples.
     #[arg(long, default_value_t = 1024)]
     pub samples: usize,
     /// SH order (bands, 1..=8; order 4 = 16 coefficients).
@@ -317,7 +318,7 @@ fn info(file: &std::path::Path, s: &PrtScene) -> String {
     if t.kind == TransferKind::Interreflected {
         let _ = writeln!(out, "bounces:     {}", t.bounces);
     }
-    let _ = writeln!(out, "samples:     {} ({:?}, seed {})", t.samples, t.pattern, t.seed);
+    let _ = if t.samples == 0 { writeln!(out, "samples:     none (closed form)") } else { writeln!(out, "samples:     {} ({:?}, seed {})", t.samples, t.pattern, t.seed) };
     let _ = writeln!(out, "vertices:    {}", s.num_vertices());
     let _ = writeln!(out, "triangles:   {}", s.triangles.len());
     match s.ground_start {

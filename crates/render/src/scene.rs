@@ -27,14 +27,14 @@
 //! ratio     = E_s / E_u     (1 where E_u ≤ 1e-6 · |L_00|: no light to shadow)
 //! ```
 //!
-//! `U` is [`probelight_sh::zonal_rotated`] of [`probelight_sh::clamped_cosine_zonal`]:
-//! exact, so an unoccluded floor vertex with an exact shadowed transfer has
+//! `U` is [`probelight_transfer::unshadowed_transfer`], the closed form the
+//! bake also uses for unshadowed transfer: exact, so an unoccluded floor vertex with an exact shadowed transfer has
 //! ratio 1 up to the bake's sampling noise. Both sums are interpolated
 //! across triangles and divided per pixel. A scene baked with `unshadowed`
 //! transfer has no shadows: its ground ratio is exactly 1.
 
-use probelight_sh::{clamped_cosine_zonal, num_coeffs, zonal_rotated, RadianceSh};
-use probelight_transfer::{PrtScene, TransferKind};
+use probelight_sh::{num_coeffs, RadianceSh};
+use probelight_transfer::{unshadowed_transfer, PrtScene, TransferKind};
 
 use crate::camera::BoundingSphere;
 use crate::RenderError;
@@ -118,7 +118,6 @@ impl PreparedScene {
             return Err(invalid(format!("triangle {i} {t:?} indexes past {v} vertices")));
         }
         let ground_start = scene.ground_start.map_or(v, |g| g as usize).min(v);
-        let zonal = clamped_cosine_zonal(t.order);
         let mut ground_unshadowed = Vec::with_capacity((v - ground_start) * nc);
         for n in &scene.normals[ground_start..] {
             let len = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt() as f64;
@@ -126,7 +125,7 @@ impl PreparedScene {
                 return Err(invalid(format!("a ground-plane normal {n:?} is not unit length")));
             }
             let axis = [n[0] as f64 / len, n[1] as f64 / len, n[2] as f64 / len];
-            ground_unshadowed.extend(zonal_rotated(t.order, &zonal, axis).iter().map(|&x| x as f32));
+            ground_unshadowed.extend(unshadowed_transfer(t.order, axis).iter().map(|&x| x as f32));
         }
         let object_sphere = BoundingSphere::of_points(&scene.positions[..ground_start.max(1)]).expect("non-empty");
         let extent_sphere = BoundingSphere::of_points(&scene.positions).expect("non-empty");
@@ -267,8 +266,7 @@ mod tests {
     #[test]
     fn vertex_white_furnace() {
         let order = 3;
-        let z = clamped_cosine_zonal(order);
-        let t: Vec<f32> = zonal_rotated(order, &z, [0.0, 0.0, 1.0]).iter().map(|&x| x as f32).collect();
+        let t: Vec<f32> = unshadowed_transfer(order, [0.0, 0.0, 1.0]).iter().map(|&x| x as f32).collect();
         let p = PreparedScene::new(&scene(order, 1, TransferKind::Unshadowed, |_, _, j| t[j])).unwrap();
         let c = 1.7;
         let mut sh = RadianceSh::zeros(order);

@@ -11,9 +11,12 @@
 //! `B(x) = albedo(x)/π · Σ_lm L_lm T_lm(x)` (albedo and `1/π` are applied
 //! at shading time, not baked in). Kinds ([`TransferKind`]):
 //!
-//! * **unshadowed**: `V = 1`. Exact value: the clamped cosine's zonal
-//!   coefficients rotated to `N`, `T_lm = √(4π/(2l+1)) · z_l · Y_lm(N)`
-//!   (Ramamoorthi & Hanrahan 2001); e.g. `T_00 = π·Y_00 = √π/2`.
+//! * **unshadowed**: `V = 1`. Computed in closed form, not sampled: the
+//!   clamped cosine's zonal coefficients rotated to `N`,
+//!   `T_lm = √(4π/(2l+1)) · z_l · Y_lm(N) = A_l · Y_lm(N)` (Ramamoorthi &
+//!   Hanrahan 2001, eqs. 7–9); e.g. `T_00 = π·Y_00 = √π/2`. See
+//!   [`crate::unshadowed`]. The sampling options (`samples`, `pattern`,
+//!   `seed`) do not apply; the result records `samples = 0`.
 //! * **shadowed**: `V(x,ω) = 0` when the ray from `x` towards `ω` hits the
 //!   scene, else 1.
 //! * **interreflected**: the Neumann series of the rendering equation
@@ -30,8 +33,8 @@
 //!   normal facing away from `x`) sends no light. With coloured albedo the
 //!   bounces differ per channel, so the transfer has 3 channels.
 //!
-//! Integrals use the Monte Carlo estimator of [`crate::sampling`], one
-//! sample set for all vertices. Each vertex is computed independently
+//! The shadowed and interreflected integrals use the Monte Carlo estimator
+//! of [`crate::sampling`], one sample set for all vertices. Each vertex is computed independently
 //! with sums in a fixed order, so the result does not depend on the number
 //! of threads.
 //!
@@ -46,6 +49,7 @@ use rayon::prelude::*;
 use crate::mesh::Scene;
 use crate::sampling::{SamplePattern, SphereSamples};
 use crate::trace::{Hit, RayCaster};
+use crate::unshadowed::unshadowed_transfer;
 use crate::BakeError;
 
 /// Which light transport the transfer vector captures.
@@ -97,7 +101,8 @@ pub struct BakeOptions {
     /// SH order (bands), `1 ..= 8`.
     pub order: usize,
     /// Requested number of sphere samples (see [`SphereSamples::new`] for the
-    /// count actually used).
+    /// count actually used). Ignored by [`TransferKind::Unshadowed`], which
+    /// is computed in closed form.
     pub samples: usize,
     /// Sample placement.
     pub pattern: SamplePattern,
@@ -133,7 +138,8 @@ pub struct Transfer {
     pub kind: TransferKind,
     /// 1, or 3 (R, G, B) when coloured albedo makes interreflection per channel.
     pub channels: usize,
-    /// Number of sphere samples actually used.
+    /// Number of sphere samples actually used; 0 for closed-form
+    /// ([`TransferKind::Unshadowed`]) transfer.
     pub samples: usize,
     /// Sample placement.
     pub pattern: SamplePattern,
@@ -207,8 +213,9 @@ struct Scratch {
 ///
 /// `caster` is required for shadowed and interreflected transfer (it must
 /// have been built from this scene's positions and triangles). Runs on the
-/// current rayon pool. Errors: order out of `1..=8`, no caster when rays
-/// are needed, cancellation.
+/// current rayon pool. Errors: order out of `1..=8`, no samples (shadowed
+/// and interreflected only), no caster when rays are needed, cancellation.
+/// Unshadowed transfer is the closed form of [`unshadowed_transfer`].
 pub fn bake(
     scene: &Scene,
     caster: Option<&dyn RayCaster>,
@@ -217,6 +224,9 @@ pub fn bake(
 ) -> Result<Transfer, BakeError> {
     if !(1..=MAX_TRANSFER_ORDER).contains(&opts.order) {
         return Err(BakeError::OrderOutOfRange(opts.order));
+    }
+    if opts.kind == TransferKind::Unshadowed {
+        return bake_unshadowed(scene, opts, progress);
     }
     if opts.samples == 0 {
         return Err(BakeError::NoSamples);
@@ -330,6 +340,38 @@ pub fn bake(
         seed: opts.seed,
         bounces,
         data: total,
+    })
+}
+
+/// Closed-form unshadowed transfer of every vertex ([`unshadowed_transfer`]
+/// at its normal, rounded to f32).
+fn bake_unshadowed(scene: &Scene, opts: &BakeOptions, progress: &Progress) -> Result<Transfer, BakeError> {
+    let order = opts.order;
+    let nc = order * order;
+    progress.pass.store(0, Ordering::Relaxed);
+    progress.vertices_done.store(0, Ordering::Relaxed);
+    let mut data = vec![0.0f32; scene.num_vertices() * nc];
+    data.par_chunks_mut(nc).zip(scene.normals.par_iter()).for_each(|(out, n)| {
+        if progress.is_cancelled() {
+            return;
+        }
+        for (o, t) in out.iter_mut().zip(unshadowed_transfer(order, n.map(|c| c as f64))) {
+            *o = t as f32;
+        }
+        progress.vertices_done.fetch_add(1, Ordering::Relaxed);
+    });
+    if progress.is_cancelled() {
+        return Err(BakeError::Cancelled);
+    }
+    Ok(Transfer {
+        order,
+        kind: TransferKind::Unshadowed,
+        channels: 1,
+        samples: 0,
+        pattern: opts.pattern,
+        seed: opts.seed,
+        bounces: 0,
+        data,
     })
 }
 

@@ -19,12 +19,14 @@ pub mod prt;
 pub mod procedural;
 pub mod sampling;
 pub mod trace;
+pub mod unshadowed;
 
 pub use bake::{bake, BakeOptions, Progress, Transfer, TransferKind};
 pub use mesh::{GroundPlane, Mesh, MeshError, Scene};
 pub use prt::{PrtError, PrtScene};
 pub use sampling::SamplePattern;
 pub use trace::{Backend, RayCaster};
+pub use unshadowed::unshadowed_transfer;
 
 /// Errors of a bake.
 #[derive(Debug, thiserror::Error)]

@@ -17,7 +17,7 @@
 //! | 24 | `u32` | channels `C`: 1, or 3 (R, G, B) for interreflection with coloured albedo |
 //! | 28 | `u32` | vertex count `V` |
 //! | 32 | `u32` | triangle count `F` |
-//! | 36 | `u32` | sphere samples used `N` |
+//! | 36 | `u32` | sphere samples used `N` (0: closed form, as for unshadowed transfer) |
 //! | 40 | `u32` | sample pattern: 0 stratified, 1 Hammersley |
 //! | 44 | `u32` | interreflection bounces |
 //! | 48 | `u64` | sample seed |

@@ -4,6 +4,8 @@
 
 use std::f64::consts::PI;
 
+use probelight_transfer::sampling::SphereSamples;
+use probelight_transfer::unshadowed::unshadowed_monte_carlo;
 use probelight_transfer::{
     bake, trace::BruteForceCaster, BakeOptions, Backend, GroundPlane, Mesh, Progress, RayCaster, SamplePattern,
     Scene, TransferKind,
@@ -85,18 +87,17 @@ fn unshadowed_equals_rotated_clamped_cosine() {
     };
     let scene = Scene::build(&[m], None, [0.8; 3], None);
     let order = 6;
-    // Tolerance: the integrand max(0, N·ω) Y_lm(ω) is continuous with a
-    // kink at the horizon; the estimators converge like ~1/N (measured over
-    // seeds 0..10, all 36 coefficients, 3 normals: stratified worst error
-    // 0.0139 / 0.0041 / 0.0009 at N = 2500 / 10⁴ / 4·10⁴, Hammersley
-    // 0.0036 / 0.0006 / 0.0001). At N = 10⁴ we allow 0.008 (2× the worst
-    // seen; 0.9% of T_00), while a convention slip (axis, π, sign, band
-    // scale) errs by > 0.2.
-    let tol = 0.008;
+    // The bake is the closed form, whatever the sampling options: it must
+    // equal A_l · Y_lm(n) (this file's independent A_l) to f32 rounding
+    // (|T| < 1, half an ulp < 6e-8; 1e-6 leaves room for the f32 normal),
+    // while a convention slip (axis, π, sign, band scale) errs by > 0.2.
+    let tol = 1e-6;
+    let mut first: Option<Vec<f32>> = None;
     for pattern in [SamplePattern::Stratified, SamplePattern::Hammersley] {
-        for seed in [0, 1] {
-            let o = BakeOptions { pattern, seed, ..opts(TransferKind::Unshadowed, order, 10_000) };
+        for (seed, samples) in [(0, 1), (1, 10_000)] {
+            let o = BakeOptions { pattern, seed, ..opts(TransferKind::Unshadowed, order, samples) };
             let t = run(&scene, None, &o);
+            assert_eq!(t.samples, 0, "closed form: no samples used");
             for (v, n) in ns.iter().enumerate() {
                 let mut y = vec![0.0; order * order];
                 probelight_sh::eval_basis(order, n.map(|c| c as f64), &mut y);
@@ -110,10 +111,26 @@ fn unshadowed_equals_rotated_clamped_cosine() {
                 }
             }
             assert!((t.vertex(0, 0)[0] as f64 - T00_OPEN).abs() < tol);
+            // noise-free: the sampling options change nothing
+            match &first {
+                None => first = Some(t.data),
+                Some(f) => assert_eq!(f, &t.data),
+            }
         }
     }
+    // zero samples is fine for the closed form (and an error for rays)
+    assert!(bake(&scene, None, &opts(TransferKind::Unshadowed, order, 0), &Progress::default()).is_ok());
     // A_l closed form against known values: A_2 = π/4, A_4 = −π/24
     assert!((a_l(2) - PI / 4.0).abs() < 1e-12 && (a_l(4) + PI / 24.0).abs() < 1e-12);
+}
+
+/// The bake's Monte Carlo estimate of unoccluded transfer at every vertex
+/// (the slow reference of the closed form, same sample set as a bake with
+/// options `o`), as f32, with its standard errors.
+fn unshadowed_mc(scene: &Scene, o: &BakeOptions) -> (Vec<f32>, Vec<f64>) {
+    let samples = SphereSamples::new(o.pattern, o.samples, o.seed, o.order);
+    let est: Vec<_> = scene.normals.iter().map(|n| unshadowed_monte_carlo(&samples, n.map(|c| c as f64))).collect();
+    (est.iter().flat_map(|e| e.mean.iter().map(|&x| x as f32)).collect(), est.iter().flat_map(|e| e.std_error.clone()).collect())
 }
 
 #[test]
@@ -126,12 +143,19 @@ fn lone_plane_is_unshadowed_and_closed_box_is_black() {
     };
     let s = Scene::build(&[quad], None, [0.8; 3], None);
     assert_eq!(s.normals[0], [0.0, 1.0, 0.0]);
-    let un = run(&s, None, &opts(TransferKind::Unshadowed, 4, 400));
+    let (un, sigma) = unshadowed_mc(&s, &opts(TransferKind::Shadowed, 4, 400));
+    let closed = run(&s, None, &opts(TransferKind::Unshadowed, 4, 400));
     for b in backends() {
         let c = b.build(&s.positions, &s.triangles).unwrap();
         let sh = run(&s, Some(c.as_ref()), &opts(TransferKind::Shadowed, 4, 400));
-        // no ray from above the plane can hit it: identical, not just close
-        assert_eq!(sh.data, un.data, "{b:?}");
+        // no ray from above the plane can hit it: identical to the V = 1
+        // estimator over the same samples, not just close
+        assert_eq!(sh.data, un, "{b:?}");
+        // and within 5 standard errors (iid σ, an upper bound for the
+        // stratified set; ≈ 0.05 at N = 400) of the closed form
+        for (j, ((a, e), s)) in sh.data.iter().zip(&closed.data).zip(&sigma).enumerate() {
+            assert!(((a - e).abs() as f64) <= 5.0 * s + 1e-6, "{b:?} coefficient {j}: {a} vs closed form {e} ± {s}");
+        }
     }
 
     // a small triangle inside a closed unit cube: every ray hits a wall
@@ -174,7 +198,8 @@ fn sphere_on_plane_contact_shadow_matches_analytic() {
     let s = sphere_on_plane(48);
     let g = s.ground_start.unwrap() as usize;
     assert_eq!(s.positions[g][1], 0.0);
-    let un = run(&s, None, &opts(TransferKind::Unshadowed, 2, 2500));
+    let nc = 4;
+    let un = unshadowed_mc(&s, &opts(TransferKind::Shadowed, 2, 2500)).0;
     for b in backends() {
         let c = b.build(&s.positions, &s.triangles).unwrap();
         let sh = run(&s, Some(c.as_ref()), &opts(TransferKind::Shadowed, 2, 2500));
@@ -193,7 +218,7 @@ fn sphere_on_plane_contact_shadow_matches_analytic() {
             }
             if dd.sqrt() > 8.0 {
                 // far: equal to unshadowed (the sphere hides < 0.2%)
-                assert!((got - un.vertex(v, 0)[0] as f64).abs() < 0.01, "{b:?} far vertex {v}");
+                assert!((got - un[v * nc] as f64).abs() < 0.01, "{b:?} far vertex {v}");
             }
             if dd.sqrt() < 0.5 {
                 assert!(got < 0.5 * T00_OPEN, "{b:?} near contact vertex {v}: {got}");
