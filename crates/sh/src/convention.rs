@@ -1,5 +1,15 @@
 //! Adapters between probelight's SH ([conventions](crate#conventions)) and
-//! the layouts other systems take. One module per system; each converts
+//! the layouts other systems take.
+//!
+//! **Start here:** [`Convention`] × [`Kind`] and [`convert`] give, in one
+//! call, what each engine computes from the same probe image — including
+//! the image orientation of the engine's own loader — as radiance or as its
+//! shader's pre-convolved irradiance numbers ([`engine`] module docs
+//! carry the table and the engines' sources). The per-system modules below
+//! are the layer underneath: basis signs, scale factors and memory layout
+//! *only*, in our axes (no loader rotation).
+//!
+//! One module per system; each converts
 //! [`RadianceSh`] (our radiance coefficients in our right-handed, +Y-up
 //! world) to the flat `f32` array that system's API takes, and back.
 //!
@@ -31,7 +41,10 @@ use crate::{convolve::clamped_cosine_factors, RadianceSh};
 
 pub mod arcore;
 pub mod filament;
+pub mod engine;
 pub mod webxr;
+
+pub use engine::{convert, to_probelight, Convention, Kind};
 
 /// The Condon–Shortley sign `(−1)^m` of the 9 three-band coefficients
 /// (negative at `m = ±1`: indices 1, 3, 5, 7).
@@ -75,6 +88,10 @@ const BAND: [usize; 9] = [0, 1, 1, 1, 2, 2, 2, 2, 2];
 /// stored coefficients are **radiance** coefficients, unscaled. `toArray`
 /// / `fromArray` write coefficient `i` at `3i .. 3i+3`. three.js world space
 /// is right-handed, +Y up — ours — so the numbers are ours, cast to `f32`.
+///
+/// This layer does not turn the lighting: three's lat-long loaders put the
+/// image centre at +X where ours puts it at −Z. [`convert`] with
+/// [`Convention::ThreeJs`] applies that rotation (see [`engine`]).
 pub mod threejs {
     use super::*;
 

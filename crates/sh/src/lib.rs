@@ -107,6 +107,18 @@ pub enum ShError {
     /// `gaussian[:S]`, `dering`.
     #[error("unknown SH window {0:?}: expected none, hanning, lanczos, gaussian[:SIGMA_RADIANS] or dering")]
     UnknownWindow(String),
+    /// A convention name that is not one of
+    /// [`Convention::ALL`](convention::Convention::ALL).
+    #[error("unknown SH convention {0:?}: expected probelight, threejs, unity, webxr, filament or rh")]
+    UnknownConvention(String),
+    /// A kind name that is not `radiance` or `irradiance`.
+    #[error("unknown SH kind {0:?}: expected radiance or irradiance")]
+    UnknownKind(String),
+    /// Coefficients of a convention and kind whose band `band` was
+    /// multiplied by zero (the clamped cosine has `A_l = 0` for odd `l ≥ 3`),
+    /// so the radiance cannot be recovered.
+    #[error("{convention} {kind} coefficients cannot be turned back into radiance: band {band} was multiplied by 0 (clamped-cosine A_l = 0 for odd l >= 3)")]
+    NotInvertible { convention: &'static str, kind: &'static str, band: usize },
     /// A window parameter that is not a finite non-negative number.
     #[error("invalid SH window parameter in {0:?}: sigma must be a finite number >= 0 (radians)")]
     InvalidWindowParameter(String),
