@@ -1,0 +1,673 @@
+//! The coefficient files that `probelight project` writes: per-frame RGB
+//! spherical-harmonic coefficients as JSON, CSV or NumPy `.npy`, with a
+//! writer ([`CoeffsFile::to_bytes`]) and a reader ([`CoeffsFile::read`],
+//! [`CoeffsFile::from_bytes`]) for all three.
+//!
+//! # Format
+//!
+//! The format is chosen by the file extension ([`Format::from_path`]:
+//! `.json`, `.csv`, `.npy`, case-insensitive).
+//!
+//! **What the numbers are.** `coefficients[i][c]`: SH coefficient `i =
+//! l(l+1)+m` (`l = 0 ..= order−1`, `−l ≤ m ≤ l`) of colour channel `c`
+//! (0 = R, 1 = G, 2 = B, linear, in the probe's units). In probelight's own
+//! convention (`convention = probelight, kind = radiance`, the default) they
+//! are radiance coefficients `L_lm = ∫ L(ω) Y_lm(ω) dω` (units: the probe's
+//! radiance × sr) in the real orthonormal basis without Condon–Shortley
+//! phase, world right-handed, +Y up, −Z forward
+//! ([`probelight_sh`'s conventions](probelight_sh#conventions)); a constant
+//! radiance `c` gives `L00 = 2√π·c`. Other conventions and kinds
+//! (`project --convention/--kind`) hold what
+//! [`probelight_sh::convention::convert`] gives — see its module docs,
+//! [`probelight_sh::convention::engine`], for each engine's meaning, axes
+//! and number of bands. [`CoeffsFile::radiance`] turns any of them back
+//! into probelight radiance.
+//!
+//! **JSON** (`.json`): one object, one line per frame.
+//!
+//! | field | type | meaning |
+//! |---|---|---|
+//! | `order` | integer 1..=16 | number of bands `n`; every frame has `n²` coefficients |
+//! | `convention` | string | [`Convention`] name: `probelight`, `threejs`, `unity`, `webxr`, `filament`, `rh` (files before this field's names held the long `probelight-sh/1: …` text: read as `probelight`) |
+//! | `kind` | string | [`Kind`]: `radiance` or `irradiance` (absent: `radiance`) |
+//! | `convention_detail` | string | one-line human description of the convention and kind (informative) |
+//! | `mapping`, `window`, `filter` | string | the projection settings that produced the numbers (informative) |
+//! | `fps` | number | frame rate of the time stamps (0: unknown) |
+//! | `frames` | array | per frame: `index` (0-based), `source` (file or `synth#k`), `time` (s), `coefficients` (`n²` × `[r, g, b]`), `repaired` (`{nan, inf, negative}` pixel-channel counts), `reused` (present and `true` when the projection was skipped because the frame barely changed) |
+//!
+//! **CSV** (`.csv`): a header row `index,time,source,L0_0_r,L0_0_g,L0_0_b,
+//! L1_-1_r,…` (`L{l}_{m}_{channel}`), then one row per frame; `source` is
+//! quoted when it holds `,`, `"` or a line break; values in `{:e}` notation
+//! (shortest round-trip f64). The order follows from the column count. CSV
+//! does **not** record `convention`/`kind` (nor `mapping`, `window`,
+//! `filter`, `fps`, `repaired`): [`CoeffsFile::from_bytes`] returns
+//! probelight radiance and the reader must know otherwise.
+//!
+//! **NumPy** (`.npy`, format 1.0): little-endian `float32`, C order, shape
+//! `(frames, n², 3)` — `a[f, i, c]`. Nothing else is recorded (NumPy's
+//! header admits only `descr`, `fortran_order`, `shape`): read back, frames
+//! have `index = f`, empty `source`, `time = 0`, `fps = 0`, convention
+//! probelight radiance. Values are rounded to `f32` on writing.
+
+#![deny(rustdoc::broken_intra_doc_links)]
+
+use std::path::{Path, PathBuf};
+
+use probelight_sh::convention::{Convention, Kind};
+use probelight_sh::{RadianceSh, ShError};
+use serde::{Deserialize, Serialize};
+
+/// Errors reading a coefficient file.
+#[derive(Debug, thiserror::Error)]
+pub enum CoeffsError {
+    /// The file could not be read.
+    #[error("{}: {source}", path.display())]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// The I/O error.
+        source: std::io::Error,
+    },
+    /// Any other problem, with the file it was found in.
+    #[error("{}: {problem}", path.display())]
+    InFile {
+        /// The file.
+        path: PathBuf,
+        /// What is wrong with it.
+        problem: Box<CoeffsError>,
+    },
+    /// The extension is not `.json`, `.csv` or `.npy`.
+    #[error("cannot tell the coefficient format of {}: use a .json, .csv or .npy extension", .0.display())]
+    UnknownFormat(PathBuf),
+    /// Not valid JSON, or JSON of another shape.
+    #[error("not a probelight coefficient JSON file: {0}")]
+    Json(String),
+    /// An order, convention or kind the SH crate rejects.
+    #[error("{0}")]
+    Sh(#[from] ShError),
+    /// A frame whose coefficient count is not `order²`.
+    #[error("frame {frame} has {got} coefficients, order {order} needs {}", order * order)]
+    FrameLength {
+        /// 0-based position of the frame in the file.
+        frame: usize,
+        /// Its coefficient count.
+        got: usize,
+        /// The file's order.
+        order: usize,
+    },
+    /// A NaN or infinite coefficient.
+    #[error("frame {0} has non-finite coefficients")]
+    NonFinite(usize),
+    /// A malformed CSV line (1-based line number).
+    #[error("line {line}: {what}")]
+    Csv {
+        /// 1-based line number.
+        line: usize,
+        /// What is wrong.
+        what: String,
+    },
+    /// A malformed or unsupported `.npy` file.
+    #[error("not a probelight .npy coefficient file: {0}")]
+    Npy(String),
+    /// A file without frames.
+    #[error("the file holds no frames")]
+    Empty,
+}
+
+/// One projected frame.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+pub struct FrameCoeffs {
+    /// 0-based frame index.
+    pub index: usize,
+    /// Where the frame came from (file name, `synth#k`, `-`).
+    pub source: String,
+    /// Time stamp in seconds (index / fps).
+    pub time: f64,
+    /// `order²` RGB coefficients, `coefficients[l(l+1)+m][channel]`.
+    pub coefficients: Vec<[f64; 3]>,
+    /// Pixels repaired by the NaN/Inf/negative policy.
+    #[serde(default)]
+    pub repaired: RepairCounts,
+    /// `true` when re-projection was skipped because the frame barely changed.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub reused: bool,
+}
+
+/// Per-frame counts of repaired pixel channels.
+#[derive(Debug, Clone, Copy, Default, Serialize, Deserialize, PartialEq)]
+pub struct RepairCounts {
+    /// NaN channel values replaced.
+    pub nan: u64,
+    /// Infinite channel values replaced.
+    pub inf: u64,
+    /// Negative channel values clamped.
+    pub negative: u64,
+}
+
+/// A whole coefficient file (see the [crate docs](crate) for the format).
+#[derive(Debug, Clone, PartialEq)]
+pub struct CoeffsFile {
+    /// Number of bands; every frame holds `order²` coefficients.
+    pub order: usize,
+    /// Whose convention the numbers are in.
+    pub convention: Convention,
+    /// Radiance, or the convention's pre-convolved irradiance numbers.
+    pub kind: Kind,
+    /// Projection mapping (`equirect`, …; informative).
+    pub mapping: String,
+    /// SH window (informative).
+    pub window: String,
+    /// Temporal filter (informative).
+    pub filter: String,
+    /// Frame rate of the time stamps (0: unknown).
+    pub fps: f64,
+    /// The frames.
+    pub frames: Vec<FrameCoeffs>,
+}
+
+/// Output format, chosen from the file extension.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Format {
+    /// `.json`
+    Json,
+    /// `.csv`
+    Csv,
+    /// `.npy`
+    Npy,
+}
+
+impl Format {
+    /// The format of `path`'s extension (case-insensitive).
+    pub fn from_path(path: &Path) -> Result<Self, CoeffsError> {
+        match path.extension().and_then(|e| e.to_str()).map(|e| e.to_ascii_lowercase()).as_deref() {
+            Some("json") => Ok(Format::Json),
+            Some("csv") => Ok(Format::Csv),
+            Some("npy") => Ok(Format::Npy),
+            _ => Err(CoeffsError::UnknownFormat(path.to_path_buf())),
+        }
+    }
+
+    /// Whether this format records `convention` and `kind` (JSON only).
+    pub fn records_convention(self) -> bool {
+        self == Format::Json
+    }
+}
+
+/// The JSON object as stored (names as in the [crate docs](crate)).
+#[derive(Deserialize)]
+struct JsonFile {
+    order: usize,
+    convention: String,
+    #[serde(default)]
+    kind: Option<String>,
+    #[serde(default)]
+    mapping: String,
+    #[serde(default)]
+    window: String,
+    #[serde(default)]
+    filter: String,
+    #[serde(default)]
+    fps: f64,
+    frames: Vec<FrameCoeffs>,
+}
+
+impl CoeffsFile {
+    /// Serialises in the given format (see the [crate docs](crate)).
+    pub fn to_bytes(&self, format: Format) -> Vec<u8> {
+        match format {
+            Format::Json => self.to_json().into_bytes(),
+            Format::Csv => self.to_csv().into_bytes(),
+            Format::Npy => {
+                let n = self.order * self.order;
+                let data: Vec<f32> =
+                    self.frames.iter().flat_map(|f| f.coefficients.iter().flat_map(|c| c.iter().map(|&v| v as f32))).collect();
+                npy_f32(&[self.frames.len(), n, 3], &data)
+            }
+        }
+    }
+
+    /// Reads a coefficient file, format from the extension. Errors name the
+    /// file.
+    pub fn read(path: &Path) -> Result<Self, CoeffsError> {
+        let format = Format::from_path(path)?;
+        let bytes = std::fs::read(path).map_err(|source| CoeffsError::Io { path: path.to_path_buf(), source })?;
+        Self::from_bytes(&bytes, format).map_err(|e| CoeffsError::InFile { path: path.to_path_buf(), problem: Box::new(e) })
+    }
+
+    /// Parses and validates a coefficient file of the given format: the
+    /// order is in range, every frame has `order²` finite coefficients,
+    /// there is at least one frame.
+    pub fn from_bytes(bytes: &[u8], format: Format) -> Result<Self, CoeffsError> {
+        let f = match format {
+            Format::Json => Self::from_json(bytes)?,
+            Format::Csv => Self::from_csv(bytes)?,
+            Format::Npy => Self::from_npy(bytes)?,
+        };
+        f.validate()?;
+        Ok(f)
+    }
+
+    /// Frame `k`'s coefficients as probelight radiance SH, converted from
+    /// the file's convention and kind
+    /// ([`to_probelight`](probelight_sh::convention::to_probelight)).
+    pub fn radiance(&self, k: usize) -> Result<RadianceSh, ShError> {
+        let c = &self.frames[k].coefficients;
+        probelight_sh::convention::to_probelight(c, self.convention, self.kind)
+    }
+
+    fn validate(&self) -> Result<(), CoeffsError> {
+        probelight_sh::check_order(self.order)?;
+        if self.frames.is_empty() {
+            return Err(CoeffsError::Empty);
+        }
+        for (k, fr) in self.frames.iter().enumerate() {
+            if fr.coefficients.len() != self.order * self.order {
+                return Err(CoeffsError::FrameLength { frame: k, got: fr.coefficients.len(), order: self.order });
+            }
+            if !fr.coefficients.iter().flatten().all(|v| v.is_finite()) {
+                return Err(CoeffsError::NonFinite(k));
+            }
+        }
+        Ok(())
+    }
+
+    /// JSON with one line per frame (readable, diffable, still compact).
+    fn to_json(&self) -> String {
+        use serde_json::Value;
+        let head: [(&str, Value); 9] = [
+            ("order", self.order.into()),
+            ("convention", self.convention.name().into()),
+            ("kind", self.kind.name().into()),
+            ("convention_detail", self.convention.describe(self.kind).into()),
+            ("mapping", self.mapping.as_str().into()),
+            ("window", self.window.as_str().into()),
+            ("filter", self.filter.as_str().into()),
+            ("fps", self.fps.into()),
+            ("frames", Value::Null),
+        ];
+        let mut s = String::from("{\n");
+        for (k, v) in &head[..8] {
+            s.push_str(&format!("  \"{k}\": {v},\n"));
+        }
+        s.push_str("  \"frames\": [");
+        for (i, f) in self.frames.iter().enumerate() {
+            s.push_str(if i == 0 { "\n    " } else { ",\n    " });
+            s.push_str(&serde_json::to_string(f).expect("frame serialises"));
+        }
+        s.push_str("\n  ]\n}\n");
+        s
+    }
+
+    fn from_json(bytes: &[u8]) -> Result<Self, CoeffsError> {
+        let j: JsonFile = serde_json::from_slice(bytes).map_err(|e| CoeffsError::Json(e.to_string()))?;
+        // files written before the convention names hold the long description
+        let convention =
+            if j.convention.starts_with("probelight-sh/1") { Convention::Probelight } else { j.convention.parse::<Convention>()? };
+        let kind = j.kind.as_deref().map(str::parse::<Kind>).transpose()?.unwrap_or_default();
+        Ok(CoeffsFile {
+            order: j.order,
+            convention,
+            kind,
+            mapping: j.mapping,
+            window: j.window,
+            filter: j.filter,
+            fps: j.fps,
+            frames: j.frames,
+        })
+    }
+
+    fn to_csv(&self) -> String {
+        use std::fmt::Write;
+        let n = self.order * self.order;
+        let mut s = String::from("index,time,source");
+        for i in 0..n {
+            let (l, m) = probelight_sh::band_of(i);
+            for ch in ["r", "g", "b"] {
+                let _ = write!(s, ",L{l}_{m}_{ch}");
+            }
+        }
+        s.push('\n');
+        for f in &self.frames {
+            let _ = write!(s, "{},{},{}", f.index, f.time, csv_field(&f.source));
+            for c in &f.coefficients {
+                for v in c {
+                    let _ = write!(s, ",{v:e}");
+                }
+            }
+            s.push('\n');
+        }
+        s
+    }
+
+    fn from_csv(bytes: &[u8]) -> Result<Self, CoeffsError> {
+        let text = std::str::from_utf8(bytes).map_err(|_| CoeffsError::Csv { line: 1, what: "not UTF-8 text".into() })?;
+        let rows = csv_records(text)?;
+        let (header_line, header) = rows.first().ok_or(CoeffsError::Empty)?;
+        if header.len() < 3 || header[..3] != ["index", "time", "source"] {
+            return Err(CoeffsError::Csv { line: *header_line, what: "the header must start with index,time,source".into() });
+        }
+        let ncoef = (header.len() - 3) / 3;
+        if (header.len() - 3) % 3 != 0 {
+            return Err(CoeffsError::Csv {
+                line: *header_line,
+                what: format!("{} value columns is not a multiple of 3 (r, g, b)", header.len() - 3),
+            });
+        }
+        let order = probelight_sh::order_from_len(ncoef)?;
+        for i in 0..ncoef {
+            let (l, m) = probelight_sh::band_of(i);
+            for (k, ch) in ["r", "g", "b"].iter().enumerate() {
+                let want = format!("L{l}_{m}_{ch}");
+                if header[3 + 3 * i + k] != want {
+                    return Err(CoeffsError::Csv {
+                        line: *header_line,
+                        what: format!("column {} is {:?}, expected {want:?}", 4 + 3 * i + k, header[3 + 3 * i + k]),
+                    });
+                }
+            }
+        }
+        let mut frames = Vec::new();
+        for (line, r) in &rows[1..] {
+            if r.len() != header.len() {
+                return Err(CoeffsError::Csv { line: *line, what: format!("{} fields, the header has {}", r.len(), header.len()) });
+            }
+            let num = |k: usize| -> Result<f64, CoeffsError> {
+                r[k].trim()
+                    .parse::<f64>()
+                    .map_err(|_| CoeffsError::Csv { line: *line, what: format!("field {} ({:?}) is not a number", k + 1, r[k]) })
+            };
+            let index = r[0]
+                .trim()
+                .parse::<usize>()
+                .map_err(|_| CoeffsError::Csv { line: *line, what: format!("index {:?} is not a frame number", r[0]) })?;
+            let coefficients =
+                (0..ncoef).map(|i| Ok([num(3 + 3 * i)?, num(4 + 3 * i)?, num(5 + 3 * i)?])).collect::<Result<_, CoeffsError>>()?;
+            frames.push(FrameCoeffs {
+                index,
+                time: num(1)?,
+                source: r[2].clone(),
+                coefficients,
+                repaired: RepairCounts::default(),
+                reused: false,
+            });
+        }
+        Ok(CoeffsFile::bare(order, frames))
+    }
+
+    fn from_npy(bytes: &[u8]) -> Result<Self, CoeffsError> {
+        let bad = |w: &str| CoeffsError::Npy(w.to_string());
+        if bytes.len() < 10 || &bytes[..6] != b"\x93NUMPY" {
+            return Err(bad("no NumPy magic"));
+        }
+        let (hl, start) = match bytes[6] {
+            1 => (u16::from_le_bytes([bytes[8], bytes[9]]) as usize, 10),
+            2 | 3 if bytes.len() >= 12 => (u32::from_le_bytes([bytes[8], bytes[9], bytes[10], bytes[11]]) as usize, 12),
+            v => return Err(CoeffsError::Npy(format!("format version {v} is not supported"))),
+        };
+        let header = bytes.get(start..start + hl).ok_or_else(|| bad("truncated header"))?;
+        let header = std::str::from_utf8(header).map_err(|_| bad("header is not text"))?;
+        let field = |key: &str| -> Option<&str> {
+            let at = header.find(&format!("'{key}':"))? + key.len() + 3;
+            Some(header[at..].trim_start())
+        };
+        if !field("descr").is_some_and(|d| d.starts_with("'<f4'")) {
+            return Err(bad("dtype must be little-endian float32 ('<f4')"));
+        }
+        if !field("fortran_order").is_some_and(|d| d.starts_with("False")) {
+            return Err(bad("Fortran order is not supported (C order only)"));
+        }
+        let shape = field("shape").and_then(|s| s.strip_prefix('(')).and_then(|s| s.split(')').next()).ok_or_else(|| bad("no shape"))?;
+        let dims: Vec<usize> = shape
+            .split(',')
+            .map(str::trim)
+            .filter(|s| !s.is_empty())
+            .map(|d| d.parse::<usize>().map_err(|_| CoeffsError::Npy(format!("shape ({shape}) is not a tuple of sizes"))))
+            .collect::<Result<_, _>>()?;
+        let [frames_n, ncoef, 3] = dims[..] else {
+            return Err(CoeffsError::Npy(format!("shape ({shape}) is not (frames, n², 3)")));
+        };
+        let order = probelight_sh::order_from_len(ncoef)?;
+        let data = &bytes[start + hl..];
+        let want = frames_n.checked_mul(ncoef * 3 * 4).ok_or_else(|| bad("shape too large"))?;
+        if data.len() != want {
+            return Err(CoeffsError::Npy(format!("{} data bytes, shape ({shape}) needs {want}", data.len())));
+        }
+        let v: Vec<f64> = data.chunks_exact(4).map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]]) as f64).collect();
+        let frames = (0..frames_n)
+            .map(|f| FrameCoeffs {
+                index: f,
+                source: String::new(),
+                time: 0.0,
+                coefficients: (0..ncoef).map(|i| std::array::from_fn(|c| v[(f * ncoef + i) * 3 + c])).collect(),
+                repaired: RepairCounts::default(),
+                reused: false,
+            })
+            .collect();
+        Ok(CoeffsFile::bare(order, frames))
+    }
+
+    /// A file of probelight radiance frames with no recorded settings.
+    fn bare(order: usize, frames: Vec<FrameCoeffs>) -> Self {
+        CoeffsFile {
+            order,
+            convention: Convention::Probelight,
+            kind: Kind::Radiance,
+            mapping: String::new(),
+            window: String::new(),
+            filter: String::new(),
+            fps: 0.0,
+            frames,
+        }
+    }
+}
+
+fn csv_field(s: &str) -> String {
+    if s.contains([',', '"', '\n', '\r']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.to_string()
+    }
+}
+
+/// Splits CSV text (RFC 4180 quoting) into records, each with the 1-based
+/// line it starts on. Blank lines are skipped.
+fn csv_records(text: &str) -> Result<Vec<(usize, Vec<String>)>, CoeffsError> {
+    let mut out = Vec::new();
+    let (mut rec, mut field) = (Vec::new(), String::new());
+    let (mut line, mut start, mut quoted, mut after_quote) = (1, 1, false, false);
+    let mut chars = text.chars().peekable();
+    while let Some(c) = chars.next() {
+        if quoted {
+            match c {
+                '"' if chars.peek() == Some(&'"') => {
+                    field.push('"');
+                    chars.next();
+                }
+                '"' => {
+                    quoted = false;
+                    after_quote = true;
+                }
+                '\n' => {
+                    line += 1;
+                    field.push(c);
+                }
+                _ => field.push(c),
+            }
+            continue;
+        }
+        match c {
+            '"' if field.is_empty() && !after_quote => quoted = true,
+            ',' => {
+                rec.push(std::mem::take(&mut field));
+                after_quote = false;
+            }
+            '\r' => {}
+            '\n' => {
+                rec.push(std::mem::take(&mut field));
+                if !(rec.len() == 1 && rec[0].is_empty()) {
+                    out.push((start, std::mem::take(&mut rec)));
+                }
+                rec.clear();
+                after_quote = false;
+                line += 1;
+                start = line;
+            }
+            _ if after_quote => return Err(CoeffsError::Csv { line, what: "text after a closing quote".into() }),
+            _ => field.push(c),
+        }
+    }
+    if quoted {
+        return Err(CoeffsError::Csv { line: start, what: "unterminated quoted field".into() });
+    }
+    if !field.is_empty() || !rec.is_empty() {
+        rec.push(field);
+        out.push((start, rec));
+    }
+    Ok(out)
+}
+
+/// A NumPy `.npy` (format 1.0) file holding little-endian float32 data of
+/// the given shape in C order; the header is padded so that the data
+/// starts at a multiple of 64 bytes (NumPy's `format.py` rule).
+pub fn npy_f32(shape: &[usize], data: &[f32]) -> Vec<u8> {
+    debug_assert_eq!(shape.iter().product::<usize>(), data.len());
+    let dims: Vec<String> = shape.iter().map(|d| d.to_string()).collect();
+    let shape_str = if dims.len() == 1 { format!("({},)", dims[0]) } else { format!("({})", dims.join(", ")) };
+    let mut header = format!("{{'descr': '<f4', 'fortran_order': False, 'shape': {shape_str}, }}");
+    // magic(6) + version(2) + header len(2) + header + '\n' is a multiple of 64
+    let total = 10 + header.len() + 1;
+    header.push_str(&" ".repeat((64 - total % 64) % 64));
+    header.push('\n');
+    let mut out = Vec::with_capacity(10 + header.len() + data.len() * 4);
+    out.extend_from_slice(b"\x93NUMPY\x01\x00");
+    out.extend_from_slice(&(header.len() as u16).to_le_bytes());
+    out.extend_from_slice(header.as_bytes());
+    for v in data {
+        out.extend_from_slice(&v.to_le_bytes());
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sample(order: usize, convention: Convention, kind: Kind) -> CoeffsFile {
+        CoeffsFile {
+            order,
+            convention,
+            kind,
+            mapping: "equirect".into(),
+            window: "none".into(),
+            filter: "ema:0.1".into(),
+            fps: 30.0,
+            frames: (0..3)
+                .map(|i| FrameCoeffs {
+                    index: i,
+                    source: if i == 1 { "we\"ird,\nname.exr".into() } else { format!("f{i}.exr") },
+                    time: i as f64 / 30.0,
+                    // values that are not exact in f32 or short decimals
+                    coefficients: (0..order * order)
+                        .map(|k| [0.1 * k as f64 + 1.0 / 3.0, -(k as f64).sqrt() * 1e-7, 1e5 / (1.0 + k as f64 + i as f64)])
+                        .collect(),
+                    repaired: RepairCounts { nan: i as u64, inf: 0, negative: 2 },
+                    reused: i == 2,
+                })
+                .collect(),
+        }
+    }
+
+    #[test]
+    fn json_round_trips_exactly_with_all_metadata() {
+        for (c, k) in
+            [(Convention::Probelight, Kind::Radiance), (Convention::ThreeJs, Kind::Irradiance), (Convention::Unity, Kind::Radiance)]
+        {
+            let f = sample(3, c, k);
+            let back = CoeffsFile::from_bytes(&f.to_bytes(Format::Json), Format::Json).unwrap();
+            assert_eq!(back, f);
+        }
+    }
+
+    #[test]
+    fn csv_round_trips_coefficients_exactly() {
+        let f = sample(4, Convention::Probelight, Kind::Radiance);
+        let text = f.to_bytes(Format::Csv);
+        let back = CoeffsFile::from_bytes(&text, Format::Csv).unwrap();
+        assert_eq!(back.order, 4);
+        assert_eq!(back.frames.len(), 3);
+        for (a, b) in back.frames.iter().zip(&f.frames) {
+            // `{:e}` prints the shortest representation that parses back
+            assert_eq!(a.coefficients, b.coefficients);
+            assert_eq!((a.index, a.time, &a.source), (b.index, b.time, &b.source));
+        }
+        let lines = std::str::from_utf8(&text).unwrap().lines().count();
+        assert_eq!(lines, 5, "header, 3 frames, one quoted line break");
+    }
+
+    #[test]
+    fn npy_round_trips_to_f32_and_has_the_documented_header() {
+        let f = sample(2, Convention::Probelight, Kind::Radiance);
+        let b = f.to_bytes(Format::Npy);
+        let hl = u16::from_le_bytes([b[8], b[9]]) as usize;
+        assert_eq!((10 + hl) % 64, 0);
+        let h = std::str::from_utf8(&b[10..10 + hl]).unwrap();
+        assert!(h.contains("'shape': (3, 4, 3)"), "{h}");
+        let back = CoeffsFile::from_bytes(&b, Format::Npy).unwrap();
+        for (a, b) in back.frames.iter().zip(&f.frames) {
+            for (x, y) in a.coefficients.iter().flatten().zip(b.coefficients.iter().flatten()) {
+                assert_eq!(*x, *y as f32 as f64);
+            }
+        }
+        assert_eq!(back.frames[2].index, 2);
+    }
+
+    #[test]
+    fn old_json_files_read_as_probelight_radiance() {
+        let old = br#"{"order": 1, "convention": "probelight-sh/1: real orthonormal SH ...", "mapping": "equirect",
+            "frames": [{"index": 0, "source": "a.exr", "time": 0.0, "coefficients": [[1.0, 2.0, 3.0]]}]}"#;
+        let f = CoeffsFile::from_bytes(old, Format::Json).unwrap();
+        assert_eq!((f.convention, f.kind, f.order), (Convention::Probelight, Kind::Radiance, 1));
+    }
+
+    #[test]
+    fn radiance_converts_back_from_other_conventions() {
+        let sh = RadianceSh::from_vec((0..9).map(|i| [i as f64, 1.0, -0.5 * i as f64]).collect()).unwrap();
+        let mut f = sample(3, Convention::Filament, Kind::Irradiance);
+        f.frames[0].coefficients = probelight_sh::convention::convert(&sh, Convention::Filament, Kind::Irradiance);
+        let back = f.radiance(0).unwrap();
+        for (a, b) in back.coeffs().iter().flatten().zip(sh.coeffs().iter().flatten()) {
+            assert!((a - b).abs() < 1e-12, "{a} vs {b}");
+        }
+    }
+
+    #[test]
+    fn bad_input_gives_one_clear_error() {
+        let msg = |b: &[u8], f: Format| CoeffsFile::from_bytes(b, f).unwrap_err().to_string();
+        assert!(msg(b"{\"order\": 3}", Format::Json).contains("not a probelight coefficient JSON"));
+        let wrong =
+            br#"{"order": 3, "convention": "probelight", "frames": [{"index": 0, "source": "", "time": 0, "coefficients": [[1,2,3]]}]}"#;
+        assert_eq!(msg(wrong, Format::Json), "frame 0 has 1 coefficients, order 3 needs 9");
+        let conv = br#"{"order": 1, "convention": "maya", "frames": []}"#;
+        assert!(msg(conv, Format::Json).contains("unknown SH convention \"maya\""));
+        let empty = br#"{"order": 1, "convention": "probelight", "frames": []}"#;
+        assert_eq!(msg(empty, Format::Json), "the file holds no frames");
+        assert!(msg(b"index,time,source,L0_0_r,L0_0_g\n", Format::Csv).contains("not a multiple of 3"));
+        assert!(
+            msg(b"index,time,source,L0_0_r,L0_0_g,L0_0_b\n0,0,a,1,x,3\n", Format::Csv).contains("line 2: field 5 (\"x\") is not a number")
+        );
+        assert!(msg(b"index,time,source,L0_0_r,L0_0_g,L0_0_b\n0,0,\"a,1,2,3\n", Format::Csv).contains("unterminated"));
+        assert!(msg(b"\x93NUMPY\x01\x00\x10\x00{'descr': '<f8'}", Format::Npy).contains("float32"));
+        let mut npy = npy_f32(&[1, 4, 3], &[0.0; 12]);
+        npy.pop();
+        assert!(msg(&npy, Format::Npy).contains("47 data bytes, shape (1, 4, 3) needs 48"));
+        assert!(msg(&npy_f32(&[1, 5, 3], &[0.0; 15]), Format::Npy).contains("not a perfect square"));
+        // read() names the file
+        let dir = tempfile::tempdir().unwrap();
+        let p = dir.path().join("c.json");
+        std::fs::write(&p, b"[1, 2]").unwrap();
+        let e = CoeffsFile::read(&p).unwrap_err().to_string();
+        assert!(e.starts_with(&p.display().to_string()) && e.contains("not a probelight coefficient JSON"), "{e}");
+        assert!(CoeffsFile::read(&dir.path().join("c.txt")).unwrap_err().to_string().contains("use a .json, .csv or .npy"));
+        assert!(CoeffsFile::read(&dir.path().join("missing.csv")).unwrap_err().to_string().contains("missing.csv"));
+    }
+}
