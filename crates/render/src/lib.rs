@@ -35,7 +35,6 @@
 #![deny(rustdoc::broken_intra_doc_links)]
 
 pub mod camera;
-pub mod compare;
 pub mod output;
 pub mod reference;
 mod renderer;

@@ -7,10 +7,10 @@ mod common;
 use common::*;
 use probelight_probe::mapping::{Frame, MappingKind, MappingSpec};
 use probelight_probe::HdrImage;
-use probelight_render::compare::{check_golden, Tolerance};
 use probelight_render::output::{read_exr_rgba, write_exr_rgba, RgbaImage};
 use probelight_render::reference::{render_reference, ProbeView};
 use probelight_render::{Backdrop, CameraSpec, DisplayTransform, RenderSettings, Renderer, ToneCurve};
+use probelight_testkit::compare::{check_golden, Tolerance};
 
 /// White furnace: a convex diffuse sphere of albedo ρ with exact unshadowed
 /// transfer under constant radiance c renders ρ·c in every pixel it covers

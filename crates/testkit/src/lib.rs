@@ -9,8 +9,13 @@
 //! * Locally, a missing file gives `None` and the test skips (printing why).
 //! * Under `CI=true` the data must be there: a missing file panics, so CI
 //!   can never pass by silently skipping.
+//!
+//! Image comparison for golden-image and renderer-against-renderer tests
+//! lives in [`compare`].
 
 #![deny(rustdoc::broken_intra_doc_links)]
+
+pub mod compare;
 
 use std::path::PathBuf;
 

@@ -15,11 +15,14 @@
 //! `PROBELIGHT_UPDATE_GOLDEN=1`) write the golden; on failure it writes the
 //! actual image and a difference image (`ΔE·10` as grey, saturated red
 //! above one JND) and names them in the error.
+//!
+//! [`compare_linear_rgba`] compares two linear float RGBA frames (two
+//! renderers of the same formulas) value by value: within a relative plus
+//! an absolute tolerance, with pixels whose coverage (alpha) differs —
+//! silhouette pixels whose sample point lies within rounding of an edge —
+//! counted apart rather than compared.
 
 use std::path::Path;
-
-use crate::output::{encode_png, read_png_rgba8};
-use crate::tonemap::srgb_oetf;
 
 /// One just-noticeable difference in `ΔE*ab` (module docs).
 pub const JND: f32 = 2.3;
@@ -137,9 +140,8 @@ pub fn check_golden(
     tol: &Tolerance,
     failure_dir: &Path,
 ) -> Result<DiffStats, String> {
-    let rgba = image::ExtendedColorType::Rgba8;
     if update_golden() {
-        encode_png(golden, actual, width, height, rgba).map_err(|e| e.to_string())?;
+        write_png_rgba8(golden, actual, width, height)?;
         eprintln!("updated golden image {}", golden.display());
         return Ok(compare_rgba8(actual, actual));
     }
@@ -147,11 +149,11 @@ pub fn check_golden(
     let write_failure = |stats: Option<&DiffStats>| -> String {
         let _ = std::fs::create_dir_all(failure_dir);
         let a = failure_dir.join(format!("{name}.actual.png"));
-        let _ = encode_png(&a, actual, width, height, rgba);
+        let _ = write_png_rgba8(&a, actual, width, height);
         let mut msg = format!("actual image written to {}", a.display());
         if let Some(s) = stats {
             let d = failure_dir.join(format!("{name}.diff.png"));
-            let _ = encode_png(&d, &s.diff_image, width, height, rgba);
+            let _ = write_png_rgba8(&d, &s.diff_image, width, height);
             msg += &format!(", difference image to {}", d.display());
         }
         msg + "; rerun with PROBELIGHT_UPDATE_GOLDEN=1 to accept it"
@@ -180,9 +182,92 @@ pub fn check_golden(
     }
 }
 
-/// sRGB-encoded 8-bit value of a linear value (for tests building images).
-pub fn linear_to_srgb8(v: f32) -> u8 {
-    (srgb_oetf(v) * 255.0 + 0.5) as u8
+/// Writes 8-bit RGBA pixels as a PNG file, atomically
+/// ([`probelight_probe::io::write_atomic`]).
+pub fn write_png_rgba8(path: &Path, data: &[u8], width: usize, height: usize) -> Result<(), String> {
+    use image::ImageEncoder;
+    probelight_probe::io::write_atomic(path, |w| {
+        image::codecs::png::PngEncoder::new(w)
+            .write_image(data, width as u32, height as u32, image::ExtendedColorType::Rgba8)
+            .map_err(|e| probelight_probe::ProbeError::Write { path: path.to_path_buf(), reason: e.to_string() })
+    })
+    .map_err(|e| e.to_string())
+}
+
+/// Reads a PNG file as RGBA8 `(width, height, pixels)`.
+pub fn read_png_rgba8(path: &Path) -> Result<(usize, usize, Vec<u8>), String> {
+    let img = image::open(path).map_err(|e| format!("\"{}\": {e}", path.display()))?;
+    let rgba = img.to_rgba8();
+    Ok((rgba.width() as usize, rgba.height() as usize, rgba.into_raw()))
+}
+
+/// Tolerances of [`compare_linear_rgba`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LinearTolerance {
+    /// Allowed `|a − b|` relative to `|b|`, per channel.
+    pub relative: f32,
+    /// Allowed `|a − b|` added to the relative part (values near 0).
+    pub absolute: f32,
+    /// Alphas further apart than this count as a coverage mismatch.
+    pub coverage: f32,
+}
+
+/// Counts of a [`compare_linear_rgba`] comparison.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LinearDiff {
+    /// Pixels compared.
+    pub pixels: usize,
+    /// Pixels whose alphas differ by more than [`LinearTolerance::coverage`].
+    pub coverage_mismatches: usize,
+    /// Other pixels with a channel outside `relative·|b| + absolute`.
+    pub value_mismatches: usize,
+    /// The largest `|a − b| / (relative·|b| + absolute)` among the value
+    /// mismatches (0 when there are none).
+    pub worst: f32,
+}
+
+impl LinearDiff {
+    /// Whether both mismatch counts are at most `fraction` of the pixels.
+    pub fn within(&self, fraction: f32) -> bool {
+        let limit = fraction * self.pixels as f32;
+        self.coverage_mismatches as f32 <= limit && self.value_mismatches as f32 <= limit
+    }
+}
+
+impl std::fmt::Display for LinearDiff {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "{} coverage and {} value mismatches of {} pixels (worst {:.3}× the tolerance)",
+            self.coverage_mismatches, self.value_mismatches, self.pixels, self.worst
+        )
+    }
+}
+
+/// Compares linear RGBA pixels `a` with the expected `b` (module docs).
+/// Panics when the lengths differ (a test's own mistake).
+pub fn compare_linear_rgba(a: &[[f32; 4]], b: &[[f32; 4]], tol: &LinearTolerance) -> LinearDiff {
+    assert_eq!(a.len(), b.len(), "images of different sizes");
+    let mut d = LinearDiff { pixels: a.len(), coverage_mismatches: 0, value_mismatches: 0, worst: 0.0 };
+    for (p, q) in a.iter().zip(b) {
+        if (p[3] - q[3]).abs() > tol.coverage {
+            d.coverage_mismatches += 1;
+            continue;
+        }
+        // a NaN on either side counts as infinitely far (f32::max would drop it)
+        let err = (0..4).map(|k| (p[k] - q[k]).abs() / (tol.relative * q[k].abs() + tol.absolute)).fold(0.0f32, |m, e| {
+            if e.is_nan() {
+                f32::INFINITY
+            } else {
+                m.max(e)
+            }
+        });
+        if err > 1.0 {
+            d.value_mismatches += 1;
+            d.worst = d.worst.max(err);
+        }
+    }
+    d
 }
 
 #[cfg(test)]
@@ -210,7 +295,7 @@ mod tests {
         let d = tempfile::tempdir().unwrap();
         let golden = d.path().join("g.png");
         let img: Vec<u8> = (0..16 * 16).flat_map(|i| [(i % 256) as u8, 100, 50, 255]).collect();
-        encode_png(&golden, &img, 16, 16, image::ExtendedColorType::Rgba8).unwrap();
+        write_png_rgba8(&golden, &img, 16, 16).unwrap();
         let tol = Tolerance::default();
         assert!(check_golden(&golden, &img, 16, 16, &tol, d.path()).is_ok());
         let mut bad = img.clone();
@@ -220,5 +305,21 @@ mod tests {
         let e = check_golden(&golden, &bad, 16, 16, &tol, d.path()).unwrap_err();
         assert!(e.contains("above one JND"), "{e}");
         assert!(d.path().join("g.actual.png").is_file() && d.path().join("g.diff.png").is_file());
+    }
+
+    #[test]
+    fn linear_comparison_counts() {
+        let tol = LinearTolerance { relative: 1e-3, absolute: 1e-6, coverage: 0.01 };
+        let b = vec![[1.0, 2.0, 0.0, 1.0]; 4];
+        let mut a = b.clone();
+        a[1][0] = 1.0005; // within 1e-3 relative
+        a[2][1] = 2.01; // 5× the tolerance
+        a[3][3] = 0.5; // coverage
+        let d = compare_linear_rgba(&a, &b, &tol);
+        assert_eq!((d.pixels, d.coverage_mismatches, d.value_mismatches), (4, 1, 1));
+        assert!((d.worst - 0.01 / (2e-3 + 1e-6)).abs() < 1e-2, "{d}");
+        assert!(d.within(0.25) && !d.within(0.2));
+        a[0][2] = f32::NAN;
+        assert_eq!(compare_linear_rgba(&a, &b, &tol).value_mismatches, 2);
     }
 }
