@@ -15,6 +15,9 @@
 //!   tone-mapped sRGB PNG ([`output`], [`tonemap`]).
 //! * [`reference`](mod@reference): a CPU ray-casting renderer of the same formulas, the
 //!   specification the GPU output is tested against.
+//! * [`CpuRenderer`]: the same shading without a GPU (a BVH, one ray per
+//!   sample, multithreaded), for machines with no usable adapter; it shares
+//!   its shading code with the reference ([`cpu`](mod@cpu)).
 //!
 //! Axes and SH conventions: [probelight_sh#conventions]. Usage:
 //!
@@ -35,6 +38,8 @@
 #![deny(rustdoc::broken_intra_doc_links)]
 
 pub mod camera;
+pub mod cpu;
+mod cpu_shade;
 pub mod output;
 pub mod reference;
 mod renderer;
@@ -44,6 +49,7 @@ pub mod tonemap;
 use std::path::PathBuf;
 
 pub use camera::{BoundingSphere, Camera, CameraSpec};
+pub use cpu::CpuRenderer;
 pub use output::RgbaImage;
 pub use renderer::{shader_source, Backdrop, GlobalsUniform, RenderSettings, Renderer, COLOR_FORMAT, DEPTH_FORMAT, RENDER_WGSL};
 pub use scene::PreparedScene;

@@ -1,0 +1,587 @@
+//! The CPU renderer: [`CpuRenderer`], the renderer for machines without a
+//! usable GPU adapter.
+//!
+//! It draws what the wgpu [`Renderer`](crate::Renderer) draws — diffuse
+//! PRT, reflection-mapped specular, the probe / plate / transparent
+//! backdrop, the ground plane as shadow catcher, coverage alpha, box-filtered
+//! supersampling — by casting one primary ray through every sample point
+//! (the centre of each pixel of the supersampled target, where a rasteriser
+//! samples):
+//!
+//! * **Visibility**: a BVH over the scene's triangles, built once in
+//!   [`CpuRenderer::new`]: `obvhs`' compressed wide BVH (CWBVH, Ylitie,
+//!   Karras & Laine, *Efficient Incoherent Ray Traversal on GPUs Through
+//!   Compressed Wide BVHs*, HPG 2017) through the transfer crate's
+//!   [`ObvhsCaster`], the caster the bake uses. On the triangle it reports,
+//!   `t` and the barycentrics are recomputed with the reference's own
+//!   Möller–Trumbore kernel, so a sample shades bit for bit as the
+//!   brute-force [`reference`](crate::reference) does whenever both find
+//!   the same triangle.
+//! * **Shading**: the crate's one CPU copy of the shader stages (the
+//!   private `cpu_shade` module, shared with the reference): per frame the
+//!   per-vertex PRT dot products, per sample `fs_scene` / `fs_backdrop`
+//!   with [`probelight_probe::mapping::sample_bilinear`] for the probe.
+//! * **Threads**: output rows are distributed over rayon's global pool
+//!   (`RAYON_NUM_THREADS` sets its size), the vertex stage likewise. Every
+//!   value depends only on its own pixel or vertex, so a frame is the same
+//!   bytes with any number of threads.
+//!
+//! Differences from the GPU renderer: it samples no near/far clipping (the
+//! cameras of [`CameraSpec`] put the scene between the planes anyway), and
+//! a ray through a shared edge is decided by the BVH's kernel where the GPU
+//! applies its rasteriser's tie rule; the tests count such pixels.
+//!
+//! # Why hold the probe in an `Arc`?
+//!
+//! A video probe frame is large (2400×1700 RGB f32 is 49 MB) and changes
+//! every frame. [`set_probe_frame_shared`](CpuRenderer::set_probe_frame_shared)
+//! takes an `Arc<HdrImage>` the caller already holds (a decoder's frame)
+//! and keeps it without copying; [`set_probe_frame`](CpuRenderer::set_probe_frame)
+//! takes a borrow, as the GPU renderer's upload does, and copies the pixels
+//! into the renderer's own buffer — reusing it when the size is unchanged
+//! and nobody else holds it, so it never allocates per frame. The plate is
+//! held the same way.
+
+use std::sync::Arc;
+
+use probelight_probe::mapping::{Frame, MappingKind, MappingSpec};
+use probelight_probe::{HdrImage, Mapping};
+use probelight_sh::RadianceSh;
+use probelight_transfer::trace::{Hit, ObvhsCaster, RayCaster};
+use probelight_transfer::PrtScene;
+
+use crate::camera::{Camera, CameraSpec};
+use crate::cpu_shade::{intersect_triangle, render_frame, FrameShader, SurfaceHit};
+use crate::output::RgbaImage;
+use crate::reference::ProbeView;
+use crate::renderer::{Backdrop, RenderSettings};
+use crate::scene::{pack_lighting, PreparedScene};
+use crate::RenderError;
+
+/// Largest side of the sampled (supersampled) image, pixels: the limit of
+/// the larger GPUs' 2-D textures, so a size the CPU renderer accepts is one
+/// a GPU could render too, and a mistyped size fails at once instead of
+/// allocating gigabytes.
+pub const MAX_TARGET_SIDE: u32 = 32768;
+
+/// A renderer of one `.prt` scene on the CPU (module docs), with the
+/// [`Renderer`](crate::Renderer)'s interface where it applies.
+pub struct CpuRenderer {
+    settings: RenderSettings,
+    scene: PreparedScene,
+    caster: ObvhsCaster,
+    /// Radiance SH packed at the scene's order (`[j][c]`).
+    lighting: Vec<f32>,
+    lighting_order: usize,
+    probe: Arc<HdrImage>,
+    /// What `mapping` was built for: (spec, frame, width, height).
+    mapping_key: (MappingSpec, Frame, usize, usize),
+    mapping: Box<dyn Mapping>,
+    plate: Option<Arc<HdrImage>>,
+}
+
+impl CpuRenderer {
+    /// Validates `scene` and `settings` (as [`Renderer::new`](crate::Renderer::new)
+    /// does) and builds the BVH. The lighting starts at zero, the probe as
+    /// one black lat-long texel pair, no plate (a plate backdrop is black).
+    pub fn new(scene: &PrtScene, settings: RenderSettings) -> Result<Self, RenderError> {
+        let scene = PreparedScene::new(scene)?;
+        let s = settings.supersample;
+        if settings.width == 0 || settings.height == 0 || s == 0 {
+            return Err(RenderError::BadOption(format!(
+                "image size {}x{} with supersampling {s}: all must be >= 1",
+                settings.width, settings.height
+            )));
+        }
+        let fits = |v: u32| v.checked_mul(s).is_some_and(|t| t <= MAX_TARGET_SIDE);
+        if !fits(settings.width) || !fits(settings.height) {
+            return Err(RenderError::BadOption(format!(
+                "image size {}x{} × supersampling {s} exceeds {MAX_TARGET_SIDE} samples per side",
+                settings.width, settings.height
+            )));
+        }
+        check_specular(settings.specular)?;
+        let caster = ObvhsCaster::new(&scene.positions, &scene.triangles);
+        let spec = MappingSpec::new(MappingKind::Equirect);
+        let mapping = spec.build(2, 1, &Frame::Default)?;
+        Ok(Self {
+            settings,
+            lighting: vec![0.0; scene.order * scene.order * 3],
+            scene,
+            caster,
+            lighting_order: 0,
+            probe: Arc::new(HdrImage::new(2, 1)),
+            mapping_key: (spec, Frame::Default, 2, 1),
+            mapping,
+            plate: None,
+        })
+    }
+
+    /// The prepared scene (bounding spheres for the camera, shading data).
+    pub fn scene(&self) -> &PreparedScene {
+        &self.scene
+    }
+
+    /// The settings.
+    pub fn settings(&self) -> &RenderSettings {
+        &self.settings
+    }
+
+    /// Sets the lighting coefficients (radiance SH, [probelight_sh#conventions]).
+    /// Bands beyond the scene's order are ignored, missing bands are zero.
+    pub fn set_lighting(&mut self, sh: &RadianceSh) {
+        self.lighting_order = sh.order();
+        self.lighting = pack_lighting(sh, self.scene.order);
+    }
+
+    /// The order of the last lighting set (0 before any).
+    pub fn lighting_order(&self) -> usize {
+        self.lighting_order
+    }
+
+    /// Sets the probe frame for reflections and the environment backdrop,
+    /// in mapping `spec` and probe frame `frame` (validated by the mapping's
+    /// rules: a size that does not fit the mapping is an error, and the
+    /// renderer keeps its previous probe). Copies the pixels into the
+    /// renderer's buffer (module docs); see
+    /// [`set_probe_frame_shared`](Self::set_probe_frame_shared) for no copy.
+    pub fn set_probe_frame(&mut self, image: &HdrImage, spec: &MappingSpec, frame: &Frame) -> Result<(), RenderError> {
+        self.set_mapping(image, spec, frame)?;
+        match Arc::get_mut(&mut self.probe) {
+            Some(p) if p.width == image.width && p.height == image.height => p.pixels.copy_from_slice(&image.pixels),
+            _ => self.probe = Arc::new(image.clone()),
+        }
+        Ok(())
+    }
+
+    /// [`set_probe_frame`](Self::set_probe_frame) keeping the caller's
+    /// image itself: no copy.
+    pub fn set_probe_frame_shared(&mut self, image: Arc<HdrImage>, spec: &MappingSpec, frame: &Frame) -> Result<(), RenderError> {
+        self.set_mapping(&image, spec, frame)?;
+        self.probe = image;
+        Ok(())
+    }
+
+    /// Builds the mapping for `image` unless the one held fits already.
+    fn set_mapping(&mut self, image: &HdrImage, spec: &MappingSpec, frame: &Frame) -> Result<(), RenderError> {
+        check_image("probe", image)?;
+        let key = (*spec, *frame, image.width, image.height);
+        if key != self.mapping_key {
+            self.mapping = spec.build(image.width, image.height, frame)?;
+            self.mapping_key = key;
+        }
+        Ok(())
+    }
+
+    /// Sets the background plate (used with [`Backdrop::Plate`]); any size,
+    /// stretched over the frame, nearest pixel. Copies it (module docs).
+    pub fn set_plate(&mut self, image: &HdrImage) -> Result<(), RenderError> {
+        check_image("plate", image)?;
+        match self.plate.as_mut().and_then(Arc::get_mut) {
+            Some(p) if p.width == image.width && p.height == image.height => p.pixels.copy_from_slice(&image.pixels),
+            _ => self.plate = Some(Arc::new(image.clone())),
+        }
+        Ok(())
+    }
+
+    /// [`set_plate`](Self::set_plate) keeping the caller's image itself.
+    pub fn set_plate_shared(&mut self, image: Arc<HdrImage>) -> Result<(), RenderError> {
+        check_image("plate", &image)?;
+        self.plate = Some(image);
+        Ok(())
+    }
+
+    /// Changes the specular weight `k_s`; a finite number ≥ 0.
+    pub fn set_specular(&mut self, specular: f32) -> Result<(), RenderError> {
+        check_specular(specular)?;
+        self.settings.specular = specular;
+        Ok(())
+    }
+
+    /// Changes the backdrop.
+    pub fn set_backdrop(&mut self, backdrop: Backdrop) {
+        self.settings.backdrop = backdrop;
+    }
+
+    /// The camera `spec` gives for this scene and output aspect (as
+    /// [`Renderer::camera`](crate::Renderer::camera)).
+    pub fn camera(&self, spec: &CameraSpec) -> Camera {
+        let aspect = self.settings.width as f32 / self.settings.height as f32;
+        spec.camera(self.scene.object_sphere, self.scene.extent_sphere, aspect)
+    }
+
+    /// Renders one frame: linear radiance RGB + coverage A,
+    /// `width × height`, as the GPU renderer's
+    /// [`read_back_rgba_f32`](crate::Renderer::read_back_rgba_f32) returns it.
+    pub fn render(&self, camera: &Camera) -> RgbaImage {
+        let RenderSettings { width, height, supersample: s, specular, backdrop } = self.settings;
+        let probe = ProbeView { image: &self.probe, mapping: self.mapping.as_ref() };
+        let shader = FrameShader::new(
+            &self.scene,
+            &self.lighting,
+            probe,
+            self.plate.as_deref(),
+            backdrop,
+            specular,
+            camera.eye,
+            (width * s, height * s),
+        );
+        render_frame(&shader, camera, width, height, s, |origin, dirs, hits| {
+            for (d, h) in dirs.iter().zip(hits.iter_mut()) {
+                *h = self.cast(origin, *d);
+            }
+        })
+    }
+
+    /// The nearest surface along `origin + t·dir`, `t > 0` (module docs).
+    fn cast(&self, origin: [f32; 3], dir: [f32; 3]) -> Option<SurfaceHit> {
+        let mut hit: [Option<Hit>; 1] = [None];
+        self.caster.intersect(origin, &[dir], 0.0, &mut hit);
+        let h = hit[0]?;
+        let triangle = h.triangle as usize;
+        Some(match intersect_triangle(&self.scene, triangle, origin, dir) {
+            Some((t, b)) => SurfaceHit { t, b, triangle },
+            // the BVH's kernel hit within rounding of an edge the reference
+            // kernel misses: keep the BVH's own point
+            None => SurfaceHit { t: h.t, b: [1.0 - h.u - h.v, h.u, h.v], triangle },
+        })
+    }
+}
+
+fn check_image(what: &str, image: &HdrImage) -> Result<(), RenderError> {
+    if image.width == 0 || image.height == 0 || image.pixels.len() != image.width * image.height {
+        return Err(RenderError::BadOption(format!("{what} image is {}x{} with {} pixels", image.width, image.height, image.pixels.len())));
+    }
+    Ok(())
+}
+
+fn check_specular(specular: f32) -> Result<(), RenderError> {
+    if specular.is_finite() && specular >= 0.0 {
+        Ok(())
+    } else {
+        Err(RenderError::BadOption(format!("specular weight {specular} must be a finite number >= 0")))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::reference::render_reference;
+    use probelight_sh::{clamped_cosine_zonal, zonal_rotated};
+    use probelight_testkit::compare::{compare_linear_rgba, LinearDiff, LinearTolerance};
+    use probelight_transfer::procedural::uv_sphere;
+    use probelight_transfer::{bake, Backend, BakeOptions, GroundPlane, Progress, SamplePattern, Scene, Transfer, TransferKind};
+
+    /// Two spheres (one partly hiding the other) over a ground plane,
+    /// shadowed transfer baked with obvhs (order 3, 64 Hammersley samples).
+    fn shadow_scene() -> PrtScene {
+        let meshes = [uv_sphere([0.0, 0.6, 0.0], 0.5, 12, 24, None), uv_sphere([0.55, 0.3, 0.6], 0.3, 8, 16, Some([0.2, 0.3, 0.8]))];
+        let scene = Scene::build(&meshes, None, [0.7, 0.55, 0.4], Some(GroundPlane { cells: 12, scale: 4.0 }));
+        let caster = Backend::Obvhs.build(&scene.positions, &scene.triangles).unwrap();
+        let opts =
+            BakeOptions { kind: TransferKind::Shadowed, order: 3, samples: 64, pattern: SamplePattern::Hammersley, ..Default::default() };
+        let t = bake(&scene, Some(caster.as_ref()), &opts, &Progress::default()).unwrap();
+        PrtScene::new(&scene, t, "{}".into())
+    }
+
+    /// A convex diffuse sphere of albedo `rho` with exact unshadowed
+    /// transfer (the clamped cosine rotated to each exact normal).
+    fn furnace_sphere(rho: [f32; 3], order: usize) -> PrtScene {
+        let scene = Scene::build(&[uv_sphere([0.0, 0.0, 0.0], 1.0, 16, 32, None)], Some(rho), rho, None);
+        let z = clamped_cosine_zonal(order);
+        let data = scene.normals.iter().flat_map(|n| zonal_rotated(order, &z, n.map(|c| c as f64)).into_iter().map(|x| x as f32)).collect();
+        let transfer = Transfer {
+            order,
+            kind: TransferKind::Unshadowed,
+            channels: 1,
+            samples: 0,
+            pattern: SamplePattern::Hammersley,
+            seed: 0,
+            bounces: 0,
+            data,
+        };
+        PrtScene::new(&scene, transfer, "{}".into())
+    }
+
+    /// A lat-long sky with a bright patch and a checker texture, so
+    /// reflections and the backdrop are not flat.
+    fn sky(w: usize) -> HdrImage {
+        let h = w / 2;
+        let mut im = HdrImage::new(w, h);
+        for j in 0..h {
+            for i in 0..w {
+                let (u, v) = ((i as f32 + 0.5) / w as f32, (j as f32 + 0.5) / h as f32);
+                let mut c = if v < 0.5 { [0.4 + 0.6 * v, 0.6 + 0.4 * v, 1.0] } else { [0.3, 0.25, 0.2] };
+                if (u - 0.3).abs() < 0.06 && (v - 0.25).abs() < 0.08 {
+                    c = [20.0, 16.0, 10.0];
+                }
+                c[1] *= 1.0 + 0.2 * ((i / 3 + j / 3) % 2) as f32;
+                *im.get_mut(i, j) = c;
+            }
+        }
+        im
+    }
+
+    /// The sky resampled into a `n × n` mirror ball (a second mapping).
+    fn ball(sky: &HdrImage, n: usize) -> HdrImage {
+        let sky_map = MappingSpec::new(MappingKind::Equirect).build(sky.width, sky.height, &Frame::Default).unwrap();
+        let map = MappingSpec::new(MappingKind::MirrorBall).build(n, n, &Frame::Default).unwrap();
+        let mut im = HdrImage::new(n, n);
+        for j in 0..n {
+            for i in 0..n {
+                if let Some(d) = map.pixel_direction(i, j) {
+                    let (u, v) = sky_map.pixel(d);
+                    *im.get_mut(i, j) = sky.get(u, v);
+                }
+            }
+        }
+        im
+    }
+
+    fn plate() -> HdrImage {
+        let mut p = HdrImage::new(20, 15);
+        for (k, px) in p.pixels.iter_mut().enumerate() {
+            *px = [0.1 * (k % 7) as f32, 0.5, 0.05 * (k % 11) as f32];
+        }
+        p
+    }
+
+    fn constant_sh(order: usize, c: [f32; 3]) -> RadianceSh {
+        let mut sh = RadianceSh::zeros(order);
+        sh.coeffs_mut()[0] = c.map(|v| 2.0 * std::f64::consts::PI.sqrt() * v as f64);
+        sh
+    }
+
+    /// The cases both renderer comparisons run: every backdrop, specular
+    /// off and on, supersampling 1 and 2, lat-long and mirror-ball probes.
+    fn cases() -> Vec<(RenderSettings, bool)> {
+        let mut v = Vec::new();
+        for backdrop in [Backdrop::Environment, Backdrop::Plate, Backdrop::Transparent] {
+            for (specular, supersample) in [(0.0, 1), (0.3, 1), (0.3, 2)] {
+                let mirror_ball = backdrop == Backdrop::Plate && supersample == 1;
+                v.push((RenderSettings { width: 64, height: 48, supersample, specular, backdrop }, mirror_ball));
+            }
+        }
+        v
+    }
+
+    /// A CPU renderer of `scene` set up for case `(settings, mirror_ball)`,
+    /// with the probe it uses and its mapping spec.
+    fn setup(scene: &PrtScene, settings: RenderSettings, mirror_ball: bool, lighting: &RadianceSh) -> (CpuRenderer, HdrImage, MappingSpec) {
+        let s = sky(64);
+        let (probe, spec) = if mirror_ball {
+            (ball(&s, 48), MappingSpec::new(MappingKind::MirrorBall))
+        } else {
+            (s, MappingSpec::new(MappingKind::Equirect))
+        };
+        let mut r = CpuRenderer::new(scene, settings).unwrap();
+        r.set_lighting(lighting);
+        r.set_probe_frame(&probe, &spec, &Frame::Default).unwrap();
+        r.set_plate(&plate()).unwrap();
+        (r, probe, spec)
+    }
+
+    fn sky_lighting() -> RadianceSh {
+        let s = sky(64);
+        let map = MappingSpec::new(MappingKind::Equirect).build(s.width, s.height, &Frame::Default).unwrap();
+        probelight_project::project_reference(map.as_ref(), 3, &s).unwrap()
+    }
+
+    /// The BVH renderer against the brute-force reference: the shading is
+    /// the same code, so a sample differs only where the two find different
+    /// triangles — a ray within f32 rounding of a shared edge (the BVH's
+    /// kernel and Möller–Trumbore decide such a tie differently, or one of
+    /// them misses the crack). On a shared edge both neighbours interpolate
+    /// the same vertex values, so such a pixel stays within 1e-5 relative;
+    /// at a silhouette it may change coverage. Allowed: 0.1 % of pixels
+    /// beyond 1e-5 relative + 1e-6 absolute or in coverage (3 of these
+    /// 3072; none seen: every case here is bit-identical), and at least
+    /// 99.9 % of pixels bit-identical.
+    #[test]
+    fn cpu_matches_brute_force_reference() {
+        let scene = shadow_scene();
+        let prepared = PreparedScene::new(&scene).unwrap();
+        let lighting = sky_lighting();
+        for (settings, mirror_ball) in cases() {
+            let (r, probe, spec) = setup(&scene, settings, mirror_ball, &lighting);
+            let cam = r.camera(&"25,20".parse::<CameraSpec>().unwrap());
+            let got = r.render(&cam);
+            let map = spec.build(probe.width, probe.height, &Frame::Default).unwrap();
+            let pl = plate();
+            let expect =
+                render_reference(&prepared, &lighting, &ProbeView { image: &probe, mapping: map.as_ref() }, Some(&pl), &settings, &cam);
+            let what = format!("{:?} k_s {} ss {}", settings.backdrop, settings.specular, settings.supersample);
+            let d = compare_linear_rgba(&got.pixels, &expect.pixels, &LinearTolerance { relative: 1e-5, absolute: 1e-6, coverage: 0.0 });
+            let identical = got.pixels.iter().zip(&expect.pixels).filter(|(a, b)| a.map(f32::to_bits) == b.map(f32::to_bits)).count();
+            eprintln!("{what}: {d}; {identical} bit-identical");
+            assert!(d.within(0.001), "{what}: {d}");
+            assert!(identical as f32 >= 0.999 * d.pixels as f32, "{what}: only {identical} of {} pixels identical", d.pixels);
+        }
+    }
+
+    /// The CPU renderer against the wgpu renderer (lavapipe in CI), within
+    /// the tolerance of the GPU-versus-reference test
+    /// (`tests/gpu_render.rs`): coverage mismatches (silhouette pixels
+    /// whose centre lies within rounding of an edge) and value mismatches
+    /// beyond 2e-4 relative + 1e-5 absolute (f32 sums in another order;
+    /// a direction within rounding of a probe texel edge) each ≤ 1 % of the
+    /// frame (lavapipe: at most 2 coverage and 1 value mismatch of 3072).
+    #[test]
+    fn cpu_matches_gpu_renderer() {
+        let Some(ctx) = probelight_gpu::test_context() else {
+            probelight_testkit::skip("GPU adapter", "no wgpu adapter (install mesa-vulkan-drivers for lavapipe)");
+            return;
+        };
+        let scene = shadow_scene();
+        let lighting = sky_lighting();
+        for (settings, mirror_ball) in cases() {
+            let (cpu, probe, spec) = setup(&scene, settings, mirror_ball, &lighting);
+            let mut gpu = crate::Renderer::new(&ctx, &scene, settings).unwrap();
+            gpu.set_lighting(&lighting);
+            gpu.set_probe_frame(&probe, &spec, &Frame::Default).unwrap();
+            gpu.set_plate(&plate()).unwrap();
+            let cam = cpu.camera(&"25,20".parse::<CameraSpec>().unwrap());
+            assert_eq!(cam, gpu.camera(&"25,20".parse::<CameraSpec>().unwrap()));
+            let g = gpu.render(&cam).unwrap();
+            let c = cpu.render(&cam);
+            let tol = LinearTolerance { relative: 2e-4, absolute: 1e-5, coverage: 0.01 };
+            let d: LinearDiff = compare_linear_rgba(&c.pixels, &g.pixels, &tol);
+            let what = format!("{:?} k_s {} ss {}", settings.backdrop, settings.specular, settings.supersample);
+            eprintln!("{what}: {d}");
+            assert!(d.within(0.01), "{what}: {d}");
+        }
+    }
+
+    /// White furnace: a convex diffuse sphere of albedo ρ with exact
+    /// unshadowed transfer under constant radiance c shows ρ·c + k_s·c
+    /// where it covers a sample (the reflection of a constant probe is c)
+    /// and c in the environment backdrop; with supersampling an edge pixel
+    /// of coverage A is `A·(ρ + k_s)·c + (1 − A)·c`. Tolerance 1e-5
+    /// relative: only L00·T00 is non-zero, the interpolation of equal
+    /// vertex values is exact up to rounding of the weights (~1e-7), and
+    /// the box filter adds ≤ 4 rounded terms.
+    #[test]
+    fn white_furnace() {
+        let (rho, c) = ([0.8f32, 0.5, 0.25], [1.5f32, 1.0, 0.75]);
+        let scene = furnace_sphere(rho, 3);
+        for (ks, s) in [(0.0f32, 1), (0.3, 1), (0.3, 2)] {
+            let mut r =
+                CpuRenderer::new(&scene, RenderSettings { width: 48, height: 36, specular: ks, supersample: s, ..Default::default() })
+                    .unwrap();
+            r.set_lighting(&constant_sh(3, c));
+            let mut probe = HdrImage::new(32, 16);
+            probe.pixels.iter_mut().for_each(|p| *p = c);
+            r.set_probe_frame(&probe, &MappingSpec::new(MappingKind::Equirect), &Frame::Default).unwrap();
+            let frame = r.render(&r.camera(&CameraSpec::default()));
+            let (mut covered, mut partial) = (0usize, 0usize);
+            for p in &frame.pixels {
+                let a = p[3];
+                covered += (a == 1.0) as usize;
+                partial += (a > 0.0 && a < 1.0) as usize;
+                for k in 0..3 {
+                    let expect = a * (rho[k] + ks) * c[k] + (1.0 - a) * c[k];
+                    assert!((p[k] - expect).abs() <= 1e-5 * expect, "k_s {ks} ss {s}: {p:?} vs {expect}");
+                }
+            }
+            let frac = covered as f32 / frame.pixels.len() as f32;
+            assert!(frac > 0.25 && frac < 0.6, "sphere covers {frac}");
+            assert_eq!(partial > 0, s > 1, "fractional coverage only with supersampling");
+        }
+    }
+
+    /// One rayon thread or several: the same bytes.
+    #[test]
+    fn deterministic_across_thread_counts() {
+        let scene = shadow_scene();
+        let (r, _, _) = setup(
+            &scene,
+            RenderSettings { width: 40, height: 30, supersample: 2, specular: 0.3, backdrop: Backdrop::Environment },
+            false,
+            &sky_lighting(),
+        );
+        let cam = r.camera(&CameraSpec::default());
+        let bytes = |threads: usize| {
+            let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+            let f = pool.install(|| r.render(&cam));
+            f.pixels.iter().flat_map(|p| p.map(f32::to_bits)).collect::<Vec<u32>>()
+        };
+        let one = bytes(1);
+        assert_eq!(one, bytes(2));
+        assert_eq!(one, bytes(3));
+    }
+
+    /// Supersampling resolves as the box filter of the full-size frame, bit
+    /// for bit, and gives fractional coverage at the silhouette.
+    #[test]
+    fn supersampling_is_the_box_filter() {
+        let scene = furnace_sphere([0.5; 3], 2);
+        let mk = |w, s| RenderSettings { width: w, height: w, supersample: s, backdrop: Backdrop::Transparent, ..Default::default() };
+        let mut r2 = CpuRenderer::new(&scene, mk(32, 2)).unwrap();
+        let mut r1 = CpuRenderer::new(&scene, mk(64, 1)).unwrap();
+        r1.set_lighting(&constant_sh(2, [1.0; 3]));
+        r2.set_lighting(&constant_sh(2, [1.0; 3]));
+        let cam = r1.camera(&CameraSpec::default());
+        let a = r2.render(&cam);
+        assert_eq!(a, r1.render(&cam).downsample(2));
+        assert!(a.pixels.iter().any(|p| p[3] > 0.0 && p[3] < 1.0));
+    }
+
+    /// A shared probe is kept, not copied, and renders as the copied one;
+    /// `set_specular` / `set_backdrop` equal a renderer built with them.
+    #[test]
+    fn shared_probe_and_live_settings() {
+        let scene = shadow_scene();
+        let settings = RenderSettings { width: 32, height: 24, specular: 0.5, ..Default::default() };
+        let lighting = sky_lighting();
+        let (copied, probe, spec) = setup(&scene, settings, false, &lighting);
+        let mut shared = CpuRenderer::new(&scene, settings).unwrap();
+        shared.set_lighting(&lighting);
+        shared.set_plate(&plate()).unwrap();
+        let arc = Arc::new(probe);
+        shared.set_probe_frame_shared(Arc::clone(&arc), &spec, &Frame::Default).unwrap();
+        assert_eq!(Arc::strong_count(&arc), 2, "the renderer holds the caller's image");
+        let cam = copied.camera(&CameraSpec::default());
+        assert_eq!(shared.render(&cam), copied.render(&cam));
+        for (ks, backdrop) in [(0.7, Backdrop::Transparent), (0.0, Backdrop::Plate)] {
+            shared.set_specular(ks).unwrap();
+            shared.set_backdrop(backdrop);
+            let (fresh, _, _) = setup(&scene, RenderSettings { specular: ks, backdrop, ..settings }, false, &lighting);
+            assert_eq!(shared.render(&cam), fresh.render(&cam), "k_s {ks} {backdrop:?}");
+        }
+    }
+
+    /// Bad settings and images are errors, and a refused probe leaves the
+    /// previous one in place.
+    #[test]
+    fn bad_input_is_an_error() {
+        let scene = furnace_sphere([0.5; 3], 2);
+        let ok = RenderSettings { width: 16, height: 16, ..Default::default() };
+        for bad in [
+            RenderSettings { width: 0, ..ok },
+            RenderSettings { supersample: 0, ..ok },
+            RenderSettings { width: 20000, supersample: 2, ..ok },
+            RenderSettings { width: u32::MAX, supersample: 2, ..ok },
+            RenderSettings { specular: f32::NAN, ..ok },
+            RenderSettings { specular: -1.0, ..ok },
+        ] {
+            assert!(matches!(CpuRenderer::new(&scene, bad), Err(RenderError::BadOption(_))), "{bad:?}");
+        }
+        let mut r = CpuRenderer::new(&scene, ok).unwrap();
+        r.set_lighting(&constant_sh(2, [1.0; 3]));
+        let probe = sky(32);
+        let eq = MappingSpec::new(MappingKind::Equirect);
+        r.set_probe_frame(&probe, &eq, &Frame::Default).unwrap();
+        let cam = r.camera(&CameraSpec::default());
+        let before = r.render(&cam);
+        // a 32×16 image is no mirror ball (not square), an empty image is nothing
+        assert!(matches!(
+            r.set_probe_frame(&probe, &MappingSpec::new(MappingKind::MirrorBall), &Frame::Default),
+            Err(RenderError::Mapping(_))
+        ));
+        assert!(r.set_probe_frame(&HdrImage::new(0, 0), &eq, &Frame::Default).is_err());
+        let broken = HdrImage { width: 4, height: 2, pixels: vec![[0.0; 3]; 3] };
+        assert!(r.set_probe_frame(&broken, &eq, &Frame::Default).is_err() && r.set_plate(&broken).is_err());
+        assert_eq!(r.render(&cam), before);
+        assert!(r.set_specular(f32::INFINITY).is_err());
+    }
+}
