@@ -188,6 +188,17 @@ struct MappingTaps {
     w: vec4<f32>,
 }
 
+// a mod n in [0, n) (Euclidean) with only non-negative operands of `%`:
+// WGSL's `%` truncates, but naga's GLSL output is GLSL's `%`, undefined for
+// negative operands (llvmpipe computes it on the unsigned bit pattern:
+// -1 % 96 = 63, since 2^32 - 1 = 63 mod 96).
+fn mapping_wrap(a: i32, n: i32) -> i32 {
+    if a >= 0 {
+        return a % n;
+    }
+    return n - 1 - (-(a + 1)) % n;
+}
+
 // (first index, second index, fraction) of one axis: bilinear_grid's axis.
 fn mapping_axis_taps(x: f32, n: u32, wrap: bool) -> vec3<f32> {
     let y = x - 0.5;
@@ -196,8 +207,8 @@ fn mapping_axis_taps(x: f32, n: u32, wrap: bool) -> vec3<f32> {
     var a = i32(y0);
     var b = a + 1;
     if wrap {
-        a = ((a % ni) + ni) % ni;
-        b = ((b % ni) + ni) % ni;
+        a = mapping_wrap(a, ni);
+        b = mapping_wrap(b, ni);
     } else {
         a = clamp(a, 0, ni - 1);
         b = clamp(b, 0, ni - 1);
