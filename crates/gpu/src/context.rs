@@ -1,5 +1,29 @@
-//! The headless wgpu device every GPU stage shares.
+//! The headless wgpu device every GPU stage shares, its adapter facts, and
+//! how device errors become [`GpuError`]s instead of panics.
+//!
+//! # Errors, never a panic
+//!
+//! wgpu reports a validation error (an unsupported format, a bad binding,
+//! invalid WGSL) to the innermost *error scope* of the thread, and, when
+//! there is none, to the device's uncaptured-error handler, whose default
+//! **panics**. A [`GpuContext`] therefore
+//!
+//! * installs its own uncaptured-error handler, which records the error
+//!   (the first one, and a count of the rest) instead of panicking: it
+//!   comes back as a typed error from the next [`GpuContext::check`] —
+//!   called by [`GpuContext::wait_idle`], [`GpuContext::map_read`], the
+//!   projector's read-back and the renderer's read-back;
+//! * installs a device-lost callback: from then on every check returns
+//!   [`GpuError::DeviceLost`] with the driver's reason;
+//! * offers [`GpuContext::scoped`], which runs resource and pipeline
+//!   creation inside validation, out-of-memory and internal error scopes
+//!   (`GPUDevice.pushErrorScope` of the WebGPU specification, §22.3), so
+//!   that a constructor returns [`GpuError::Validation`] naming what it was
+//!   building.
 
+use std::sync::{Arc, Mutex};
+
+use crate::caps::Capabilities;
 use crate::GpuError;
 
 /// A wgpu adapter, device and queue without a window.
@@ -13,7 +37,8 @@ use crate::GpuError;
 /// `WGPU_POWER_PREF` (wgpu's own variables). On a machine without a GPU
 /// the software Vulkan driver lavapipe (Debian/Ubuntu package
 /// `mesa-vulkan-drivers`) provides an adapter; llvmpipe through GL
-/// (`WGPU_BACKEND=gl`) also works for compute but lacks float32 filtering.
+/// (`WGPU_BACKEND=gl`) lacks float32 render targets and filtering, which
+/// [`Capabilities`] works around.
 #[derive(Debug)]
 pub struct GpuContext {
     /// The adapter the device was created on.
@@ -24,6 +49,9 @@ pub struct GpuContext {
     pub queue: wgpu::Queue,
     /// Name, backend, driver of the adapter.
     pub info: wgpu::AdapterInfo,
+    /// The texture formats the GPU stages use on this device.
+    pub caps: Capabilities,
+    health: Arc<DeviceHealth>,
 }
 
 impl GpuContext {
@@ -37,8 +65,26 @@ impl GpuContext {
 
     /// Async form of [`GpuContext::new_headless`].
     pub async fn new_headless_async() -> Result<Self, GpuError> {
+        let backends = wgpu::Backends::from_env();
+        let searched = std::env::var("WGPU_BACKEND").map_or_else(|_| "all (WGPU_BACKEND unset)".into(), |b| format!("WGPU_BACKEND={b}"));
+        Self::headless(backends, searched).await
+    }
+
+    /// A headless context on one of `backends` only (e.g.
+    /// `wgpu::Backends::GL`), whatever `WGPU_BACKEND` says; the other
+    /// `WGPU_*` variables are honoured. For tests that run on every backend
+    /// ([`test_contexts`]) and for a user's explicit choice.
+    pub fn new_headless_with(backends: wgpu::Backends) -> Result<Self, GpuError> {
+        pollster::block_on(Self::headless(Some(backends), format!("{backends:?}")))
+    }
+
+    async fn headless(backends: Option<wgpu::Backends>, searched: String) -> Result<Self, GpuError> {
         ensure_runtime_dir();
-        let instance = wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle_from_env());
+        let mut desc = wgpu::InstanceDescriptor::new_without_display_handle_from_env();
+        if let Some(b) = backends {
+            desc.backends = b;
+        }
+        let instance = wgpu::Instance::new(desc);
         let power_preference =
             wgpu::PowerPreference::from_env().unwrap_or(wgpu::PowerPreference::HighPerformance);
         let adapter = instance
@@ -49,10 +95,7 @@ impl GpuContext {
                 ..Default::default()
             })
             .await
-            .map_err(|e| GpuError::NoAdapter {
-                backend: std::env::var("WGPU_BACKEND").unwrap_or_else(|_| "<unset: all>".into()),
-                reason: e.to_string(),
-            })?;
+            .map_err(|e| GpuError::NoAdapter { backend: searched, reason: e.to_string() })?;
         let info = adapter.get_info();
         let wanted = wgpu::Features::TIMESTAMP_QUERY | wgpu::Features::TIMESTAMP_QUERY_INSIDE_ENCODERS;
         let required_features = adapter.features() & wanted;
@@ -65,7 +108,30 @@ impl GpuContext {
             })
             .await
             .map_err(|e| GpuError::RequestDevice { adapter: info.name.clone(), reason: e.to_string() })?;
-        Ok(Self { adapter, device, queue, info })
+        Ok(Self::from_parts(adapter, device, queue))
+    }
+
+    /// A context around a device created elsewhere (a window's, with a
+    /// surface): reads the adapter facts, chooses the formats
+    /// ([`Capabilities::new`]) and installs the error handlers (module
+    /// docs), replacing any the device had.
+    pub fn from_parts(adapter: wgpu::Adapter, device: wgpu::Device, queue: wgpu::Queue) -> Self {
+        let info = adapter.get_info();
+        let caps = Capabilities::new(&adapter, &device);
+        let health = Arc::new(DeviceHealth::default());
+        let h = Arc::clone(&health);
+        device.on_uncaptured_error(Arc::new(move |e: wgpu::Error| h.record(e)));
+        let h = Arc::clone(&health);
+        device.set_device_lost_callback(move |reason, message| {
+            let why = match reason {
+                wgpu::DeviceLostReason::Destroyed => format!("destroyed ({message})"),
+                wgpu::DeviceLostReason::Unknown => message,
+            };
+            if let Ok(mut l) = h.lost.lock() {
+                l.get_or_insert(why);
+            }
+        });
+        Self { adapter, device, queue, info, caps, health }
     }
 
     /// Whether the device records GPU timestamps (`TIMESTAMP_QUERY`).
@@ -73,10 +139,76 @@ impl GpuContext {
         self.device.features().contains(wgpu::Features::TIMESTAMP_QUERY)
     }
 
-    /// One line describing the adapter: `name (backend, driver driver_info, type)`.
+    /// The adapter's name (e.g. `llvmpipe (LLVM 19.1.7, 256 bits)`).
+    pub fn name(&self) -> &str {
+        &self.info.name
+    }
+
+    /// The backend (Vulkan, GL, Metal, DX12).
+    pub fn backend(&self) -> wgpu::Backend {
+        self.info.backend
+    }
+
+    /// Integrated, discrete, virtual, CPU or other.
+    pub fn device_type(&self) -> wgpu::DeviceType {
+        self.info.device_type
+    }
+
+    /// Whether the adapter is a software rasteriser on the CPU
+    /// ([`wgpu::DeviceType::Cpu`]: lavapipe, llvmpipe, SwiftShader, WARP),
+    /// where the CPU projection is much faster than the "GPU" one.
+    pub fn is_software(&self) -> bool {
+        self.info.device_type == wgpu::DeviceType::Cpu
+    }
+
+    /// One line for logs and UIs:
+    /// `name (backend, device type[, software], driver driver_info)`, e.g.
+    /// `llvmpipe (LLVM 19.1.7, 256 bits) (Gl, Cpu, software, llvmpipe Mesa 25.0.7)`.
     pub fn describe(&self) -> String {
         let i = &self.info;
-        format!("{} ({:?}, {} {}, {:?})", i.name, i.backend, i.driver, i.driver_info, i.device_type)
+        let soft = if self.is_software() { ", software" } else { "" };
+        let driver = format!("{} {}", i.driver, i.driver_info);
+        let driver = driver.trim();
+        let driver = if driver.is_empty() { String::new() } else { format!(", {driver}") };
+        format!("{} ({:?}, {:?}{soft}{driver})", i.name, i.backend, i.device_type)
+    }
+
+    /// The device's error record (module docs), shared with the stages
+    /// that keep a device of their own (the renderer).
+    pub fn health(&self) -> &Arc<DeviceHealth> {
+        &self.health
+    }
+
+    /// `Err` when the device is lost, or (once) when it has reported an
+    /// error outside any error scope since the last check.
+    pub fn check(&self) -> Result<(), GpuError> {
+        self.health.check()
+    }
+
+    /// Runs `f` (resource and pipeline creation on this device, on this
+    /// thread) inside validation, out-of-memory and internal error scopes,
+    /// and returns the first error wgpu captured there as
+    /// [`GpuError::Validation`], [`GpuError::OutOfMemory`] or
+    /// [`GpuError::Internal`] with `what` named, else `f`'s result. A lost
+    /// device is [`GpuError::DeviceLost`], before or after `f`.
+    ///
+    /// wgpu's error scopes are thread-local: work that `f` hands to other
+    /// threads is not covered.
+    pub fn scoped<T, E: From<GpuError>>(&self, what: &str, f: impl FnOnce() -> Result<T, E>) -> Result<T, E> {
+        self.health.check_lost()?;
+        let oom = self.device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
+        let internal = self.device.push_error_scope(wgpu::ErrorFilter::Internal);
+        let validation = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let out = f();
+        // innermost first (wgpu panics on pops out of order)
+        let v = pollster::block_on(validation.pop());
+        let i = pollster::block_on(internal.pop());
+        let o = pollster::block_on(oom.pop());
+        self.health.check_lost()?;
+        if let Some(e) = v.or(i).or(o) {
+            return Err(from_wgpu(what, e).into());
+        }
+        out
     }
 
     /// Copies a whole buffer (usage must include `COPY_SRC`) to the CPU:
@@ -105,42 +237,180 @@ impl GpuContext {
         });
         self.wait_idle()?;
         rx.recv()
-            .map_err(|e| GpuError::Device(format!("buffer map callback dropped: {e}")))?
-            .map_err(|e| GpuError::Device(format!("buffer map failed: {e}")))?;
+            .map_err(|e| self.health.device_error(format!("buffer map callback dropped: {e}")))?
+            .map_err(|e| self.health.device_error(format!("buffer map failed: {e}")))?;
         let bytes = staging
             .get_mapped_range(..)
-            .map_err(|e| GpuError::Device(format!("mapped range: {e}")))?
+            .map_err(|e| self.health.device_error(format!("mapped range: {e}")))?
             .to_vec();
         staging.unmap();
         Ok(bytes)
     }
 
-    /// Blocks until all submitted work has finished.
+    /// Blocks until all submitted work has finished, then
+    /// [`check`](Self::check)s the device.
     pub fn wait_idle(&self) -> Result<(), GpuError> {
         self.device
             .poll(wgpu::PollType::wait_indefinitely())
-            .map(|_| ())
-            .map_err(|e| GpuError::Device(e.to_string()))
+            .map_err(|e| self.health.device_error(e.to_string()))?;
+        self.check()
     }
 }
 
-/// A context for tests and benchmarks: `None` (after printing why) when this
-/// machine has no adapter, but a **panic** when the environment variable
-/// `CI` is `true` or `1`, so that CI (which installs lavapipe) can never
+/// What a device has reported outside error scopes: whether it is lost
+/// (sticky) and the first uncaptured error since the last check (module
+/// docs of [`GpuContext`]'s file).
+#[derive(Debug, Default)]
+pub struct DeviceHealth {
+    lost: Mutex<Option<String>>,
+    /// The first uncaptured error and how many followed it.
+    uncaptured: Mutex<Option<(Recorded, usize)>>,
+}
+
+#[derive(Debug, Clone)]
+enum Recorded {
+    Validation(String),
+    OutOfMemory,
+    Internal(String),
+}
+
+impl DeviceHealth {
+    fn record(&self, e: wgpu::Error) {
+        let r = match e {
+            wgpu::Error::Validation { description, .. } => Recorded::Validation(one_line(&description)),
+            wgpu::Error::OutOfMemory { .. } => Recorded::OutOfMemory,
+            wgpu::Error::Internal { description, .. } => Recorded::Internal(one_line(&description)),
+        };
+        if let Ok(mut u) = self.uncaptured.lock() {
+            match u.as_mut() {
+                Some((_, more)) => *more += 1,
+                None => *u = Some((r, 0)),
+            }
+        }
+    }
+
+    /// [`GpuError::DeviceLost`] once the device is lost.
+    pub fn check_lost(&self) -> Result<(), GpuError> {
+        match self.lost.lock().ok().and_then(|l| l.clone()) {
+            Some(reason) => Err(GpuError::DeviceLost { reason }),
+            None => Ok(()),
+        }
+    }
+
+    /// [`check_lost`](Self::check_lost), then the first error reported
+    /// outside any scope since the last check (taken: the next check
+    /// passes unless a new one arrives).
+    pub fn check(&self) -> Result<(), GpuError> {
+        self.check_lost()?;
+        let taken = self.uncaptured.lock().ok().and_then(|mut u| u.take());
+        let what = |more: usize| {
+            let m = if more > 0 { format!(" (and {more} more)") } else { String::new() };
+            format!("GPU work outside a checked scope{m}")
+        };
+        match taken {
+            None => Ok(()),
+            Some((Recorded::Validation(message), more)) => Err(GpuError::Validation { what: what(more), message }),
+            Some((Recorded::OutOfMemory, more)) => Err(GpuError::OutOfMemory { what: what(more) }),
+            Some((Recorded::Internal(message), more)) => Err(GpuError::Internal { what: what(more), message }),
+        }
+    }
+
+    /// A device-side failure `message` as a typed error: [`GpuError::DeviceLost`]
+    /// when the device is lost (the likely cause), else [`GpuError::Device`].
+    pub fn device_error(&self, message: String) -> GpuError {
+        match self.check_lost() {
+            Err(lost) => lost,
+            Ok(()) => GpuError::Device(message),
+        }
+    }
+}
+
+fn from_wgpu(what: &str, e: wgpu::Error) -> GpuError {
+    let what = what.to_string();
+    match e {
+        wgpu::Error::Validation { description, .. } => GpuError::Validation { what, message: one_line(&description) },
+        wgpu::Error::OutOfMemory { .. } => GpuError::OutOfMemory { what },
+        wgpu::Error::Internal { description, .. } => GpuError::Internal { what, message: one_line(&description) },
+    }
+}
+
+/// wgpu's multi-line error report (`Validation Error`, `Caused by:`, then
+/// one line per cause) as one line: the causes joined by `: `.
+fn one_line(description: &str) -> String {
+    description
+        .lines()
+        .map(str::trim)
+        .filter(|l| !l.is_empty() && *l != "Caused by:" && *l != "Validation Error")
+        .collect::<Vec<_>>()
+        .join(": ")
+}
+
+/// A context for tests and benchmarks, on the adapter `WGPU_BACKEND`
+/// selects: `None` locally when this machine has none (after
+/// [`probelight_testkit::skip`] printed a visible `SKIPPED` line), a
+/// **panic** under `CI=true`, so that CI (which installs lavapipe) can never
 /// pass by skipping the GPU tests.
 ///
 /// Enabled by the `test-util` feature.
 #[cfg(feature = "test-util")]
 pub fn test_context() -> Option<GpuContext> {
-    let ci = matches!(std::env::var("CI").as_deref(), Ok("true") | Ok("1"));
     match GpuContext::new_headless() {
         Ok(c) => Some(c),
-        Err(e) if ci => panic!("CI=true but no GPU adapter: {e}"),
         Err(e) => {
-            eprintln!("skipping GPU test: {e}");
+            probelight_testkit::skip("a GPU adapter", &e.to_string());
             None
         }
     }
+}
+
+/// The backends [`test_contexts`] must find on this platform under
+/// `CI=true`: Vulkan (lavapipe) and GL (llvmpipe) on Linux, which
+/// `.ci/run` installs; elsewhere, at least one of wgpu's primary backends.
+#[cfg(feature = "test-util")]
+pub fn expected_test_backends() -> Vec<wgpu::Backend> {
+    if cfg!(target_os = "linux") {
+        vec![wgpu::Backend::Vulkan, wgpu::Backend::Gl]
+    } else {
+        Vec::new()
+    }
+}
+
+/// One context per available backend (Vulkan, GL, Metal, DX12, in that
+/// order), restricted to `WGPU_BACKEND` when it is set: every GPU test runs
+/// on each, with the tolerance of that context's formats
+/// ([`GpuContext::caps`]). A backend of [`expected_test_backends`] that
+/// `WGPU_BACKEND` allows but that has no adapter is a visible skip
+/// ([`probelight_testkit::skip`]; a panic under `CI=true`); so is finding
+/// none at all.
+///
+/// Enabled by the `test-util` feature.
+#[cfg(feature = "test-util")]
+pub fn test_contexts() -> Vec<GpuContext> {
+    let allowed = wgpu::Backends::from_env().unwrap_or(wgpu::Backends::all());
+    let expected = expected_test_backends();
+    let (mut out, mut skipped) = (Vec::new(), false);
+    for (backend, bits) in [
+        (wgpu::Backend::Vulkan, wgpu::Backends::VULKAN),
+        (wgpu::Backend::Gl, wgpu::Backends::GL),
+        (wgpu::Backend::Metal, wgpu::Backends::METAL),
+        (wgpu::Backend::Dx12, wgpu::Backends::DX12),
+    ] {
+        if !allowed.contains(bits) {
+            continue;
+        }
+        match GpuContext::new_headless_with(bits) {
+            Ok(c) => out.push(c),
+            Err(e) if expected.contains(&backend) => {
+                probelight_testkit::skip(&format!("the {backend:?} backend"), &e.to_string());
+                skipped = true;
+            }
+            Err(_) => {}
+        }
+    }
+    if out.is_empty() && !skipped {
+        probelight_testkit::skip("a GPU adapter", &format!("no backend of {allowed:?} has one"));
+    }
+    out
 }
 
 /// Mesa's Vulkan drivers (lavapipe included) print "XDG_RUNTIME_DIR is

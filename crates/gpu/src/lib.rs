@@ -2,7 +2,14 @@
 //! as the software adapter in CI).
 //!
 //! * [`GpuContext`] — the headless adapter/device/queue every GPU stage
-//!   shares (`test_context()` for tests, behind the `test-util` feature).
+//!   shares, its adapter facts ([`GpuContext::describe`],
+//!   [`GpuContext::is_software`]) and its error handling: validation
+//!   errors and a lost device become [`GpuError`]s, never a panic
+//!   (`test_context()` / `test_contexts()` for tests, behind the
+//!   `test-util` feature).
+//! * [`caps`] — [`Capabilities`]: the texture formats chosen from what the
+//!   adapter supports (an `Rgba16Float` render target where `Rgba32Float`
+//!   is not renderable, as on llvmpipe through GL).
 //! * [`mapping`] — [`MappingUniform`], the uniform mirror of the WGSL probe
 //!   mappings in `shaders/mapping.wgsl` (direction ↔ pixel for lat-long,
 //!   mirror ball, angular map and cube maps, the GPU copy of
@@ -20,6 +27,7 @@
 
 #![deny(rustdoc::broken_intra_doc_links)]
 
+pub mod caps;
 mod context;
 pub mod mapping;
 pub mod project;
@@ -27,12 +35,13 @@ pub mod timing;
 pub mod wgsl;
 
 #[cfg(feature = "test-util")]
-pub use context::test_context;
+pub use context::{expected_test_backends, test_context, test_contexts};
 #[cfg(feature = "test-util")]
 pub use layout_check::assert_struct_layout;
 #[cfg(feature = "test-util")]
 mod layout_check;
-pub use context::{ensure_runtime_dir, GpuContext};
+pub use caps::Capabilities;
+pub use context::{ensure_runtime_dir, DeviceHealth, GpuContext};
 pub use mapping::MappingUniform;
 pub use project::{texture_2d, GpuProjector, ProjectorConfig, StageTimes, UploadFormat};
 pub use timing::PassTimer;
@@ -45,12 +54,13 @@ pub enum GpuError {
     /// No adapter matched (no GPU driver, or a `WGPU_BACKEND` that names a
     /// backend without a driver).
     #[error(
-        "no GPU adapter found (WGPU_BACKEND={backend}): {reason}. Install a driver, or the software Vulkan \
+        "no GPU adapter found (backends searched: {backend}): {reason}. Install a driver, or the software Vulkan \
          driver lavapipe (Debian/Ubuntu package `mesa-vulkan-drivers`) and run with WGPU_BACKEND=vulkan; \
          WGPU_BACKEND=gl uses llvmpipe; otherwise use the CPU path"
     )]
     NoAdapter {
-        /// The value of `WGPU_BACKEND` at the time.
+        /// The backends searched: `WGPU_BACKEND=<value>`, `all (WGPU_BACKEND
+        /// unset)`, or the set given to [`GpuContext::new_headless_with`].
         backend: String,
         /// wgpu's reason.
         reason: String,
@@ -63,9 +73,50 @@ pub enum GpuError {
         /// wgpu's reason.
         reason: String,
     },
-    /// A device-side failure (lost device, failed poll, buffer mapping).
+    /// A device-side failure (failed poll, buffer mapping, misuse of a
+    /// frame slot).
     #[error("GPU device error: {0}")]
     Device(String),
+    /// wgpu rejected an operation (an unsupported format or usage, a bad
+    /// binding, invalid WGSL): caught by an error scope around `what`
+    /// ([`GpuContext::scoped`]) or by the context's uncaptured-error handler.
+    #[error("GPU validation error in {what}: {message}")]
+    Validation {
+        /// What was being created or run.
+        what: String,
+        /// wgpu's description, on one line.
+        message: String,
+    },
+    /// The device ran out of memory while creating `what`.
+    #[error("GPU out of memory in {what}")]
+    OutOfMemory {
+        /// What was being created or run.
+        what: String,
+    },
+    /// An internal error of wgpu or the driver (e.g. a shader the backend's
+    /// compiler rejects).
+    #[error("GPU internal error in {what}: {message}")]
+    Internal {
+        /// What was being created or run.
+        what: String,
+        /// wgpu's description, on one line.
+        message: String,
+    },
+    /// The device was lost (driver reset, GPU removed, or destroyed): every
+    /// later operation fails; create a new [`GpuContext`].
+    #[error("GPU device lost: {reason}")]
+    DeviceLost {
+        /// The driver's reason.
+        reason: String,
+    },
+    /// No texture format the adapter supports fits a use ([`caps`]).
+    #[error("the GPU adapter has no texture format for {what}: {needs}")]
+    Unsupported {
+        /// The use.
+        what: String,
+        /// What it needs.
+        needs: String,
+    },
     /// The mapping does not fit the image (the CPU's validation).
     #[error(transparent)]
     Mapping(#[from] MappingError),

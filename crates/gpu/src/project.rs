@@ -17,7 +17,8 @@
 //! # How
 //!
 //! 1. **Upload once**: [`GpuProjector::upload`] writes the frame into a
-//!    slot's `Rgba32Float` or `Rgba16Float` texture ([`UploadFormat`]); the
+//!    slot's `Rgba32Float` or `Rgba16Float` texture ([`UploadFormat`], the
+//!    format the adapter supports: [`Capabilities::sampled_f32`](crate::Capabilities::sampled_f32)); the
 //!    same texture ([`GpuProjector::frame_view`]) is what the renderer
 //!    samples for reflections and the backdrop. With two slots a pipeline
 //!    uploads and projects the next frame while the current one renders
@@ -30,7 +31,8 @@
 //!    instead of 28 / 31 ms for a 2400×1700 f32 / f16 frame).
 //! 2. **Downsample** (`K > 1`): `shaders/downsample.wgsl`, one thread per
 //!    output pixel (area-exact taps, the disc mask as a bit per input
-//!    pixel), into an `Rgba32Float` storage texture.
+//!    pixel), into an `Rgba32Float` storage texture (`Rgba16Float` where the
+//!    adapter has no f32 storage: [`Capabilities::storage_target`](crate::Capabilities::storage_target)).
 //! 3. **Project**: `shaders/project.wgsl`, one thread per pixel in 16×16
 //!    workgroups; each thread reads its `(ω_p, Ω_p)`, evaluates the basis
 //!    (recurrence, order fixed at pipeline creation so the loops unroll)
@@ -65,7 +67,15 @@
 //! of `L00` on a 4-megapixel frame (tests: ≤ 1e-4 of `L00` required, the
 //! measured figures are far lower). An f16 upload rounds every texel to 11
 //! significant bits (relative 2⁻¹¹ ≈ 4.9e-4) and clamps at 65504, the
-//! f16 maximum: compare it with the projection of the rounded image.
+//! f16 maximum: compare it with the projection of the rounded image. The
+//! same holds for an f16 downsampled frame (an adapter without f32 storage
+//! textures): each texel is rounded once, relative 2⁻¹¹.
+//!
+//! # Errors
+//!
+//! Pipelines and resources are created inside error scopes
+//! ([`GpuContext::scoped`]): an adapter that rejects one gives
+//! [`GpuError::Validation`] from [`GpuProjector::new`], not a panic.
 
 use std::time::Instant;
 
@@ -79,7 +89,7 @@ use probelight_sh::{num_coeffs, RadianceSh};
 use wgpu::util::DeviceExt;
 
 use crate::mapping::MappingUniform;
-use crate::wgsl::{project_module, DOWNSAMPLE_WGSL, REDUCE_WGSL};
+use crate::wgsl::{downsample_module, project_module, REDUCE_WGSL};
 use crate::{GpuContext, GpuError};
 
 /// Highest SH order (bands) of the GPU projector: `8² = 64` coefficients
@@ -102,17 +112,11 @@ pub enum UploadFormat {
 }
 
 impl UploadFormat {
-    fn texture_format(self) -> wgpu::TextureFormat {
-        match self {
-            Self::F32 => wgpu::TextureFormat::Rgba32Float,
-            Self::F16 => wgpu::TextureFormat::Rgba16Float,
-        }
-    }
-    fn bytes_per_pixel(self) -> u32 {
-        match self {
-            Self::F32 => 16,
-            Self::F16 => 8,
-        }
+    /// The texture format this upload uses on a device with `caps`: the
+    /// requested one where it can be sampled and copied into, else the
+    /// other float format ([`crate::caps`] module docs).
+    pub fn texture_format(self, caps: &crate::Capabilities) -> Result<wgpu::TextureFormat, GpuError> {
+        caps.require_sampled(self == Self::F16)
     }
 }
 
@@ -271,6 +275,8 @@ pub struct GpuProjector {
     reduce_pipeline: wgpu::ComputePipeline,
     /// Bytes per padded row of the upload buffers.
     upload_row: usize,
+    /// Texture format of the frame slots.
+    frame_format: wgpu::TextureFormat,
     /// GPU timestamps of the downsampling and projection passes.
     timer: Option<crate::timing::PassTimer>,
 }
@@ -377,6 +383,8 @@ impl GpuProjector {
             return Err(GpuError::TooLarge(format!("a {}x{} frame's sample table exceeds the storage-buffer limit", config.width, config.height)));
         }
         let mapping = MappingUniform::new(&config.spec, config.width, config.height, &config.frame)?;
+        let frame_format = config.upload.texture_format(&ctx.caps)?;
+        let storage_format = if config.downsample > 1 { Some(ctx.caps.require_storage_target()?) } else { None };
         let samples = projection_samples(&config)?;
         let limits = ctx.device.limits();
         let max_dim = limits.max_texture_dimension_2d as usize;
@@ -395,20 +403,39 @@ impl GpuProjector {
             return Err(GpuError::TooLarge(format!("{partial_bytes} bytes of workgroup partials exceed the storage-buffer limit")));
         }
 
+        ctx.scoped("the GPU projector's pipelines and buffers", || {
+            Self::create(ctx, config, mapping, &samples, frame_format, storage_format)
+        })
+    }
+
+    fn create(
+        ctx: &GpuContext,
+        config: ProjectorConfig,
+        mapping: MappingUniform,
+        samples: &[[f32; 4]],
+        frame_format: wgpu::TextureFormat,
+        storage_format: Option<wgpu::TextureFormat>,
+    ) -> Result<Self, GpuError> {
+        let limits = ctx.device.limits();
+        let (pw, ph) = config.projected_size();
+        let project_groups = (pw.div_ceil(16) as u32, ph.div_ceil(16) as u32);
+        let num_groups = project_groups.0 as usize * project_groups.1 as usize;
+        let n = num_coeffs(config.order);
+        let partial_bytes = (num_groups * n * 3 * 4) as u64;
         let u = wgpu::BufferUsages::UNIFORM;
         let storage = wgpu::BufferUsages::STORAGE;
         let tex = wgpu::TextureUsages::TEXTURE_BINDING;
         // shared by the slots: wgpu orders the passes on its queue, so one
         // downsampled texture and one partials buffer serve every frame
-        let downsampler = if config.downsample > 1 {
+        let downsampler = if let Some(format) = storage_format {
             let texture = texture_2d(
                 &ctx.device,
                 "probelight downsampled frame",
                 (pw as u32, ph as u32),
-                wgpu::TextureFormat::Rgba32Float,
+                format,
                 tex | wgpu::TextureUsages::STORAGE_BINDING | wgpu::TextureUsages::COPY_SRC,
             );
-            let pipeline = pipeline(ctx, "downsample", DOWNSAMPLE_WGSL, "downsample", &[]);
+            let pipeline = pipeline(ctx, "downsample", &downsample_module(format)?, "downsample", &[]);
             Some(Downsampler { texture, pipeline, groups: (pw.div_ceil(16) as u32, ph.div_ceil(16) as u32) })
         } else {
             None
@@ -428,7 +455,7 @@ impl GpuProjector {
             None => None,
         };
 
-        let sample_buf = buffer_init(ctx, "directions and solid angles", bytemuck::cast_slice(&samples), storage);
+        let sample_buf = buffer_init(ctx, "directions and solid angles", bytemuck::cast_slice(samples), storage);
         let params = ProjectParams { width: pw as u32, height: ph as u32, groups_x: project_groups.0, num_groups: num_groups as u32 };
         let params_buf = buffer_init(ctx, "project params", bytemuck::bytes_of(&params), u);
         let partials = ctx.device.create_buffer(&wgpu::BufferDescriptor {
@@ -444,7 +471,8 @@ impl GpuProjector {
         let reduce_pipeline = pipeline(ctx, "sh reduce", REDUCE_WGSL, "reduce_partials", &[]);
         let coeff_bytes = (n * 16) as u64;
 
-        let upload_row = (config.width * config.upload.bytes_per_pixel() as usize).next_multiple_of(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT as usize);
+        let bpp = crate::caps::bytes_per_texel(frame_format)? as usize;
+        let upload_row = (config.width * bpp).next_multiple_of(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT as usize);
         let upload_bytes = (upload_row * config.height) as u64;
         if upload_bytes > limits.max_buffer_size {
             return Err(GpuError::TooLarge(format!(
@@ -458,7 +486,7 @@ impl GpuProjector {
                 &ctx.device,
                 "probelight frame",
                 (config.width as u32, config.height as u32),
-                config.upload.texture_format(),
+                frame_format,
                 tex | wgpu::TextureUsages::COPY_DST | wgpu::TextureUsages::COPY_SRC,
             );
             let view = texture.create_view(&Default::default());
@@ -525,7 +553,26 @@ impl GpuProjector {
                 upload_mapping: None,
             });
         }
-        Ok(Self { config, mapping, slots, downsampler, project_pipeline, project_groups, reduce_pipeline, upload_row, timer: None })
+        Ok(Self {
+            config,
+            mapping,
+            slots,
+            downsampler,
+            project_pipeline,
+            project_groups,
+            reduce_pipeline,
+            upload_row,
+            frame_format,
+            timer: None,
+        })
+    }
+
+    /// The texture format of the frame slots: what
+    /// [`UploadFormat::texture_format`] chose for the configured upload on
+    /// this device (`Rgba16Float` for an f16 upload, or for an f32 upload
+    /// on an adapter that cannot sample `Rgba32Float`).
+    pub fn frame_format(&self) -> wgpu::TextureFormat {
+        self.frame_format
     }
 
     /// The configuration.
@@ -548,8 +595,8 @@ impl GpuProjector {
         self.slots.get(slot).ok_or(GpuError::Slot { slot, slots: self.slots.len() })
     }
 
-    /// Slot `slot`'s full-resolution frame texture (format per
-    /// [`UploadFormat`]; `TEXTURE_BINDING | COPY_DST | COPY_SRC`). Panics on
+    /// Slot `slot`'s full-resolution frame texture (format:
+    /// [`frame_format`](Self::frame_format); `TEXTURE_BINDING | COPY_DST | COPY_SRC`). Panics on
     /// a slot `>= slots()`.
     pub fn frame_texture(&self, slot: usize) -> &wgpu::Texture {
         &self.slots[slot].texture
@@ -562,7 +609,8 @@ impl GpuProjector {
         &self.slots[slot].view
     }
 
-    /// The downsampled frame (`Rgba32Float`, [`ProjectorConfig::projected_size`];
+    /// The downsampled frame ([`Capabilities::storage_target`](crate::Capabilities::storage_target):
+    /// `Rgba32Float` or `Rgba16Float`; [`ProjectorConfig::projected_size`];
     /// `None` when `K = 1`) of the last submitted projection.
     pub fn downsampled_texture(&self) -> Option<&wgpu::Texture> {
         self.downsampler.as_ref().map(|d| &d.texture)
@@ -586,16 +634,16 @@ impl GpuProjector {
         if (image.width, image.height) != (w, h) || image.pixels.len() != w * h {
             return Err(GpuError::SizeMismatch { expected: (w, h), got: (image.width, image.height) });
         }
-        let bpp = self.config.upload.bytes_per_pixel() as usize;
+        let f16 = self.frame_format == wgpu::TextureFormat::Rgba16Float;
+        let bpp = if f16 { 8 } else { 16 };
         let (row_bytes, padded) = (w * bpp, self.upload_row);
-        let format = self.config.upload;
         let s = &mut self.slots[slot];
         // the buffer was handed back for mapping after its last copy: usually done long ago
         if let Some(m) = s.upload_mapping.take() {
             wait_mapped(ctx, m, "frame upload")?;
         }
         {
-            let mut view = s.upload.slice(..).get_mapped_range_mut().map_err(|e| GpuError::Device(format!("upload buffer: {e}")))?;
+            let mut view = s.upload.slice(..).get_mapped_range_mut().map_err(|e| ctx.health().device_error(format!("upload buffer: {e}")))?;
             let mut rest = view.slice(..);
             let mut rows = Vec::with_capacity(h);
             for _ in 0..h {
@@ -607,14 +655,13 @@ impl GpuProjector {
             rows.into_par_iter().zip(image.pixels.par_chunks(w)).for_each_init(
                 || vec![0u8; row_bytes],
                 |tmp, (SendRow(mut dst), src)| {
-                    match format {
-                        UploadFormat::F32 => {
-                            let out: &mut [[f32; 4]] = bytemuck::cast_slice_mut(tmp);
-                            for (o, p) in out.iter_mut().zip(src) {
-                                *o = [p[0], p[1], p[2], 1.0];
-                            }
+                    if f16 {
+                        pack_f16_row(src, bytemuck::cast_slice_mut(tmp));
+                    } else {
+                        let out: &mut [[f32; 4]] = bytemuck::cast_slice_mut(tmp);
+                        for (o, p) in out.iter_mut().zip(src) {
+                            *o = [p[0], p[1], p[2], 1.0];
                         }
-                        UploadFormat::F16 => pack_f16_row(src, bytemuck::cast_slice_mut(tmp)),
                     }
                     dst.slice(..row_bytes).copy_from_slice(tmp);
                 },
@@ -808,15 +855,19 @@ struct SendRow<'a>(wgpu::WriteOnly<'a, [u8]>);
 // disjoint (`split_at`) and all end before the mapped view is dropped.
 unsafe impl Send for SendRow<'_> {}
 
-/// Waits for submission `m.submission` only and for its buffer mapping.
+/// Waits for submission `m.submission` only and for its buffer mapping,
+/// then [`GpuContext::check`]s the device (an error reported while the
+/// frame ran comes back here, typed).
 fn wait_mapped(ctx: &GpuContext, m: PendingReadback, what: &str) -> Result<(), GpuError> {
+    let h = ctx.health();
     ctx.device
         .poll(wgpu::PollType::Wait { submission_index: Some(m.submission), timeout: None })
-        .map_err(|e| GpuError::Device(e.to_string()))?;
+        .map_err(|e| h.device_error(e.to_string()))?;
     m.mapped
         .recv()
-        .map_err(|e| GpuError::Device(format!("{what}: map callback dropped: {e}")))?
-        .map_err(|e| GpuError::Device(format!("{what}: map failed: {e}")))
+        .map_err(|e| h.device_error(format!("{what}: map callback dropped: {e}")))?
+        .map_err(|e| h.device_error(format!("{what}: map failed: {e}")))?;
+    ctx.check()
 }
 
 /// Both projection dispatches of `slot` in `pass`: one thread per pixel in

@@ -55,6 +55,27 @@ pub fn project_module() -> String {
     compose(&[&sh_constants_wgsl(), PROJECT_WGSL])
 }
 
+/// The downsampling module writing its output as `format`
+/// (`Rgba32Float`, or `Rgba16Float` on an adapter without f32 storage
+/// textures: [`Capabilities::storage_target`](crate::Capabilities::storage_target)):
+/// [`DOWNSAMPLE_WGSL`] with the storage texel format of its `dst` binding
+/// replaced.
+pub fn downsample_module(format: wgpu::TextureFormat) -> Result<String, crate::GpuError> {
+    let texel = match format {
+        wgpu::TextureFormat::Rgba32Float => "rgba32float",
+        wgpu::TextureFormat::Rgba16Float => "rgba16float",
+        f => {
+            return Err(crate::GpuError::Unsupported {
+                what: format!("a downsampled frame in {f:?}"),
+                needs: "Rgba32Float or Rgba16Float".into(),
+            })
+        }
+    };
+    const DECL: &str = "texture_storage_2d<rgba32float, write>";
+    debug_assert_eq!(DOWNSAMPLE_WGSL.matches(DECL).count(), 1);
+    Ok(DOWNSAMPLE_WGSL.replace(DECL, &format!("texture_storage_2d<{texel}, write>")))
+}
+
 /// `(name, source)` of every module the crate builds pipelines from, for
 /// validation.
 pub fn all_modules() -> Vec<(&'static str, String)> {
@@ -63,5 +84,9 @@ pub fn all_modules() -> Vec<(&'static str, String)> {
         ("project.wgsl (with the SH constants)", project_module()),
         ("reduce.wgsl", REDUCE_WGSL.to_string()),
         ("downsample.wgsl", DOWNSAMPLE_WGSL.to_string()),
+        (
+            "downsample.wgsl (rgba16float output)",
+            downsample_module(wgpu::TextureFormat::Rgba16Float).expect("a supported format"),
+        ),
     ]
 }

@@ -1,6 +1,8 @@
 //! The WGSL mappings (`shaders/mapping.wgsl`) against the CPU mappings of
-//! `probelight_probe::mapping`, evaluated by a compute kernel on the test
-//! adapter (lavapipe in CI).
+//! `probelight_probe::mapping`, evaluated by a compute kernel on every
+//! available backend (lavapipe through Vulkan and llvmpipe through GL in
+//! CI: [`probelight_gpu::test_contexts`]; these are f32 computations in
+//! buffers, no texture format is involved, so the tolerances are the same).
 //!
 //! Tolerances (f32 on the GPU against f64 on the CPU, same f32 inputs):
 //!
@@ -280,10 +282,11 @@ fn run_case(ctx: &GpuContext, case: &Case) {
 
 #[test]
 fn wgsl_mappings_match_cpu() {
-    let Some(ctx) = probelight_gpu::test_context() else { return };
-    eprintln!("adapter: {}", ctx.describe());
-    for case in cases() {
-        run_case(&ctx, &case);
+    for ctx in probelight_gpu::test_contexts() {
+        eprintln!("adapter: {}", ctx.describe());
+        for case in cases() {
+            run_case(&ctx, &case);
+        }
     }
 }
 
@@ -294,7 +297,12 @@ fn wgsl_mappings_match_cpu() {
 /// points outside the image.
 #[test]
 fn wgsl_bilinear_taps_match_cpu() {
-    let Some(ctx) = probelight_gpu::test_context() else { return };
+    for ctx in probelight_gpu::test_contexts() {
+        bilinear_taps_on(&ctx);
+    }
+}
+
+fn bilinear_taps_on(ctx: &GpuContext) {
     for case in cases() {
         let (w, h) = case.size;
         let cpu = case.spec.build(w, h, &case.frame).unwrap();
@@ -304,13 +312,13 @@ fn wgsl_bilinear_taps_match_cpu() {
         uvs.extend(case.seams.iter().map(|&(u, v)| [u as f32, v as f32]));
         uvs.extend((0..w).map(|i| [i as f32 + 0.5, (h / 2) as f32 + 0.5]));
         uvs.extend([[-0.5, 1.0], [w as f32 + 0.5, 1.0], [1.0, -0.5], [1.0, h as f32 + 0.5], [0.0, 0.0]]);
-        let b_params = uniform(&ctx, uni.as_bytes());
-        let b_uv = storage(&ctx, &uvs);
-        let b_ij = storage(&ctx, &vec![[0u32; 4]; 2 * uvs.len()]);
-        let b_w = storage(&ctx, &vec![[0f32; 4]; uvs.len()]);
-        run_compute(&ctx, &compose(&[MAPPING_WGSL, TAPS_KERNEL]), &[&b_params, &b_uv, &b_ij, &b_w], uvs.len());
-        let ij: Vec<[u32; 4]> = read(&ctx, &b_ij, 2 * uvs.len());
-        let wt: Vec<[f32; 4]> = read(&ctx, &b_w, uvs.len());
+        let b_params = uniform(ctx, uni.as_bytes());
+        let b_uv = storage(ctx, &uvs);
+        let b_ij = storage(ctx, &vec![[0u32; 4]; 2 * uvs.len()]);
+        let b_w = storage(ctx, &vec![[0f32; 4]; uvs.len()]);
+        run_compute(ctx, &compose(&[MAPPING_WGSL, TAPS_KERNEL]), &[&b_params, &b_uv, &b_ij, &b_w], uvs.len());
+        let ij: Vec<[u32; 4]> = read(ctx, &b_ij, 2 * uvs.len());
+        let wt: Vec<[f32; 4]> = read(ctx, &b_w, uvs.len());
         for (k, uv) in uvs.iter().enumerate() {
             let want = cpu.bilinear_taps(uv[0] as f64, uv[1] as f64);
             for (t, (ci, cj, cw)) in want.into_iter().enumerate() {

@@ -139,7 +139,7 @@ impl App {
             ..Default::default()
         }))
         .map_err(|e| ViewerError::Adapter(format!("{}: {e}", info.name)))?;
-        let ctx = Arc::new(GpuContext { adapter, device, queue, info });
+        let ctx = Arc::new(GpuContext::from_parts(adapter, device, queue));
 
         let size = window.inner_size();
         let caps = surface.get_capabilities(&ctx.adapter);

@@ -85,10 +85,12 @@ pub fn fibonacci_sphere(n: usize) -> Vec<[f64; 3]> {
         .collect()
 }
 
-/// Reads an `Rgba32Float` texture back as RGB rows (top to bottom).
-pub fn read_rgba32_texture(ctx: &GpuContext, tex: &wgpu::Texture) -> Vec<[f32; 3]> {
+/// Reads an `Rgba32Float` or `Rgba16Float` texture back as RGB rows (top
+/// to bottom), converted to f32 (exactly).
+pub fn read_rgba_texture(ctx: &GpuContext, tex: &wgpu::Texture) -> Vec<[f32; 3]> {
     let (w, h) = (tex.width() as usize, tex.height() as usize);
-    let row = (w * 16).next_multiple_of(256);
+    let texel = probelight_gpu::caps::bytes_per_texel(tex.format()).expect("a float texture") as usize;
+    let row = (w * texel).next_multiple_of(256);
     let buf = ctx.device.create_buffer(&wgpu::BufferDescriptor {
         label: None,
         size: (row * h) as u64,
@@ -107,9 +109,10 @@ pub fn read_rgba32_texture(ctx: &GpuContext, tex: &wgpu::Texture) -> Vec<[f32; 3
     ctx.queue.submit([enc.finish()]);
     let bytes = ctx.map_read(&buf).expect("texture readback");
     let mut out = Vec::with_capacity(w * h);
+    let mut rgba = vec![[0.0f32; 4]; w];
     for j in 0..h {
-        let r: &[[f32; 4]] = bytemuck::cast_slice(&bytes[j * row..j * row + w * 16]);
-        out.extend(r.iter().map(|p| [p[0], p[1], p[2]]));
+        probelight_gpu::caps::decode_rgba_f32(tex.format(), &bytes[j * row..], &mut rgba).expect("decodable");
+        out.extend(rgba.iter().map(|p| [p[0], p[1], p[2]]));
     }
     out
 }
