@@ -119,11 +119,6 @@ impl LightingArgs {
         config.check().map_err(|e| anyhow::anyhow!("{e}"))?;
         Ok(config)
     }
-
-    /// Whether the options ask for a GPU adapter (`--projection gpu`).
-    pub fn wants_gpu(&self) -> bool {
-        self.projection == ProjectionArg::Gpu
-    }
 }
 
 /// Where the probe frames come from.

@@ -176,7 +176,6 @@ fn view_opens_a_window_and_presents_frames() {
     if !have_gpu() {
         return;
     }
-    let ci = matches!(std::env::var("CI").as_deref(), Ok("true") | Ok("1"));
     let has_xvfb = Command::new("xvfb-run").arg("--help").output().is_ok();
     if !has_xvfb {
         probelight_testkit::skip("a virtual display (xvfb-run, package xvfb)", "xvfb-run is not installed");

@@ -7,7 +7,7 @@ mod common;
 use std::sync::Arc;
 
 use probelight_gpu::test_context;
-use probelight_live::headless::{coverage, render_sequence, OutputSpec};
+use probelight_live::headless::{coverage, render_sequence, OutputSpec, Plates};
 use probelight_live::lighting::GpuOptions;
 use probelight_live::{
     Backend, LightingConfig, LivePipeline, LiveSettings, LiveSource, Pacing, PipelineParts, Rebuilds as LiveRebuilds, RenderSize, Scheduling,
@@ -58,9 +58,9 @@ fn headless_frames_are_non_empty_and_deterministic() {
     let Some((ctx, scene)) = gpu_and_scene(TransferKind::Interreflected) else { return };
     let run = |scene: PrtScene, dir: &std::path::Path| {
         let mut p = pipeline(&ctx, vec![scene], LiveSettings { specular: 0.1, ..on_gpu(|_| {}) }, 3);
-        let out = OutputSpec { dir: dir.to_path_buf(), stem: "frame".into(), exr: false, tone: ToneCurve::Filmic };
+        let out = OutputSpec::in_dir(dir, "frame", false, ToneCurve::Filmic);
         let mut covered = Vec::new();
-        let s = render_sequence(&mut p, &common::camera(), 3, &out, &mut |_, img| covered.push(coverage(img))).unwrap();
+        let s = render_sequence(&mut p, &common::camera(), 3, &out, &Plates::default(), &mut |_, img| covered.push(coverage(img))).unwrap();
         (s, covered)
     };
     let (d1, d2) = (tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap());
