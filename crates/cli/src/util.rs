@@ -109,7 +109,10 @@ pub struct MappingArgs {
     #[arg(long, value_name = "CX,CY,R")]
     pub ball: Option<BallArg>,
     /// Frame of the probe: default (+Y up, centre looks at -Z), pbrt (+Z up),
-    /// openexr, rotate-y:DEGREES.
+    /// openexr, rotate-y:DEG, rotate:AXIS:DEG (AXIS x, y, z or A,B,C;
+    /// right-handed), flip-v (an upside-down probe: y -> -y), matrix:M00,…,M22
+    /// (row-major world_from_probe). Steps joined by '+' apply to probe
+    /// directions in the order written: flip-v+pbrt rights pbrt-v2's Grace.
     #[arg(long, default_value = "default")]
     pub frame: probelight_probe::mapping::Frame,
 }

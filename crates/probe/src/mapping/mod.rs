@@ -221,12 +221,18 @@ pub enum MappingError {
     /// A mapping name the CLI does not know.
     #[error("unknown mapping {0:?}: expected mirror-ball, angular, equirect (latlong), cube-cross or cube-strip")]
     UnknownMapping(String),
-    /// A frame name the CLI does not know.
-    #[error("unknown probe frame {0:?}: expected default, pbrt, openexr or rotate-y:DEGREES")]
-    UnknownFrame(String),
+    /// A frame spec the CLI cannot parse: the whole spec and what is wrong
+    /// with which part.
+    #[error("invalid probe frame {spec:?}: {why}; expected steps joined by '+' (applied to probe directions first to last), each one of default, pbrt, openexr, rotate-y:DEG, rotate:AXIS:DEG (AXIS x, y, z or A,B,C), flip-v, matrix:M00,M01,…,M22 (9 values, row-major)")]
+    UnknownFrame {
+        /// The spec as given.
+        spec: String,
+        /// What is wrong, naming the offending step.
+        why: String,
+    },
 }
 
-/// The frame a probe's own axes are in, as a `world_from_probe` rotation.
+/// The frame a probe's own axes are in, as a `world_from_probe` matrix.
 ///
 /// The mapping formulas give a direction `p` in the probe's frame; the world
 /// direction is `world_from_probe · p`. Presets:
@@ -242,7 +248,7 @@ pub enum MappingError {
 ///   formula that [`Equirect`] evaluates this is a rotation by +90° about Y:
 ///   the left column of a pbrt map looks along +X, the quarter column along
 ///   +Z. (pbrt scenes usually add `Rotate -90 1 0 0` on top: that is a
-///   property of the scene, apply it with [`Frame::Matrix`].)
+///   property of the scene, apply it with `rotate:x:-90` or [`Frame::Matrix`].)
 /// * [`Frame::OpenExr`]: OpenEXR's lat-long (`ImfEnvmap.h`, quoted in the
 ///   openexr crate's `envmap.rs`): the left column has longitude +π, the
 ///   right column −π, `(lat 0, lon 0)` is +Z and `(lat 0, lon π/2)` is +X,
@@ -255,8 +261,34 @@ pub enum MappingError {
 /// * [`Frame::RotateY`]: the default frame turned by the given angle in
 ///   degrees about +Y (right-handed: +90° takes −Z to −X), to align a probe's
 ///   forward direction with a scene's.
+/// * [`Frame::Rotate`]: a right-handed rotation by `degrees` about any axis
+///   (Rodrigues' formula; the axis need not be unit length).
+/// * [`Frame::FlipV`]: the reflection `y → −y` of probe directions
+///   (`diag(1, −1, 1)`, det −1), for a probe stored upside down. For the
+///   lat-long (`θ → π − θ`), the mirror ball and the angular map (about the
+///   circle's centre row) and the horizontal cube cross it is exactly a
+///   vertical flip of the image. For the vertical cross and OpenEXR's strip
+///   it is still the reflection of directions but *not* an image flip (a
+///   flipped strip lists its faces in reverse order): flip such images
+///   themselves. Solid angles are unchanged (a reflection preserves them).
 /// * [`Frame::Matrix`]: any orthonormal matrix (a reflection, `det = −1`, is
-///   allowed: it flips the image as seen from inside).
+///   allowed: it flips the image as seen from inside). Compositions parse
+///   to this.
+///
+/// # Spelling (`FromStr`, `Display`)
+///
+/// Steps joined by `+`, **applied to probe directions in the order listed**:
+/// `s1+s2+…+sn` is `world_from_probe = M_n · … · M_2 · M_1`. So
+/// `flip-v+pbrt` first rights an upside-down image, then applies pbrt's
+/// axes; `rotate:x:90+rotate-y:30` turns by 90° about X, then by 30° about
+/// (world) Y. Extrinsic Euler angles X-Y-Z are `rotate:x:A+rotate:y:B+rotate:z:C`.
+/// Steps: `default` (`usc`, `world`, `y-up`), `pbrt` (`pbrt-z-up`),
+/// `openexr` (`exr`), `rotate-y:DEG` (also `rotate-x:`, `rotate-z:`),
+/// `rotate:AXIS:DEG` with `AXIS` one of `x`, `y`, `z` or a vector `a,b,c`,
+/// `flip-v`, and `matrix:m00,m01,m02,m10,…,m22` (row-major, orthonormal).
+/// A single step parses to its own variant, a composition to
+/// [`Frame::Matrix`] of the product. `Display` writes a spec that parses
+/// back to the same frame (matrices with 17 significant digits).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub enum Frame {
     /// Identity: the probe is in world axes.
@@ -268,9 +300,21 @@ pub enum Frame {
     OpenExr,
     /// Rotated about +Y by this many degrees.
     RotateY(f64),
+    /// Rotated by `degrees` (right-handed) about `axis` (any non-zero length).
+    Rotate {
+        /// The rotation axis.
+        axis: [f64; 3],
+        /// The angle in degrees.
+        degrees: f64,
+    },
+    /// The reflection `y → −y` of probe directions (an upside-down image).
+    FlipV,
     /// An arbitrary orthonormal `world_from_probe` matrix.
     Matrix(Mat3),
 }
+
+/// The reflection `y → −y` of [`Frame::FlipV`].
+pub const FLIP_V: Mat3 = [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]];
 
 impl Frame {
     /// The `world_from_probe` matrix, validated to be orthonormal.
@@ -280,31 +324,136 @@ impl Frame {
             Frame::PbrtZUp => rotate_y(90.0),
             Frame::OpenExr => rotate_y(180.0),
             Frame::RotateY(deg) => rotate_y(deg),
+            Frame::Rotate { axis, degrees } => rotate_axis(axis, degrees),
+            Frame::FlipV => FLIP_V,
             Frame::Matrix(m) => m,
         };
         check_orthonormal(&m)?;
         Ok(m)
     }
+
+    /// The frame that applies `self` first and then `then`:
+    /// `world_from_probe = then · self` (as `self+then` is spelled).
+    pub fn then(&self, then: &Frame) -> Result<Frame, MappingError> {
+        Ok(Frame::Matrix(mat_mul(&then.world_from_probe()?, &self.world_from_probe()?)))
+    }
+}
+
+/// One `+`-separated step of a frame spec.
+fn parse_step(t: &str) -> Result<Frame, String> {
+    let num = |x: &str, what: &str| -> Result<f64, String> {
+        x.trim().parse::<f64>().ok().filter(|v| v.is_finite()).ok_or_else(|| format!("{what} {:?} in step {t:?} is not a finite number", x.trim()))
+    };
+    let axis_of = |a: &str| -> Result<[f64; 3], String> {
+        match a.trim() {
+            "x" => Ok([1.0, 0.0, 0.0]),
+            "y" => Ok([0.0, 1.0, 0.0]),
+            "z" => Ok([0.0, 0.0, 1.0]),
+            v => {
+                let c: Vec<f64> = v.split(',').map(|c| num(c, "axis component")).collect::<Result<_, _>>()?;
+                match c.as_slice() {
+                    [x, y, z] if x * x + y * y + z * z > 0.0 => Ok([*x, *y, *z]),
+                    [_, _, _] => Err(format!("the axis in step {t:?} is zero")),
+                    _ => Err(format!("the axis in step {t:?} must be x, y, z or three numbers A,B,C")),
+                }
+            }
+        }
+    };
+    match t {
+        "default" | "usc" | "world" | "y-up" => return Ok(Frame::Default),
+        "pbrt" | "pbrt-z-up" | "pbrtzup" => return Ok(Frame::PbrtZUp),
+        "openexr" | "exr" => return Ok(Frame::OpenExr),
+        "flip-v" | "flipv" => return Ok(Frame::FlipV),
+        _ => {}
+    }
+    if let Some(d) = t.strip_prefix("rotate-y:") {
+        return Ok(Frame::RotateY(num(d, "angle")?));
+    }
+    for (prefix, axis) in [("rotate-x:", [1.0, 0.0, 0.0]), ("rotate-z:", [0.0, 0.0, 1.0])] {
+        if let Some(d) = t.strip_prefix(prefix) {
+            return Ok(Frame::Rotate { axis, degrees: num(d, "angle")? });
+        }
+    }
+    if let Some(rest) = t.strip_prefix("rotate:") {
+        let (a, d) = rest.rsplit_once(':').ok_or_else(|| format!("step {t:?} must be rotate:AXIS:DEGREES"))?;
+        return Ok(Frame::Rotate { axis: axis_of(a)?, degrees: num(d, "angle")? });
+    }
+    if let Some(rest) = t.strip_prefix("matrix:") {
+        let v: Vec<f64> = rest.split(',').map(|c| num(c, "matrix entry")).collect::<Result<_, _>>()?;
+        let m: [f64; 9] = v.try_into().map_err(|v: Vec<f64>| format!("step {t:?} has {} matrix entries, expected 9 (row-major)", v.len()))?;
+        let m = [[m[0], m[1], m[2]], [m[3], m[4], m[5]], [m[6], m[7], m[8]]];
+        check_orthonormal(&m).map_err(|_| format!("the matrix of step {t:?} is not orthonormal (M·Mᵀ = I within 1e-9)"))?;
+        return Ok(Frame::Matrix(m));
+    }
+    Err(format!("unknown step {t:?}"))
 }
 
 impl FromStr for Frame {
     type Err = MappingError;
-    /// `default` (also `usc`, `world`), `pbrt` (`pbrt-z-up`), `openexr`
-    /// (`exr`), `rotate-y:DEGREES`.
+    /// Parses the spelling of the [type docs](Frame#spelling-fromstr-display)
+    /// (case-insensitive, spaces around steps ignored).
     fn from_str(s: &str) -> Result<Self, Self::Err> {
+        let err = |why: String| MappingError::UnknownFrame { spec: s.to_string(), why };
         let t = s.trim().to_ascii_lowercase();
-        match t.as_str() {
-            "default" | "usc" | "world" | "y-up" => Ok(Frame::Default),
-            "pbrt" | "pbrt-z-up" | "pbrtzup" => Ok(Frame::PbrtZUp),
-            "openexr" | "exr" => Ok(Frame::OpenExr),
-            _ => t
-                .strip_prefix("rotate-y:")
-                .and_then(|d| d.trim().parse::<f64>().ok())
-                .filter(|d| d.is_finite())
-                .map(Frame::RotateY)
-                .ok_or_else(|| MappingError::UnknownFrame(s.to_string())),
+        let steps: Vec<Frame> = t.split('+').map(|p| parse_step(p.trim())).collect::<Result<_, _>>().map_err(err)?;
+        match steps.as_slice() {
+            [one] => Ok(*one),
+            _ => {
+                let mut m = IDENTITY;
+                for f in &steps {
+                    m = mat_mul(&f.world_from_probe().map_err(|e| err(e.to_string()))?, &m);
+                }
+                Ok(Frame::Matrix(m))
+            }
         }
     }
+}
+
+impl std::fmt::Display for Frame {
+    /// A spec that [`FromStr`] parses back to an equal frame.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Frame::Default => write!(f, "default"),
+            Frame::PbrtZUp => write!(f, "pbrt"),
+            Frame::OpenExr => write!(f, "openexr"),
+            Frame::RotateY(d) => write!(f, "rotate-y:{d:?}"),
+            Frame::Rotate { axis: [x, y, z], degrees } => write!(f, "rotate:{x:?},{y:?},{z:?}:{degrees:?}"),
+            Frame::FlipV => write!(f, "flip-v"),
+            Frame::Matrix(m) => {
+                let v: Vec<String> = m.iter().flatten().map(|x| format!("{x:?}")).collect();
+                write!(f, "matrix:{}", v.join(","))
+            }
+        }
+    }
+}
+
+/// Rotation by `deg` degrees (right-handed) about `axis` (any non-zero
+/// length; normalised here), Rodrigues' formula
+/// `R = cos a·I + sin a·[k]ₓ + (1 − cos a)·k kᵀ`. Quarter turns about a
+/// coordinate axis come out as exact permutations.
+pub fn rotate_axis(axis: [f64; 3], deg: f64) -> Mat3 {
+    let n = (axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]).sqrt();
+    let [x, y, z] = axis.map(|c| c / n);
+    let (s, c) = deg.to_radians().sin_cos();
+    let snap = |v: f64| if v.abs() < 1e-15 { 0.0 } else { v };
+    let (s, c) = (snap(s), snap(c));
+    let t = 1.0 - c;
+    [
+        [t * x * x + c, t * x * y - s * z, t * x * z + s * y],
+        [t * x * y + s * z, t * y * y + c, t * y * z - s * x],
+        [t * x * z - s * y, t * y * z + s * x, t * z * z + c],
+    ]
+}
+
+/// Row-major product `a · b` (apply `b` first, then `a`, to column vectors).
+pub fn mat_mul(a: &Mat3, b: &Mat3) -> Mat3 {
+    let mut c = [[0.0; 3]; 3];
+    for (i, row) in c.iter_mut().enumerate() {
+        for (j, v) in row.iter_mut().enumerate() {
+            *v = (0..3).map(|k| a[i][k] * b[k][j]).sum();
+        }
+    }
+    c
 }
 
 /// Rotation by `deg` degrees about +Y (right-handed):
