@@ -62,6 +62,10 @@ pub enum PrtError {
         /// The failure.
         source: std::io::Error,
     },
+    /// Writing a file failed (through [`probelight_probe::io::write_atomic`];
+    /// the message names the file).
+    #[error(transparent)]
+    Write(#[from] probelight_probe::ProbeError),
     /// Not a `.prt` file.
     #[error("not a .prt file (bad magic)")]
     BadMagic,
@@ -263,28 +267,13 @@ impl PrtScene {
     }
 }
 
-/// Writes `bytes` to `path` atomically: a temporary file in the same
-/// directory, flushed to disk, then renamed over `path`. A failure (or a
+/// Writes `bytes` to `path` atomically through the workspace's one
+/// implementation, [`probelight_probe::io::write_atomic`] (a synced
+/// temporary file in the same directory, then a rename): a failure (or a
 /// crash) leaves either the old file or none, never a partial one.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), PrtError> {
-    let io = |e| PrtError::Io { path: path.to_path_buf(), source: e };
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
-        _ => PathBuf::from("."),
-    };
-    let name = path.file_name().ok_or_else(|| io(std::io::Error::other("not a file name")))?;
-    let tmp = dir.join(format!(".{}.tmp-{}", name.to_string_lossy(), std::process::id()));
-    let result = (|| {
-        let mut f = std::fs::File::create(&tmp)?;
-        f.write_all(bytes)?;
-        f.sync_all()?;
-        drop(f);
-        std::fs::rename(&tmp, path)
-    })();
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
-    }
-    result.map_err(io)
+    probelight_probe::io::write_atomic(path, |w| w.write_all(bytes).map_err(|e| probelight_probe::ProbeError::io(path, e)))
+        .map_err(PrtError::Write)
 }
 
 #[cfg(test)]
@@ -345,5 +334,10 @@ mod tests {
         assert_eq!(PrtScene::read(&p).unwrap(), sample());
         let names: Vec<_> = std::fs::read_dir(d.path()).unwrap().map(|e| e.unwrap().file_name()).collect();
         assert_eq!(names.len(), 1, "{names:?}");
+        // a failure names the file and leaves nothing behind
+        let bad = d.path().join("missing-dir").join("b.prt");
+        let e = sample().write(&bad).unwrap_err();
+        assert!(matches!(e, PrtError::Write(_)) && e.to_string().contains("b.prt"), "{e}");
+        assert_eq!(std::fs::read_dir(d.path()).unwrap().count(), 1);
     }
 }
