@@ -29,9 +29,9 @@ use probelight_transfer::{Backend, GroundPlane, Mesh, PrtScene, SamplePattern, S
 
 use anyhow::Context;
 
-/// Bumped when the demo's geometry code changes in a way its parameters
-/// do not capture.
-pub const CACHE_VERSION: u32 = 1;
+/// Bumped when the demo's geometry or bake code changes in a way its parameters
+/// do not capture (2: unshadowed transfer in closed form).
+pub const CACHE_VERSION: u32 = 2;
 
 /// A sphere of the demo scene.
 #[derive(Clone, Copy, Debug, PartialEq)]
