@@ -120,7 +120,7 @@ pub fn demo(a: DemoArgs) -> Result<()> {
     let scenes = kinds.iter().map(|&k| load(&demo, k, &dir)).collect::<Result<Vec<_>>>()?;
     let start = kinds.iter().position(|&k| k == TransferKind::from(a.transfer)).expect("all kinds loaded");
     let params = SynthParams { frames: 240, ..SynthParams::default() };
-    let source = LiveSource::open(SourceSpec::Synthetic { params, width: sw, height: sh }).context("the synthetic probe")?;
+    let source = LiveSource::open(SourceSpec::synthetic_latlong(params, sw, sh)).context("the synthetic probe")?;
     let options = probelight_viewer::ViewerOptions {
         title: "probelight demo — torus knot and spheres under the synthetic probe".into(),
         transfer_names: kinds.iter().map(|k| k.name().to_string()).collect(),
@@ -141,7 +141,7 @@ fn headless(a: &DemoArgs, demo: &DemoScene, dir: &std::path::Path, settings: Liv
     let scene = load(demo, a.transfer.into(), dir)?;
     let ctx = Arc::new(probelight_live::gpu::GpuContext::new_headless().context("rendering the demo headless needs a GPU adapter")?);
     let params = SynthParams { frames: a.frames, ..SynthParams::default() };
-    let source = LiveSource::open(SourceSpec::Synthetic { params, width: sw, height: sh }).context("the synthetic probe")?;
+    let source = LiveSource::open(SourceSpec::synthetic_latlong(params, sw, sh)).context("the synthetic probe")?;
     let settings = LiveSettings { backdrop: Backdrop::Environment, ..settings };
     let mut p = LivePipeline::new(
         ctx,

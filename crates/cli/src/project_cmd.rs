@@ -8,9 +8,8 @@ use anyhow::{Context, Result};
 use clap::Args;
 use probelight_probe::io::raw::RawFormat;
 use probelight_probe::mapping::MappingKind;
-use probelight_probe::sequence::{Frame as ProbeFrame, FrameSource};
+use probelight_probe::source::{FrameSource, SourceFrame, SourceSpec};
 use probelight_probe::synth::SynthParams;
-use probelight_probe::ProbeError;
 use probelight_sh::window::Window;
 use probelight_temporal::FilterSpec;
 
@@ -74,12 +73,6 @@ pub struct ProjectArgs {
     pub quiet: bool,
 }
 
-/// Where the frames come from.
-enum Source {
-    Files(Vec<FrameSource>),
-    Synth { params: SynthParams, mapping: Box<dyn probelight_probe::Mapping> },
-}
-
 pub fn run(args: ProjectArgs) -> Result<()> {
     set_threads(args.threads)?;
     anyhow::ensure!(args.fps.is_finite() && args.fps > 0.0, "--fps must be a positive number, got {}", args.fps);
@@ -93,22 +86,17 @@ pub fn run(args: ProjectArgs) -> Result<()> {
 
     let synth = args.inputs.is_empty();
     let spec = args.map.spec(synth.then_some(MappingKind::Equirect))?;
-    let source = if synth {
+    let params = SynthParams { frames: args.synth_frames, fps: args.fps, ..SynthParams::default() };
+    let source_spec = if synth {
         let Size(w, h) = args.synth_size;
-        let spec = spec.expect("synthetic default mapping");
-        let mapping = spec.build(w, h, &args.map.frame).context("the synthetic probe's mapping")?;
-        let params = SynthParams { frames: args.synth_frames, fps: args.fps, ..SynthParams::default() };
+        let mapping = spec.expect("synthetic default mapping");
         anyhow::ensure!(params.frames > 0, "--synth-frames must be at least 1");
-        Source::Synth { params, mapping }
+        SourceSpec::Synthetic { params: params.clone(), width: w, height: h, mapping, frame: args.map.frame }
     } else {
         let raw = args.raw.map(|Size(w, h)| (w, h, args.raw_format));
-        let sources = args
-            .inputs
-            .iter()
-            .map(|i| FrameSource::open(i, raw).with_context(|| format!("opening probe input {i:?}")))
-            .collect::<Result<Vec<_>>>()?;
-        Source::Files(sources)
+        SourceSpec::Inputs { inputs: args.inputs.clone(), raw, fps: args.fps }
     };
+    let mut source = FrameSource::open(source_spec).context("opening the probe frames")?;
 
     let settings = LightingSettings {
         mapping: spec,
@@ -122,23 +110,19 @@ pub fn run(args: ProjectArgs) -> Result<()> {
     };
     let mut pipeline = LightingPipeline::new(settings)?;
 
-    let total = match &source {
-        Source::Synth { params, .. } => Some(params.frames),
-        Source::Files(s) => s.iter().map(|s| s.len()).sum::<Option<usize>>(),
-    };
-    let bar = progress_bar(total, args.quiet, "projecting");
+    let bar = progress_bar(source.len(), args.quiet, "projecting");
     let started = Instant::now();
     let mut frames: Vec<FrameCoeffs> = Vec::new();
     let mut repaired = RepairCounts::default();
     let mut reused = 0usize;
     let mut synth_error: f64 = 0.0;
 
-    let mut handle = |f: &ProbeFrame, frames: &mut Vec<FrameCoeffs>| -> Result<()> {
+    let mut handle = |f: &SourceFrame, frames: &mut Vec<FrameCoeffs>| -> Result<()> {
         let index = frames.len();
         let t = index as f64 / args.fps;
         let out = pipeline
             .process(&f.image, t)
-            .with_context(|| format!("projecting frame {index} ({})", f.source))?;
+            .with_context(|| format!("projecting frame {index} ({})", f.name))?;
         let counts = RepairCounts { nan: f.stats.nan, inf: f.stats.inf, negative: f.stats.negative };
         repaired.nan += counts.nan;
         repaired.inf += counts.inf;
@@ -146,7 +130,7 @@ pub fn run(args: ProjectArgs) -> Result<()> {
         reused += out.reused as usize;
         frames.push(FrameCoeffs {
             index,
-            source: f.source.clone(),
+            source: f.name.clone(),
             time: t,
             coefficients: out.filtered.into_vec(),
             repaired: counts,
@@ -156,44 +140,26 @@ pub fn run(args: ProjectArgs) -> Result<()> {
         Ok(())
     };
 
-    match source {
-        Source::Synth { params, mapping } => {
-            for k in 0..params.frames {
-                let image = params.render_frame(mapping.as_ref(), k);
-                let f = ProbeFrame { index: k, source: format!("synth#{k}"), image, stats: Default::default() };
-                handle(&f, &mut frames)?;
-                if matches!(args.window, Window::None) && matches!(args.filter, FilterSpec::None) && args.downsample == 1 {
-                    let reference = params.reference_coefficients(args.order, params.frame_time(k));
-                    let got = &frames.last().expect("pushed").coefficients;
-                    let l00 = reference.coeffs()[0].iter().cloned().fold(0.0f64, f64::max);
-                    for (a, b) in got.iter().zip(reference.coeffs()) {
-                        for c in 0..3 {
-                            synth_error = synth_error.max((a[c] - b[c]).abs() / l00);
-                        }
-                    }
+    if !args.quiet {
+        for (pattern, n) in source.skipped() {
+            bar.suspend(|| eprintln!("warning: {pattern}: {n} files after the first gap in the numbering are not read"));
+        }
+    }
+    while let Some(f) = source.next_frame() {
+        let f = f?;
+        handle(&f, &mut frames)?;
+        if synth && matches!(args.window, Window::None) && matches!(args.filter, FilterSpec::None) && args.downsample == 1 {
+            let reference = params.reference_coefficients(args.order, params.frame_time(f.index));
+            let got = &frames.last().expect("pushed").coefficients;
+            let l00 = reference.coeffs()[0].iter().cloned().fold(0.0f64, f64::max);
+            for (a, b) in got.iter().zip(reference.coeffs()) {
+                for c in 0..3 {
+                    synth_error = synth_error.max((a[c] - b[c]).abs() / l00);
                 }
             }
         }
-        Source::Files(sources) => {
-            for s in sources {
-                if s.skipped() > 0 && !args.quiet {
-                    bar.suspend(|| {
-                        eprintln!(
-                            "warning: {}: {} files after the first gap in the numbering are not read",
-                            s.description(),
-                            s.skipped()
-                        )
-                    });
-                }
-                let mut frames_in = s.prefetch(2);
-                while let Some(f) = frames_in.next() {
-                    let f = f.map_err(anyhow_probe)?;
-                    handle(&f, &mut frames)?;
-                    // decode the next frames into this memory (no page faults per frame)
-                    frames_in.recycle(f.image);
-                }
-            }
-        }
+        // decode the next frames into this memory (no page faults per frame)
+        source.recycle(f);
     }
     bar.finish_and_clear();
     anyhow::ensure!(!frames.is_empty(), "the probe sequence holds no frames");
@@ -241,10 +207,6 @@ pub fn run(args: ProjectArgs) -> Result<()> {
         }
     }
     Ok(())
-}
-
-fn anyhow_probe(e: ProbeError) -> anyhow::Error {
-    anyhow::Error::new(e)
 }
 
 pub fn window_name(w: &Window) -> String {

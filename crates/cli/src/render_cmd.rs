@@ -17,8 +17,8 @@ use std::path::{Path, PathBuf};
 use anyhow::{bail, Context};
 use clap::{Args, ValueEnum};
 use probelight_probe::mapping::{guess, Frame, MappingSpec};
+use probelight_probe::source::{FrameSource, SourceSpec};
 use probelight_probe::synth::SynthParams;
-use probelight_probe::HdrImage;
 use probelight_project::stage::{DownsampleMode, ProjectionStage};
 use probelight_render::output::{write_exr_rgba, write_png};
 use probelight_render::{Backdrop, CameraSpec, DisplayTransform, RenderSettings, Renderer, ToneCurve};
@@ -119,39 +119,6 @@ enum OutKind {
     Png,
 }
 
-/// Where the probe frames come from.
-enum Source {
-    Files(Vec<PathBuf>),
-    Synthetic { params: SynthParams, mapping: Box<dyn probelight_probe::Mapping> },
-}
-
-impl Source {
-    fn len(&self) -> usize {
-        match self {
-            Source::Files(f) => f.len(),
-            Source::Synthetic { params, .. } => params.frames,
-        }
-    }
-    fn name(&self, i: usize) -> String {
-        match self {
-            Source::Files(f) => f[i].display().to_string(),
-            Source::Synthetic { .. } => format!("synthetic frame {i}"),
-        }
-    }
-    fn frame(&self, i: usize) -> anyhow::Result<HdrImage> {
-        match self {
-            Source::Files(f) => read_frame(&f[i]),
-            Source::Synthetic { params, mapping } => Ok(params.render_frame(mapping.as_ref(), i)),
-        }
-    }
-}
-
-fn read_frame(path: &Path) -> anyhow::Result<HdrImage> {
-    let mut im = probelight_probe::io::read_image(path).with_context(|| format!("reading probe {}", path.display()))?;
-    probelight_probe::sanitize::sanitize(&mut im);
-    Ok(im)
-}
-
 /// Runs `probelight render`.
 pub fn render(a: RenderArgs) -> anyhow::Result<()> {
     let out_kind = match a.output.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase).as_deref() {
@@ -159,19 +126,18 @@ pub fn render(a: RenderArgs) -> anyhow::Result<()> {
         Some("png") => OutKind::Png,
         _ => bail!("output {}: the extension must be .exr (linear HDR + alpha) or .png (tone-mapped sRGB)", a.output.display()),
     };
-    let source = if a.probe.is_empty() {
+    let synthetic = a.probe.is_empty();
+    let source_spec = if synthetic {
         let Size(w, h) = a.synth_size;
         if a.frames == 0 {
             bail!("--frames must be at least 1");
         }
-        let mapping = MappingSpec::new(probelight_probe::mapping::MappingKind::Equirect)
-            .build(w, h, &Frame::Default)
-            .context("--synth-size")?;
-        Source::Synthetic { params: SynthParams { frames: a.frames, ..SynthParams::default() }, mapping }
+        SourceSpec::synthetic_latlong(SynthParams { frames: a.frames, ..SynthParams::default() }, w, h)
     } else {
-        Source::Files(a.probe.clone())
+        SourceSpec::Files { paths: a.probe.clone(), fps: 30.0 }
     };
-    let n_frames = source.len();
+    let mut source = FrameSource::open(source_spec).context("opening the probe frames")?;
+    let n_frames = source.len().expect("files and the synthetic sequence have a length");
     if n_frames > 1 && !has_pattern(&a.output) {
         bail!("{n_frames} probe frames but the output name {} has no %d or %04d for the frame number", a.output.display());
     }
@@ -193,26 +159,22 @@ pub fn render(a: RenderArgs) -> anyhow::Result<()> {
     if !a.exposure.is_finite() {
         bail!("--exposure must be a finite number of stops");
     }
-    let frame: Frame = match &source {
-        Source::Files(_) => a.probe_frame.parse().with_context(|| "--probe-frame")?,
-        Source::Synthetic { .. } => Frame::Default,
-    };
+    let frame: Frame = if synthetic { Frame::Default } else { a.probe_frame.parse().with_context(|| "--probe-frame")? };
 
     let scene = PrtScene::read(&a.scene).with_context(|| format!("reading scene {}", a.scene.display()))?;
     let order = scene.transfer.order;
 
-    let first = source.frame(0)?;
-    let (pw, ph) = (first.width, first.height);
-    let spec: MappingSpec = match (&a.mapping, &source) {
-        (_, Source::Synthetic { .. }) => MappingSpec::new(probelight_probe::mapping::MappingKind::Equirect),
-        (Some(m), _) => m.parse()?,
-        (None, _) => MappingSpec::new(guess(pw, ph).with_context(|| {
-            format!("cannot guess the mapping of a {pw}x{ph} probe ({}): pass --mapping", source.name(0))
+    let (pw, ph) = source.size();
+    let spec: MappingSpec = match (&a.mapping, source.mapping()) {
+        (_, Some(m)) => m,
+        (Some(m), None) => m.parse()?,
+        (None, None) => MappingSpec::new(guess(pw, ph).with_context(|| {
+            format!("cannot guess the mapping of a {pw}x{ph} probe ({}): pass --mapping", source.description())
         })?),
     };
     // the CPU lighting stage at full resolution (the separable path for a lat-long)
     let mut projection = ProjectionStage::new(spec, &frame, pw, ph, order, 1, DownsampleMode::Area)
-        .with_context(|| format!("probe {} as {}", source.name(0), spec.kind))?;
+        .with_context(|| format!("probe {} as {}", source.description(), spec.kind))?;
 
     let ctx = probelight_gpu::GpuContext::new_headless().context("the renderer needs a GPU adapter")?;
     let settings = RenderSettings { width, height, supersample: a.supersample, specular: a.specular, backdrop };
@@ -226,24 +188,12 @@ pub fn render(a: RenderArgs) -> anyhow::Result<()> {
             .progress_chars("=> "),
     );
     let mut plate_loaded = None;
-    let mut first = Some(first);
     for i in 0..n_frames {
-        let probe = match first.take() {
-            Some(f) => f,
-            None => source.frame(i)?,
-        };
-        if (probe.width, probe.height) != (pw, ph) {
-            bail!(
-                "probe frame {i} ({}) is {}x{} but the sequence started at {pw}x{ph} ({}): all frames must share one size",
-                source.name(i),
-                probe.width,
-                probe.height,
-                source.name(0)
-            );
-        }
-        let sh = projection.project(&probe).with_context(|| format!("projecting {}", source.name(i)))?;
+        let f = source.fetch(i, false).context("all frames must share one size")?;
+        let probe = &*f.image;
+        let sh = projection.project(probe).with_context(|| format!("projecting {}", f.name))?;
         renderer.set_lighting(sh);
-        renderer.set_probe_frame(&probe, &spec, &frame)?;
+        renderer.set_probe_frame(probe, &spec, &frame)?;
         if !a.plate.is_empty() {
             let k = if a.plate.len() == 1 { 0 } else { i };
             if plate_loaded != Some(k) {
@@ -264,6 +214,7 @@ pub fn render(a: RenderArgs) -> anyhow::Result<()> {
         }
         .with_context(|| format!("writing {}", out.display()))?;
         bar.inc(1);
+        source.recycle(f);
     }
     bar.finish_and_clear();
     Ok(())

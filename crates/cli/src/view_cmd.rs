@@ -119,7 +119,7 @@ pub fn source_spec(a: &ViewArgs) -> Result<(SourceSpec, Option<MappingSpec>, Fra
     if a.probe.is_empty() {
         let Size(w, h) = a.synth_size;
         let params = SynthParams { fps: a.fps, ..SynthParams::default() };
-        return Ok((SourceSpec::Synthetic { params, width: w, height: h }, Some(MappingSpec::new(MappingKind::Equirect)), Frame::Default));
+        return Ok((SourceSpec::synthetic_latlong(params, w, h), Some(MappingSpec::new(MappingKind::Equirect)), Frame::Default));
     }
     let spec = a.mapping.spec(None)?;
     if a.probe.len() == 1 && a.probe[0] == "-" {
@@ -127,16 +127,7 @@ pub fn source_spec(a: &ViewArgs) -> Result<(SourceSpec, Option<MappingSpec>, Fra
         let s = SourceSpec::Stream { reader: Box::new(std::io::stdin()), name: "stdin".into(), width: w, height: h, format: a.raw_format, fps: a.fps };
         return Ok((s, spec, frame));
     }
-    let paths = if a.probe.len() == 1 {
-        let src = probelight_probe::sequence::FrameSource::open(&a.probe[0], None).with_context(|| format!("--probe {}", a.probe[0]))?;
-        if src.skipped() > 0 {
-            eprintln!("warning: {} files after a gap in the numbering of {} are not played", src.skipped(), a.probe[0]);
-        }
-        src.paths().expect("a file source").to_vec()
-    } else {
-        a.probe.iter().map(PathBuf::from).collect()
-    };
-    Ok((SourceSpec::Files { paths, fps: a.fps }, spec, frame))
+    Ok((SourceSpec::Inputs { inputs: a.probe.clone(), raw: None, fps: a.fps }, spec, frame))
 }
 
 /// Reads the scene and its alternatives; names them `kind (file)`.
@@ -178,6 +169,9 @@ pub fn view(a: ViewArgs) -> Result<()> {
     };
     let orbit = probelight_viewer::Orbit::from_spec(&camera).context("--camera: the viewer orbits, give AZ,EL[,DIST]")?;
     let source = LiveSource::open(source_spec).context("opening the probe frames")?;
+    for (pattern, n) in source.skipped() {
+        eprintln!("warning: {n} files after a gap in the numbering of {pattern} are not played");
+    }
     let options = probelight_viewer::ViewerOptions {
         title: format!("probelight view — {}", a.scene.display()),
         size: (a.size.0 as u32, a.size.1 as u32),

@@ -6,9 +6,10 @@
 //!   synthetic)                     probelight_project)                               Window)           temporal)       PRT + reflections)
 //! ```
 //!
-//! * [`source`] — [`LiveSource`]: numbered sequences and file lists,
-//!   raw streams (stdin), the synthetic sequence rendered on the fly; a
-//!   decode thread keeps the next frames ready.
+//! * frames come from [`probelight_probe::source::FrameSource`] (re-exported
+//!   as [`LiveSource`]): numbered sequences and file lists, raw streams
+//!   (stdin), the synthetic sequence rendered on the fly; a decode thread
+//!   keeps the next frames ready.
 //! * [`pacer`] — [`Pacer`]: maps wall time to the frame due at the probe's
 //!   frame rate (drop when behind, repeat when ahead, never drift); or every
 //!   frame once for offline rendering.
@@ -29,16 +30,18 @@ pub mod demo;
 pub mod headless;
 pub mod pacer;
 pub mod pipeline;
-pub mod source;
 
 pub use pacer::{Pacer, Pacing, Tick};
 /// The GPU crate the pipeline runs on (re-exported so front ends need one dependency).
 pub use probelight_gpu as gpu;
+/// The probe crate (re-exported: frame sources, mappings, errors).
+pub use probelight_probe as probe;
 /// The renderer crate (re-exported: cameras, backdrops, tone curves).
 pub use probelight_render as render;
 pub use pipeline::{LivePipeline, LiveSettings, ProjectionBackend, Rebuilds, Scheduling, StageTimings, StepOutcome};
 pub use probelight_gpu::UploadFormat;
-pub use source::{LiveSource, SourceFrame, SourceSpec};
+/// The frame source (the probe crate's; `LiveSource` is its former name here).
+pub use probelight_probe::source::{FrameSource, FrameSource as LiveSource, SourceFrame, SourceSpec};
 
 use std::path::PathBuf;
 
@@ -99,7 +102,4 @@ pub enum LiveError {
         /// The sequence's size.
         expected: (usize, usize),
     },
-    /// A raw stream ended.
-    #[error("the frame stream {0} ended")]
-    EndOfStream(String),
 }

@@ -72,7 +72,7 @@ use probelight_temporal::{FilterSpec, TemporalFilter};
 use probelight_transfer::PrtScene;
 
 use crate::pacer::{Pacer, Pacing, Tick};
-use crate::source::{LiveSource, SourceFrame};
+use crate::{LiveSource, SourceFrame};
 use crate::LiveError;
 
 /// Where the SH projection runs.
@@ -557,7 +557,7 @@ impl LivePipeline {
                     Projection::Gpu(p) => c.slot.min(p.slots() - 1),
                     Projection::Cpu(_) => 0,
                 };
-                let frame = SourceFrame { index: c.index, name: String::new(), image: c.image, decode_ms: 0.0, wait_ms: 0.0 };
+                let frame = SourceFrame { index: c.index, name: String::new(), image: c.image, stats: Default::default(), decode_ms: 0.0, wait_ms: 0.0 };
                 let f = self.start(frame, slot)?;
                 self.finish(f)?;
                 lit = true;

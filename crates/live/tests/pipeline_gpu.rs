@@ -18,7 +18,7 @@ use probelight_transfer::PrtScene;
 
 fn synth_source(frames: usize) -> LiveSource {
     let params = SynthParams { frames, supersample: 2, ..SynthParams::default() };
-    LiveSource::open(SourceSpec::Synthetic { params, width: 128, height: 64 }).unwrap()
+    LiveSource::open(SourceSpec::synthetic_latlong(params, 128, 64)).unwrap()
 }
 
 fn pipeline(ctx: &Arc<probelight_gpu::GpuContext>, scenes: Vec<PrtScene>, settings: LiveSettings, frames: usize) -> LivePipeline {

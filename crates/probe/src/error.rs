@@ -170,6 +170,35 @@ pub enum ProbeError {
         why: String,
     },
 
+    /// A frame source that cannot be opened as specified (a frame rate that
+    /// is not a positive number, a memory source without frames or with
+    /// frames of mixed sizes, stdin named twice, …).
+    #[error("{what}: {reason}")]
+    Source {
+        /// The source (file, pattern, stream or memory source name).
+        what: String,
+        /// What is wrong with it.
+        reason: String,
+    },
+
+    /// A frame index the source does not have.
+    #[error("{what}: no frame {index} (it has {len})")]
+    NoFrame {
+        /// The source.
+        what: String,
+        /// The index asked for.
+        index: usize,
+        /// The number of frames it has.
+        len: usize,
+    },
+
+    /// A sequential source (a raw stream) has no more frames.
+    #[error("the frame stream {stream} ended")]
+    EndOfStream {
+        /// The stream's name.
+        stream: String,
+    },
+
     /// A malformed printf frame pattern.
     #[error("frame pattern {pattern:?}: {reason}")]
     Pattern {

@@ -2,7 +2,9 @@
 //!
 //! * [`image`] — the in-memory HDR frame ([`HdrImage`], linear RGB `f32`).
 //! * [`io`] — reading and writing OpenEXR, Radiance `.hdr`, PFM; raw float frames.
-//! * [`sequence`] — frame sources: file lists, printf patterns, directories, raw streams.
+//! * [`source`] — [`source::FrameSource`], the one frame source: files, printf patterns,
+//!   directories, raw streams, the synthetic sequence, frames in memory; decoded ahead.
+//! * [`sequence`] — which files an input names (printf patterns, directories, natural order).
 //! * [`sanitize`] — the NaN / Inf / negative pixel policy, with per-frame counts.
 //! * [`mapping`] — direction ↔ pixel for mirror ball, angular map,
 //!   equirectangular and cube maps, with the exact solid angle of every pixel.
@@ -26,6 +28,7 @@ pub mod io;
 pub mod mapping;
 pub mod sanitize;
 pub mod sequence;
+pub mod source;
 pub mod synth;
 
 pub use error::ProbeError;

@@ -208,7 +208,7 @@ impl App {
         let now = gfx.pipeline.now();
         match gfx.pipeline.step(now, &camera) {
             Ok(_) => {}
-            Err(probelight_live::LiveError::EndOfStream(_)) => {
+            Err(probelight_live::LiveError::Probe(probelight_live::probe::ProbeError::EndOfStream { .. })) => {
                 gfx.pipeline.pacer_mut().pause(now);
             }
             Err(e) => return Err(e.into()),

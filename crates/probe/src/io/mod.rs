@@ -108,13 +108,15 @@ pub fn decode_image_into(path: &Path, bytes: &[u8], out: &mut HdrImage) -> Resul
 /// returning what [`sanitize`](crate::sanitize::sanitize) would count. For
 /// EXR files on the fast path the policy is applied to each scan line as it
 /// is converted ([`exr::decode_sanitized_into`]), saving a pass over the
-/// frame; other formats are decoded, then sanitised.
+/// frame; other formats are decoded, then sanitised on the calling thread
+/// ([`sanitize_samples`](crate::sanitize::sanitize_samples): a decode thread
+/// must not queue behind the rayon jobs of the thread it decodes for).
 pub fn decode_image_sanitized_into(path: &Path, bytes: &[u8], out: &mut HdrImage) -> Result<SanitizeStats, ProbeError> {
     if ImageFormat::sniff(bytes) == Some(ImageFormat::Exr) {
         return exr::decode_sanitized_into(path, bytes, out);
     }
     decode_image_into(path, bytes, out)?;
-    Ok(crate::sanitize::sanitize(out))
+    Ok(crate::sanitize::sanitize_samples(bytemuck::cast_slice_mut(&mut out.pixels)))
 }
 
 /// Reads image after image, reusing the file buffer and, through

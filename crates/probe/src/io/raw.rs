@@ -11,7 +11,14 @@
 use std::io::Read;
 use std::str::FromStr;
 
+use crate::sanitize::{sanitize_samples, SanitizeStats};
 use crate::{HdrImage, ProbeError};
+
+/// Samples per block of [`RawReader::read_sanitized_into`]: 192 KiB, so that
+/// a block just read (or de-interleaved) is still in a 1 MiB L2 cache when it
+/// is sanitised, and few enough `read` calls per frame (≈ 180 for 2400×1200)
+/// that their cost is negligible; a multiple of 3 so blocks hold whole pixels.
+pub const SANITIZE_CHUNK: usize = 3 * 16384;
 
 /// Layout of one raw frame. All samples are little-endian `f32`, rows top to bottom.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -52,7 +59,9 @@ impl FromStr for RawFormat {
             "rgbf32le" | "rgb" | "rgbf32" => Ok(RawFormat::Rgb32f),
             "gbrpf32le" | "gbrpf32" => Ok(RawFormat::Gbrpf32le),
             _ => Err(ProbeError::RawFormat {
-                reason: format!("unknown raw pixel format {s:?} (accepted: rgbf32le (or rgb), gbrpf32le)"),
+                reason: format!(
+                    "unknown raw pixel format {s:?} (accepted: rgbf32le (or rgb), gbrpf32le)"
+                ),
             }),
         }
     }
@@ -77,12 +86,31 @@ pub struct RawReader<R> {
 impl<R: Read> RawReader<R> {
     /// A reader of `width × height` frames; `name` (`"stdin"`, a path)
     /// names the stream in errors.
-    pub fn new(reader: R, name: impl Into<String>, width: usize, height: usize, format: RawFormat) -> Result<Self, ProbeError> {
+    pub fn new(
+        reader: R,
+        name: impl Into<String>,
+        width: usize,
+        height: usize,
+        format: RawFormat,
+    ) -> Result<Self, ProbeError> {
         let frame_bytes = match format.frame_bytes(width, height) {
             Some(b) if b > 0 && width * height <= super::MAX_PIXELS => b,
-            _ => return Err(ProbeError::RawFormat { reason: format!("frame size {width}x{height} is zero or too large") }),
+            _ => {
+                return Err(ProbeError::RawFormat {
+                    reason: format!("frame size {width}x{height} is zero or too large"),
+                })
+            }
         };
-        Ok(RawReader { reader, name: name.into(), width, height, format, frame: 0, frame_bytes, buf: Vec::new() })
+        Ok(RawReader {
+            reader,
+            name: name.into(),
+            width,
+            height,
+            format,
+            frame: 0,
+            frame_bytes,
+            buf: Vec::new(),
+        })
     }
 
     /// The stream's name as given.
@@ -127,8 +155,12 @@ impl<R: Read> RawReader<R> {
                     let (g, rest) = self.buf.split_at(plane);
                     let (b, r) = rest.split_at(plane);
                     let f = |s: &[u8]| f32::from_le_bytes([s[0], s[1], s[2], s[3]]);
-                    for (((p, r), g), b) in
-                        image.pixels.iter_mut().zip(r.chunks_exact(4)).zip(g.chunks_exact(4)).zip(b.chunks_exact(4))
+                    for (((p, r), g), b) in image
+                        .pixels
+                        .iter_mut()
+                        .zip(r.chunks_exact(4))
+                        .zip(g.chunks_exact(4))
+                        .zip(b.chunks_exact(4))
                     {
                         *p = [f(r), f(g), f(b)];
                     }
@@ -151,6 +183,83 @@ impl<R: Read> RawReader<R> {
         Ok(true)
     }
 
+    /// [`read_into`](Self::read_into) with the pixel policy of
+    /// [`crate::sanitize`] fused in: each block of [`SANITIZE_CHUNK`] samples is
+    /// sanitised ([`sanitize_samples`], on the calling thread) right after it
+    /// is read or de-interleaved, while it is still in cache, instead of in a
+    /// second pass over the frame. `Ok(None)` at a clean end of stream;
+    /// otherwise what [`sanitize`](crate::sanitize::sanitize) would count.
+    /// [`read_into`](Self::read_into) followed by `sanitize` is the reference
+    /// it is tested against.
+    pub fn read_sanitized_into(
+        &mut self,
+        image: &mut HdrImage,
+    ) -> Result<Option<SanitizeStats>, ProbeError> {
+        let n = self.width * self.height;
+        if image.width != self.width || image.height != self.height || image.pixels.len() != n {
+            *image = HdrImage::new(self.width, self.height);
+        }
+        let mut stats = SanitizeStats::default();
+        let got = match self.format {
+            RawFormat::Rgb32f => {
+                let samples: &mut [f32] = bytemuck::cast_slice_mut(&mut image.pixels);
+                let mut got = 0;
+                for chunk in samples.chunks_mut(SANITIZE_CHUNK) {
+                    let bytes: &mut [u8] = bytemuck::cast_slice_mut(chunk);
+                    let k = read_full(&mut self.reader, bytes).map_err(|e| self.io(e))?;
+                    got += k;
+                    if k < bytes.len() {
+                        break;
+                    }
+                    if cfg!(target_endian = "big") {
+                        for v in chunk.iter_mut() {
+                            *v = f32::from_bits(v.to_bits().swap_bytes());
+                        }
+                    }
+                    stats += sanitize_samples(chunk);
+                }
+                got
+            }
+            RawFormat::Gbrpf32le => {
+                self.buf.resize(self.frame_bytes, 0);
+                let got = read_full(&mut self.reader, &mut self.buf).map_err(|e| self.io(e))?;
+                if got == self.frame_bytes {
+                    let plane = 4 * n;
+                    let (g, rest) = self.buf.split_at(plane);
+                    let (b, r) = rest.split_at(plane);
+                    let f = |s: &[u8]| f32::from_le_bytes([s[0], s[1], s[2], s[3]]);
+                    let px = SANITIZE_CHUNK / 3;
+                    for (k, out) in image.pixels.chunks_mut(px).enumerate() {
+                        let o = 4 * k * px;
+                        let e = o + 4 * out.len();
+                        let planes = r[o..e]
+                            .chunks_exact(4)
+                            .zip(g[o..e].chunks_exact(4))
+                            .zip(b[o..e].chunks_exact(4));
+                        for (p, ((r, g), b)) in out.iter_mut().zip(planes) {
+                            *p = [f(r), f(g), f(b)];
+                        }
+                        stats += sanitize_samples(bytemuck::cast_slice_mut(out));
+                    }
+                }
+                got
+            }
+        };
+        if got == 0 {
+            return Ok(None);
+        }
+        if got < self.frame_bytes {
+            return Err(ProbeError::RawTruncated {
+                stream: self.name.clone(),
+                frame: self.frame,
+                got,
+                expected: self.frame_bytes,
+            });
+        }
+        self.frame += 1;
+        Ok(Some(stats))
+    }
+
     /// Reads the next frame into a new image; `Ok(None)` at the end of the stream.
     pub fn read_frame(&mut self) -> Result<Option<HdrImage>, ProbeError> {
         let mut img = HdrImage::new(self.width, self.height);
@@ -158,7 +267,10 @@ impl<R: Read> RawReader<R> {
     }
 
     fn io(&self, source: std::io::Error) -> ProbeError {
-        ProbeError::StreamIo { stream: self.name.clone(), source }
+        ProbeError::StreamIo {
+            stream: self.name.clone(),
+            source,
+        }
     }
 }
 
