@@ -167,4 +167,5 @@ def main():
         table_bench("mirror-ball", bd, bo, order, imgb)
 
 
-main()
+if __name__ == "__main__":
+    main()
