@@ -8,9 +8,8 @@ use anyhow::{Context, Result};
 use clap::Args;
 use probelight_lighting::LightingStage;
 use probelight_probe::mapping::MappingKind;
-use probelight_probe::sequence::{Frame as ProbeFrame, FrameSource};
+use probelight_probe::source::{FrameSource, SourceFrame, SourceSpec};
 use probelight_probe::synth::SynthParams;
-use probelight_probe::ProbeError;
 use probelight_sh::window::Window;
 use probelight_temporal::FilterSpec;
 
@@ -85,18 +84,14 @@ pub fn run(mut args: ProjectArgs) -> Result<()> {
     };
     let mut stage: Option<LightingStage> = None;
 
-    let total = match &source {
-        Source::Synth { params, .. } => Some(params.frames),
-        Source::Files(s) => s.iter().map(|s| s.len()).sum::<Option<usize>>(),
-    };
-    let bar = progress_bar(total, args.quiet, "projecting");
+    let bar = progress_bar(source.len(), args.quiet, "projecting");
     let started = Instant::now();
     let mut frames: Vec<FrameCoeffs> = Vec::new();
     let mut repaired = RepairCounts::default();
     let mut reused = 0usize;
     let mut synth_error: f64 = 0.0;
 
-    let mut handle = |f: &ProbeFrame, frames: &mut Vec<FrameCoeffs>| -> Result<()> {
+    let mut handle = |f: &SourceFrame, frames: &mut Vec<FrameCoeffs>| -> Result<()> {
         let index = frames.len();
         let t = index as f64 / fps;
         let st = match &mut stage {
@@ -114,7 +109,7 @@ pub fn run(mut args: ProjectArgs) -> Result<()> {
         reused += out.reused as usize;
         frames.push(FrameCoeffs {
             index,
-            source: f.source.clone(),
+            source: f.name.clone(),
             time: t,
             coefficients: out.lighting.into_vec(),
             repaired: counts,
@@ -162,6 +157,8 @@ pub fn run(mut args: ProjectArgs) -> Result<()> {
                 }
             }
         }
+        // decode the next frames into this memory (no page faults per frame)
+        source.recycle(f);
     }
     bar.finish_and_clear();
     anyhow::ensure!(!frames.is_empty(), "the probe sequence holds no frames");
@@ -209,10 +206,6 @@ pub fn run(mut args: ProjectArgs) -> Result<()> {
         }
     }
     Ok(())
-}
-
-fn anyhow_probe(e: ProbeError) -> anyhow::Error {
-    anyhow::Error::new(e)
 }
 
 pub fn window_name(w: &Window) -> String {

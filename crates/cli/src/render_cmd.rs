@@ -104,7 +104,7 @@ pub fn render(a: RenderArgs) -> anyhow::Result<()> {
 
     let scene = PrtScene::read(&a.scene).with_context(|| format!("reading scene {}", a.scene.display()))?;
     let lighting = a.lighting.config(scene.transfer.order, None)?;
-    let source = crate::source::open(&a.probe, lighting.mapping, (256, 128), 120)?;
+    let source = crate::source::open(&a.probe, lighting.mapping, &lighting.frame, (256, 128), 120)?;
     let frames = source.len().unwrap_or(usize::MAX);
     let gpu = crate::gpu_choice::headless_gpu("rendering", a.quiet);
     let (width, height) = a.size.to_u32();

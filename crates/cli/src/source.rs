@@ -1,42 +1,35 @@
 //! Opening the probe frames a command's [`ProbeArgs`] name: the one frame
-//! source of the probe crate, for every command.
+//! source of the probe crate ([`probelight_probe::source`]), for every
+//! command.
 
 use anyhow::{bail, Context, Result};
-use probelight_live::{LiveSource, SourceSpec};
-use probelight_probe::mapping::{MappingKind, MappingSpec};
+use probelight_probe::mapping::{Frame, MappingKind, MappingSpec};
+use probelight_probe::source::{FrameSource, SourceSpec};
 use probelight_probe::synth::SynthParams;
 
 use crate::args::ProbeArgs;
 use crate::util::Size;
 
 /// Opens the frames: files, patterns, directories or `-` (raw stdin), or
-/// the synthetic sequence (`synth_size` and `synth_frames` unless given)
-/// as a lat-long when no input is given.
-pub fn open(a: &ProbeArgs, mapping: Option<MappingSpec>, synth_size: (usize, usize), synth_frames: usize) -> Result<LiveSource> {
+/// the synthetic sequence (`synth_size` and `synth_frames` unless given) in
+/// `mapping` (a lat-long by default) when no input is given. Warns about
+/// files after a gap in a pattern's numbering.
+pub fn open(a: &ProbeArgs, mapping: Option<MappingSpec>, frame: &Frame, synth_size: (usize, usize), synth_frames: usize) -> Result<FrameSource> {
     a.check()?;
     if a.synthetic() {
-        if let Some(m) = mapping.filter(|m| m.kind != MappingKind::Equirect) {
-            bail!("the built-in synthetic sequence is a lat-long (equirect) probe; --mapping {} needs --probe files", m.kind);
-        }
         let Size(w, h) = a.synth_size.unwrap_or(Size(synth_size.0, synth_size.1));
         let params = SynthParams { frames: a.synth_frames.unwrap_or(synth_frames), fps: a.fps, ..SynthParams::default() };
-        return LiveSource::open(SourceSpec::Synthetic { params, width: w, height: h }).context("the synthetic probe sequence");
+        let mapping = mapping.unwrap_or(MappingSpec::new(MappingKind::Equirect));
+        let spec = SourceSpec::Synthetic { params, width: w, height: h, mapping, frame: *frame };
+        return FrameSource::open(spec).context("the synthetic probe sequence");
     }
-    if a.probe.len() == 1 && a.probe[0] == "-" {
-        let Some(Size(w, h)) = a.raw else { bail!("--probe - (raw frames on stdin) needs --raw WIDTHxHEIGHT") };
-        let spec = SourceSpec::Stream { reader: Box::new(std::io::stdin()), name: "stdin".into(), width: w, height: h, format: a.raw_format, fps: a.fps };
-        return LiveSource::open(spec).context("raw frames on stdin");
+    if a.raw.is_none() && a.probe.iter().any(|i| i == "-") {
+        bail!("`-` (raw frames on stdin) needs --raw WIDTHxHEIGHT");
     }
-    let mut paths = Vec::new();
-    for input in &a.probe {
-        let src = probelight_probe::sequence::FrameSource::open(input, None).with_context(|| format!("--probe {input}"))?;
-        if src.skipped() > 0 {
-            eprintln!("warning: {} files after a gap in the numbering of {input} are not read", src.skipped());
-        }
-        match src.paths() {
-            Some(p) => paths.extend_from_slice(p),
-            None => bail!("--probe {input}: raw stdin (`-`) cannot be combined with other inputs"),
-        }
+    let raw = a.raw.map(|Size(w, h)| (w, h, a.raw_format));
+    let source = FrameSource::open(SourceSpec::Inputs { inputs: a.probe.clone(), raw, fps: a.fps }).context("opening the probe frames")?;
+    for (input, n) in source.skipped() {
+        eprintln!("warning: {input}: {n} files after the first gap in the numbering are not read");
     }
-    LiveSource::open(SourceSpec::Files { paths, fps: a.fps }).context("opening the probe frames")
+    Ok(source)
 }

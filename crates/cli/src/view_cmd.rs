@@ -88,7 +88,7 @@ pub fn view(a: ViewArgs) -> Result<()> {
     let mut lighting = a.lighting.config(scenes[0].transfer.order, None)?;
     lighting.gpu.timing = a.gpu_timing;
     anyhow::ensure!(lighting.filter.is_streaming(), "--filter {}: an offline filter cannot run live", lighting.filter);
-    let source = crate::source::open(&a.probe, lighting.mapping, (256, 128), 240)?;
+    let source = crate::source::open(&a.probe, lighting.mapping, &lighting.frame, (256, 128), 240)?;
     let settings = LiveSettings {
         lighting,
         specular: a.specular,

@@ -69,7 +69,7 @@ use probelight_sh::RadianceSh;
 use probelight_transfer::PrtScene;
 
 use crate::pacer::{Pacer, Pacing, Tick};
-use crate::source::{LiveSource, SourceFrame};
+use crate::{LiveSource, SourceFrame};
 use crate::LiveError;
 
 /// The settings a user changes while the pipeline runs.
@@ -578,7 +578,7 @@ impl LivePipeline {
         } else if self.relight {
             if let Some(c) = self.current.take() {
                 let slot = c.slot.min(self.stage.slots() - 1);
-                let frame = SourceFrame { index: c.index, name: String::new(), image: c.image, decode_ms: 0.0, wait_ms: 0.0 };
+                let frame = SourceFrame { index: c.index, name: String::new(), image: c.image, stats: Default::default(), decode_ms: 0.0, wait_ms: 0.0 };
                 let f = self.start(frame, slot)?;
                 self.finish(f)?;
                 lit = true;
