@@ -7,7 +7,7 @@
 use clap::{Parser, Subcommand};
 
 mod bake_cmd;
-mod coeffs_out;
+mod convention_args;
 mod demo_cmd;
 mod lighting;
 mod probe_cmd;

@@ -7,9 +7,9 @@ use clap::{Args, Subcommand};
 use probelight_probe::mapping::MappingKind;
 use probelight_probe::sequence::FramePattern;
 use probelight_probe::synth::SynthParams;
-use probelight_sh::RadianceSh;
+use probelight_coeffs::{CoeffsFile, Format, FrameCoeffs};
+use probelight_sh::convention::{Convention, Kind};
 
-use crate::coeffs_out::CoeffsFile;
 use crate::util::{progress_bar, write_frame, ExrArgs, MappingArgs, Size};
 
 #[derive(Subcommand, Debug)]
@@ -60,8 +60,17 @@ pub struct InfoArgs {
 
 #[derive(Args, Debug)]
 pub struct ReconstructArgs {
-    /// Coefficient JSON written by `probelight project`.
+    /// Coefficient file written by `probelight project` (.json, .csv or .npy).
+    /// Coefficients in another convention or kind are converted back to
+    /// probelight radiance first.
     pub coeffs: PathBuf,
+    /// What a .csv/.npy file holds (they do not record it; default
+    /// probelight). JSON files record it: a different value is refused.
+    #[arg(long)]
+    pub convention: Option<Convention>,
+    /// radiance or irradiance, as --convention (default radiance).
+    #[arg(long)]
+    pub kind: Option<Kind>,
     /// Which frame of the file.
     #[arg(long, default_value_t = 0)]
     pub frame_index: usize,
@@ -109,7 +118,7 @@ fn synth(a: SynthArgs) -> Result<()> {
         let frames = (0..a.frames)
             .map(|k| {
                 let t = params.frame_time(k);
-                crate::coeffs_out::FrameCoeffs {
+                FrameCoeffs {
                     index: k,
                     source: pattern.format(k as u64),
                     time: t,
@@ -121,7 +130,8 @@ fn synth(a: SynthArgs) -> Result<()> {
             .collect();
         let file = CoeffsFile {
             order,
-            convention: crate::coeffs_out::CONVENTION.into(),
+            convention: Convention::Probelight,
+            kind: Kind::Radiance,
             mapping: "analytic".into(),
             window: "none".into(),
             filter: "none".into(),
@@ -129,7 +139,7 @@ fn synth(a: SynthArgs) -> Result<()> {
             frames,
         };
         let path = PathBuf::from(pattern.format(0)).with_file_name("reference.json");
-        crate::util::write_output(Some(&path), &file.to_bytes(crate::coeffs_out::Format::Json))?;
+        crate::util::write_output(Some(&path), &file.to_bytes(Format::Json))?;
         eprintln!("wrote reference coefficients to {}", path.display());
     }
     if !a.quiet {
@@ -159,11 +169,31 @@ fn info(a: InfoArgs) -> Result<()> {
 }
 
 fn reconstruct(a: ReconstructArgs) -> Result<()> {
-    let file = CoeffsFile::read_json(&a.coeffs)?;
-    let frame = file.frames.get(a.frame_index).with_context(|| {
-        format!("{} holds {} frames, there is no frame {}", a.coeffs.display(), file.frames.len(), a.frame_index)
-    })?;
-    let sh = RadianceSh::from_vec(frame.coefficients.clone())?;
+    let mut file = CoeffsFile::read(&a.coeffs)?;
+    let path = a.coeffs.display();
+    if Format::from_path(&a.coeffs)?.records_convention() {
+        for (given, recorded, what) in [
+            (a.convention.map(|c| c.name()), file.convention.name(), "convention"),
+            (a.kind.map(|k| k.name()), file.kind.name(), "kind"),
+        ] {
+            if let Some(given) = given.filter(|g| *g != recorded) {
+                anyhow::bail!("{path} records {what} {recorded}, not {given}: drop --{what} (JSON files say what they hold)");
+            }
+        }
+    } else {
+        file.convention = a.convention.unwrap_or_default();
+        file.kind = a.kind.unwrap_or_default();
+    }
+    anyhow::ensure!(
+        a.frame_index < file.frames.len(),
+        "{path} holds {} frames, there is no frame {}",
+        file.frames.len(),
+        a.frame_index
+    );
+    let sh = file.radiance(a.frame_index).with_context(|| format!("{path}: frame {}", a.frame_index))?;
+    if (file.convention, file.kind) != (Convention::Probelight, Kind::Radiance) {
+        eprintln!("converted {} {} coefficients to probelight radiance", file.convention, file.kind);
+    }
     let spec = a.map.spec(Some(MappingKind::Equirect))?.expect("default given");
     let Size(w, h) = a.size.unwrap_or(match spec.kind {
         MappingKind::Equirect => Size(512, 256),
@@ -174,7 +204,7 @@ fn reconstruct(a: ReconstructArgs) -> Result<()> {
     let mapping = spec.build(w, h, &a.map.frame)?;
     let img = probelight_probe::analyze::reconstruct(&sh, mapping.as_ref());
     probelight_probe::io::write_image(&a.output, &img).with_context(|| format!("writing {}", a.output.display()))?;
-    eprintln!("wrote {} ({}x{}, {} mapping, order {})", a.output.display(), w, h, spec.kind, file.order);
+    eprintln!("wrote {} ({}x{}, {} mapping, order {})", a.output.display(), w, h, spec.kind, sh.order());
     Ok(())
 }
 

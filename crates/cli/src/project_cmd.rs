@@ -14,7 +14,9 @@ use probelight_probe::ProbeError;
 use probelight_sh::window::Window;
 use probelight_temporal::FilterSpec;
 
-use crate::coeffs_out::{CoeffsFile, Format, FrameCoeffs, RepairCounts, CONVENTION};
+use probelight_coeffs::{CoeffsFile, Format, FrameCoeffs, RepairCounts};
+
+use crate::convention_args::ConventionArgs;
 use crate::lighting::{DownsampleMode, LightingPipeline, LightingSettings};
 use crate::util::{progress_bar, set_threads, write_output, MappingArgs, Size};
 
@@ -66,6 +68,8 @@ pub struct ProjectArgs {
     /// Worker threads (default: all cores).
     #[arg(long)]
     pub threads: Option<usize>,
+    #[command(flatten)]
+    pub conv: ConventionArgs,
     /// Output file (.json, .csv or .npy). Default: JSON on stdout.
     #[arg(long, short = 'o')]
     pub output: Option<PathBuf>,
@@ -208,15 +212,17 @@ pub fn run(args: ProjectArgs) -> Result<()> {
     }
     let elapsed = started.elapsed().as_secs_f64();
     let n = frames.len();
-    let file = CoeffsFile {
+    let mut file = CoeffsFile {
         order: args.order,
-        convention: CONVENTION.into(),
+        convention: Default::default(),
+        kind: Default::default(),
         mapping: pipeline.mapping_kind().map(|k| k.to_string()).unwrap_or_default(),
         window: window_name(&args.window),
         filter: filter_name(&args.filter),
         fps: args.fps,
         frames,
     };
+    args.conv.apply(&mut file, format, args.quiet)?;
     write_output(args.output.as_deref(), &file.to_bytes(format))?;
 
     if !args.quiet {
