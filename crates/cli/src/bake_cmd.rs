@@ -8,7 +8,7 @@ use std::time::{Duration, Instant};
 
 use anyhow::{bail, Context};
 use clap::{Args, Subcommand, ValueEnum};
-use probelight_transfer::export::{gltf_bytes, npy_bytes, GltfContainer};
+use probelight_transfer::export::{ExportFormat, GltfContainer};
 use probelight_transfer::prt::write_atomic;
 use probelight_transfer::{
     bake::MAX_TRANSFER_ORDER, BakeError, BakeOptions, Backend, GroundPlane, Mesh, Progress, PrtScene, SamplePattern,
@@ -93,8 +93,9 @@ pub struct BakeArgs {
     pub output: PathBuf,
 }
 
-/// Export formats.
-#[derive(Clone, Copy, Debug, ValueEnum)]
+/// Export formats (`--format`; the output's extension decides, this only
+/// has to agree with it).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum FormatArg {
     /// NumPy float32, (vertices, n²) or (vertices, 3, n²).
     Npy,
@@ -107,10 +108,11 @@ pub enum FormatArg {
 pub struct ExportArgs {
     /// The .prt scene.
     pub input: PathBuf,
-    /// Output format.
-    #[arg(long, value_enum, default_value_t = FormatArg::Npy)]
-    pub format: FormatArg,
-    /// Output file.
+    /// Output format; optional: the output's extension (.glb, .gltf, .npy)
+    /// picks it, and a --format that disagrees is refused.
+    #[arg(long, value_enum)]
+    pub format: Option<FormatArg>,
+    /// Output file: .glb (binary glTF), .gltf (glTF with embedded buffer) or .npy.
     #[arg(short, long)]
     pub output: PathBuf,
 }
@@ -279,16 +281,36 @@ pub fn bake(a: BakeArgs) -> anyhow::Result<()> {
 
 /// Runs `probelight export`.
 pub fn export(a: ExportArgs) -> anyhow::Result<()> {
+    let format = export_format(&a.output, a.format)?;
     let scene = PrtScene::read(&a.input).with_context(|| format!("reading \"{}\"", a.input.display()))?;
-    let bytes = match a.format {
-        FormatArg::Npy => npy_bytes(&scene),
-        FormatArg::Gltf => {
-            let glb = a.output.extension().is_some_and(|e| e.eq_ignore_ascii_case("glb"));
-            gltf_bytes(&scene, if glb { GltfContainer::Glb } else { GltfContainer::Embedded })
-        }
-    };
+    let bytes = format.bytes(&scene);
     write_atomic(&a.output, &bytes).with_context(|| format!("writing \"{}\"", a.output.display()))?;
     Ok(())
+}
+
+/// The export format of `output`'s extension, refusing a `--format` that
+/// disagrees with it.
+fn export_format(output: &std::path::Path, given: Option<FormatArg>) -> anyhow::Result<ExportFormat> {
+    let Some(format) = ExportFormat::from_path(output) else {
+        anyhow::bail!("cannot tell the export format of \"{}\": use a .glb, .gltf or .npy extension", output.display());
+    };
+    let implied = match format {
+        ExportFormat::Npy => FormatArg::Npy,
+        ExportFormat::Gltf(_) => FormatArg::Gltf,
+    };
+    if let Some(g) = given.filter(|g| *g != implied) {
+        let what = match format {
+            ExportFormat::Npy => "NumPy .npy",
+            ExportFormat::Gltf(GltfContainer::Glb) => "binary glTF",
+            ExportFormat::Gltf(GltfContainer::Embedded) => "glTF",
+        };
+        anyhow::bail!(
+            "--format {} does not match \"{}\", a {what} file name: drop --format or change the extension",
+            format!("{g:?}").to_lowercase(),
+            output.display()
+        );
+    }
+    Ok(format)
 }
 
 /// Runs `probelight prt …`.

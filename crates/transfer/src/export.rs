@@ -9,7 +9,18 @@
 //!   `_PRT_0`, `_PRT_1`, … (`VEC4` `FLOAT`): attribute `k` holds flat
 //!   coefficients `4k .. 4k+4` of the vertex's `C·n²` values laid out
 //!   `[c][j]` (channel, then SH index `l(l+1)+m`), zero-padded. The
-//!   asset's `extras.prt` records `order`, `kind`, `channels`, `attributes`.
+//!   asset's `extras.prt` records `order`, `kind` (transfer kind),
+//!   `channels`, `attributes`, `layout`, and `sh`: the SH convention the
+//!   coefficients are dotted with — `{"convention": "probelight", "kind":
+//!   "radiance", "order": n, "detail": …}`, i.e. outgoing radiance =
+//!   `Σ_j T_j · L_j` with `L_j` probelight radiance SH
+//!   ([`probelight_sh::convention`]), as `probelight project` writes by
+//!   default. (A three.js `LightProbe` holds lighting turned by −90° about
+//!   +Y against that: use `project --convention probelight` lighting, or
+//!   rotate.)
+//!
+//! [`ExportFormat::from_path`] picks the format from the file extension:
+//! `.glb`, `.gltf`, `.npy` (case-insensitive).
 //!   Custom attributes must start with `_` (glTF 2.0 §3.7.2.1); three.js'
 //!   `GLTFLoader` exposes them as `geometry.attributes._prt_0` … (lower-cased).
 
@@ -38,6 +49,36 @@ pub fn npy_bytes(scene: &PrtScene) -> Vec<u8> {
     b.extend_from_slice(header.as_bytes());
     t.data.iter().for_each(|x| b.extend_from_slice(&x.to_le_bytes()));
     b
+}
+
+/// An export format, as chosen by the output file's extension.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ExportFormat {
+    /// `.npy`: [`npy_bytes`].
+    Npy,
+    /// `.glb` / `.gltf`: [`gltf_bytes`] in that container.
+    Gltf(GltfContainer),
+}
+
+impl ExportFormat {
+    /// The format of `path`'s extension (`.glb`, `.gltf`, `.npy`,
+    /// case-insensitive), or `None` for any other.
+    pub fn from_path(path: &std::path::Path) -> Option<Self> {
+        match path.extension()?.to_str()?.to_ascii_lowercase().as_str() {
+            "glb" => Some(ExportFormat::Gltf(GltfContainer::Glb)),
+            "gltf" => Some(ExportFormat::Gltf(GltfContainer::Embedded)),
+            "npy" => Some(ExportFormat::Npy),
+            _ => None,
+        }
+    }
+
+    /// The bytes of `scene` in this format.
+    pub fn bytes(self, scene: &PrtScene) -> Vec<u8> {
+        match self {
+            ExportFormat::Npy => npy_bytes(scene),
+            ExportFormat::Gltf(c) => gltf_bytes(scene, c),
+        }
+    }
 }
 
 /// Which glTF container to write.
@@ -122,7 +163,8 @@ pub fn gltf_bytes(scene: &PrtScene, container: GltfContainer) -> Vec<u8> {
     let doc = json!({
         "asset": {"version": "2.0", "generator": concat!("probelight-transfer ", env!("CARGO_PKG_VERSION")),
                   "extras": {"prt": {"order": t.order, "kind": t.kind.name(), "channels": t.channels,
-                                      "attributes": n_attr, "layout": "[channel][l(l+1)+m], zero-padded to vec4"}}},
+                                      "attributes": n_attr, "layout": "[channel][l(l+1)+m], zero-padded to vec4",
+                                      "sh": sh_extras(t.order)}}},
         "scene": 0,
         "scenes": [{"nodes": [0]}],
         "nodes": [{"mesh": 0, "name": "prt"}],
@@ -152,6 +194,13 @@ pub fn gltf_bytes(scene: &PrtScene, container: GltfContainer) -> Vec<u8> {
             b
         }
     }
+}
+
+/// The SH convention of the transfer coefficients (module docs).
+fn sh_extras(order: usize) -> serde_json::Value {
+    use probelight_sh::convention::{Convention, Kind};
+    let (c, k) = (Convention::Probelight, Kind::Radiance);
+    json!({"convention": c.name(), "kind": k.name(), "order": order, "detail": c.describe(k)})
 }
 
 #[cfg(test)]
@@ -190,6 +239,31 @@ mod tests {
         assert!(h.contains("'shape': (3, 3, 9)"), "{h}");
         assert_eq!(b.len(), 10 + hl + 81 * 4);
         assert_eq!(f32::from_le_bytes(b[10 + hl + 4..10 + hl + 8].try_into().unwrap()), 1.0);
+    }
+
+    #[test]
+    fn format_from_extension() {
+        use std::path::Path;
+        assert_eq!(ExportFormat::from_path(Path::new("a/b.GLB")), Some(ExportFormat::Gltf(GltfContainer::Glb)));
+        assert_eq!(ExportFormat::from_path(Path::new("b.gltf")), Some(ExportFormat::Gltf(GltfContainer::Embedded)));
+        assert_eq!(ExportFormat::from_path(Path::new("b.npy")), Some(ExportFormat::Npy));
+        assert_eq!(ExportFormat::from_path(Path::new("b.obj")), None);
+        assert_eq!(ExportFormat::from_path(Path::new("npy")), None);
+    }
+
+    #[test]
+    fn gltf_extras_record_the_sh_convention_and_order() {
+        for c in [GltfContainer::Glb, GltfContainer::Embedded] {
+            let doc = gltf::Gltf::from_slice(&gltf_bytes(&scene(3), c)).unwrap();
+            let extras = doc.asset().extras().as_ref().expect("asset extras").get();
+            let v: serde_json::Value = serde_json::from_str(extras).unwrap();
+            let sh = &v["prt"]["sh"];
+            assert_eq!(sh["convention"], "probelight");
+            assert_eq!(sh["kind"], "radiance");
+            assert_eq!(sh["order"], 3);
+            assert_eq!(v["prt"]["order"], 3);
+            assert_eq!(v["prt"]["channels"], 3);
+        }
     }
 
     #[test]
