@@ -255,7 +255,7 @@ mod tests {
     fn gltf_extras_record_the_sh_convention_and_order() {
         for c in [GltfContainer::Glb, GltfContainer::Embedded] {
             let doc = gltf::Gltf::from_slice(&gltf_bytes(&scene(3), c)).unwrap();
-            let extras = doc.asset().extras().as_ref().expect("asset extras").get();
+            let extras = doc.as_json().asset.extras.as_ref().expect("asset extras").get();
             let v: serde_json::Value = serde_json::from_str(extras).unwrap();
             let sh = &v["prt"]["sh"];
             assert_eq!(sh["convention"], "probelight");
