@@ -8,7 +8,7 @@ use clap::{Parser, Subcommand};
 
 mod args;
 mod bake_cmd;
-mod coeffs_out;
+mod convention_args;
 mod demo_cmd;
 mod demo_scene;
 mod gpu_choice;

@@ -6,16 +6,15 @@ use std::time::Instant;
 
 use anyhow::{Context, Result};
 use clap::Args;
+use probelight_coeffs::{CoeffsFile, Format, FrameCoeffs, RepairCounts};
 use probelight_lighting::LightingStage;
 use probelight_probe::mapping::MappingKind;
-use probelight_probe::source::{FrameSource, SourceFrame, SourceSpec};
-use probelight_probe::synth::SynthParams;
 use probelight_sh::window::Window;
 use probelight_temporal::FilterSpec;
 
 use crate::args::{LightingArgs, ProbeArgs, ProjectionArg};
-use crate::coeffs_out::{CoeffsFile, Format, FrameCoeffs, RepairCounts, CONVENTION};
-use crate::util::{progress_bar, set_threads, write_output, Size};
+use crate::convention_args::ConventionArgs;
+use crate::util::{progress_bar, set_threads, write_output};
 
 #[derive(Args, Debug)]
 pub struct ProjectArgs {
@@ -32,6 +31,8 @@ pub struct ProjectArgs {
     /// Worker threads (default: all cores).
     #[arg(long)]
     pub threads: Option<usize>,
+    #[command(flatten)]
+    pub conv: ConventionArgs,
     /// Output file (.json, .csv or .npy). Default: JSON on stdout.
     #[arg(long, short = 'o')]
     pub output: Option<PathBuf>,
@@ -40,16 +41,9 @@ pub struct ProjectArgs {
     pub quiet: bool,
 }
 
-/// Where the frames come from.
-enum Source {
-    Files(Vec<FrameSource>),
-    Synth { params: SynthParams, mapping: Box<dyn probelight_probe::Mapping> },
-}
-
 pub fn run(mut args: ProjectArgs) -> Result<()> {
     set_threads(args.threads)?;
     args.probe.probe.splice(0..0, std::mem::take(&mut args.inputs));
-    args.probe.check()?;
     let format = match &args.output {
         Some(p) => Format::from_path(p)?,
         None => Format::Json,
@@ -57,32 +51,19 @@ pub fn run(mut args: ProjectArgs) -> Result<()> {
     let fps = args.probe.fps;
     let synth = args.probe.synthetic();
     let config = args.lighting.config(4, synth.then_some(MappingKind::Equirect))?;
-    let source = if synth {
-        let Size(w, h) = args.probe.synth_size.unwrap_or(Size(512, 256));
-        let spec = config.mapping.expect("synthetic default mapping");
-        let mapping = spec.build(w, h, &config.frame).context("the synthetic probe's mapping")?;
-        let params = SynthParams { frames: args.probe.synth_frames.unwrap_or(120), fps, ..SynthParams::default() };
-        Source::Synth { params, mapping }
-    } else {
-        let raw = args.probe.raw.map(|Size(w, h)| (w, h, args.probe.raw_format));
-        let sources = args
-            .probe
-            .probe
-            .iter()
-            .map(|i| FrameSource::open(i, raw).with_context(|| format!("opening probe input {i:?}")))
-            .collect::<Result<Vec<_>>>()?;
-        Source::Files(sources)
-    };
+    let mut source = crate::source::open(&args.probe, config.mapping, &config.frame, (512, 256), 120)?;
+    // the synthetic sequence's analytic coefficients, for the summary
+    let synth_params = synth.then(|| probelight_probe::synth::SynthParams { frames: args.probe.synth_frames.unwrap_or(120), fps, ..Default::default() });
     // the GPU only where it is asked for or a hardware adapter exists
     let gpu = match args.lighting.projection {
         ProjectionArg::Cpu => None,
         ProjectionArg::Gpu => Some(crate::gpu_choice::headless_gpu("projecting", args.quiet).context("--projection gpu needs a GPU adapter")?),
-        ProjectionArg::Auto => probelight_gpu::GpuContext::new_headless()
-            .ok()
-            .filter(|c| !probelight_lighting::is_software(c))
-            .map(std::sync::Arc::new),
+        ProjectionArg::Auto => {
+            probelight_gpu::GpuContext::new_headless().ok().filter(|c| !probelight_lighting::is_software(c)).map(std::sync::Arc::new)
+        }
     };
-    let mut stage: Option<LightingStage> = None;
+    let (w, h) = source.size();
+    let mut stage = LightingStage::new(config.clone(), (w, h), gpu).with_context(|| format!("probe {}", source.description()))?;
 
     let bar = progress_bar(source.len(), args.quiet, "projecting");
     let started = Instant::now();
@@ -90,23 +71,26 @@ pub fn run(mut args: ProjectArgs) -> Result<()> {
     let mut repaired = RepairCounts::default();
     let mut reused = 0usize;
     let mut synth_error: f64 = 0.0;
-
-    let mut handle = |f: &SourceFrame, frames: &mut Vec<FrameCoeffs>| -> Result<()> {
+    let check_synth = matches!(config.window, Window::None) && matches!(config.filter, FilterSpec::None) && config.downsample == 1;
+    while let Some(f) = source.next_frame() {
+        let f = f.map_err(anyhow::Error::new)?;
         let index = frames.len();
         let t = index as f64 / fps;
-        let st = match &mut stage {
-            Some(s) => s,
-            None => stage.insert(
-                LightingStage::new(config.clone(), (f.image.width, f.image.height), gpu.clone())
-                    .with_context(|| format!("probe {}", f.source))?,
-            ),
-        };
-        let out = st.process(&f.image, t).with_context(|| format!("projecting frame {index} ({})", f.source))?;
+        let out = stage.process(&f.image, t).with_context(|| format!("projecting frame {index} ({})", f.name))?;
         let counts = RepairCounts { nan: f.stats.nan, inf: f.stats.inf, negative: f.stats.negative };
         repaired.nan += counts.nan;
         repaired.inf += counts.inf;
         repaired.negative += counts.negative;
         reused += out.reused as usize;
+        if let (Some(params), true) = (&synth_params, check_synth) {
+            let reference = params.reference_coefficients(config.order, params.frame_time(f.index));
+            let l00 = reference.coeffs()[0].iter().cloned().fold(0.0f64, f64::max);
+            for (a, b) in out.lighting.coeffs().iter().zip(reference.coeffs()) {
+                for c in 0..3 {
+                    synth_error = synth_error.max((a[c] - b[c]).abs() / l00);
+                }
+            }
+        }
         frames.push(FrameCoeffs {
             index,
             source: f.name.clone(),
@@ -116,48 +100,7 @@ pub fn run(mut args: ProjectArgs) -> Result<()> {
             reused: out.reused,
         });
         bar.inc(1);
-        Ok(())
-    };
-
-    match source {
-        Source::Synth { params, mapping } => {
-            for k in 0..params.frames {
-                let image = params.render_frame(mapping.as_ref(), k);
-                let f = ProbeFrame { index: k, source: format!("synth#{k}"), image, stats: Default::default() };
-                handle(&f, &mut frames)?;
-                if matches!(config.window, Window::None) && matches!(config.filter, FilterSpec::None) && config.downsample == 1 {
-                    let reference = params.reference_coefficients(config.order, params.frame_time(k));
-                    let got = &frames.last().expect("pushed").coefficients;
-                    let l00 = reference.coeffs()[0].iter().cloned().fold(0.0f64, f64::max);
-                    for (a, b) in got.iter().zip(reference.coeffs()) {
-                        for c in 0..3 {
-                            synth_error = synth_error.max((a[c] - b[c]).abs() / l00);
-                        }
-                    }
-                }
-            }
-        }
-        Source::Files(sources) => {
-            for s in sources {
-                if s.skipped() > 0 && !args.quiet {
-                    bar.suspend(|| {
-                        eprintln!(
-                            "warning: {}: {} files after the first gap in the numbering are not read",
-                            s.description(),
-                            s.skipped()
-                        )
-                    });
-                }
-                let mut frames_in = s.prefetch(2);
-                while let Some(f) = frames_in.next() {
-                    let f = f.map_err(anyhow_probe)?;
-                    handle(&f, &mut frames)?;
-                    // decode the next frames into this memory (no page faults per frame)
-                    frames_in.recycle(f.image);
-                }
-            }
-        }
-        // decode the next frames into this memory (no page faults per frame)
+        // decode the next frames into this memory (no fresh pages per frame)
         source.recycle(f);
     }
     bar.finish_and_clear();
@@ -173,15 +116,18 @@ pub fn run(mut args: ProjectArgs) -> Result<()> {
     }
     let elapsed = started.elapsed().as_secs_f64();
     let n = frames.len();
-    let file = CoeffsFile {
+    let mut file = CoeffsFile {
         order: config.order,
-        convention: CONVENTION.into(),
-        mapping: stage.as_ref().map(|s| s.mapping().kind.to_string()).unwrap_or_default(),
+        convention: Default::default(),
+        kind: Default::default(),
+        mapping: stage.mapping().kind.to_string(),
         window: window_name(&config.window),
         filter: filter_name(&config.filter),
         fps,
         frames,
     };
+    args.conv.apply(&mut file, format, args.quiet)?;
+    args.conv.apply(&mut file, format, args.quiet)?;
     write_output(args.output.as_deref(), &file.to_bytes(format))?;
 
     if !args.quiet {
