@@ -18,8 +18,8 @@
 //!
 //! | use | needs | preference | why the fallback is acceptable |
 //! |---|---|---|---|
-//! | renderer HDR colour target ([`Capabilities::color_target`]) | `RENDER_ATTACHMENT \| COPY_SRC \| TEXTURE_BINDING` (no blending: the renderer draws with `blend: None`) | `Rgba32Float`, `Rgba16Float` | linear radiance to 11 significant bits (relative rounding ≤ 2⁻¹¹ ≈ 4.9e-4, finite up to 65504): below one 8-bit display step after tone mapping, and EXR output is commonly f16 anyway |
-//! | downsampled frame of the projector ([`Capabilities::storage_target`]) | `STORAGE_BINDING` write-only `\| TEXTURE_BINDING \| COPY_SRC` | `Rgba32Float`, `Rgba16Float` | the projection then sums f16-rounded texels: error ≤ 2⁻¹¹ of each texel, ≤ 2⁻¹¹·Σ\|L Y Ω\| in a coefficient |
+//! | renderer HDR colour target ([`Capabilities::color_target`]) | `RENDER_ATTACHMENT \| COPY_SRC \| TEXTURE_BINDING` (no blending: the renderer draws with `blend: None`) | `Rgba32Float`, `Rgba16Float` | linear radiance to 11 significant bits (relative error < 2⁻¹⁰ ≈ 9.8e-4, one ulp: a GPU may truncate; finite up to 65504): below one 8-bit display step after tone mapping, and EXR output is commonly f16 anyway |
+//! | downsampled frame of the projector ([`Capabilities::storage_target`]) | `STORAGE_BINDING` write-only `\| TEXTURE_BINDING \| COPY_SRC` | `Rgba32Float`, `Rgba16Float` | the projection then sums f16-rounded texels: error < 2⁻¹⁰ of each texel, < 2⁻¹⁰·Σ\|L Y Ω\| in a coefficient |
 //! | sampled HDR images: the projector's f32 frame upload, the renderer's probe and plate ([`Capabilities::sampled_f32`]) | `TEXTURE_BINDING \| COPY_DST \| COPY_SRC`, read with `textureLoad` (never filtered: the mapping's bilinear taps are computed in the shader, so float32 filtering is not needed) | `Rgba32Float`, `Rgba16Float` | as above, and it is exactly what [`UploadFormat::F16`](crate::UploadFormat::F16) does by choice |
 //! | f16 frame upload ([`Capabilities::sampled_f16`]) | the same usages on `Rgba16Float` | `Rgba16Float`, `Rgba32Float` | an f32 texture holds every f16 value exactly: only bus traffic is lost |
 //!
@@ -203,15 +203,17 @@ pub fn decode_rgba_f32(format: Tf, bytes: &[u8], out: &mut [[f32; 4]]) -> Result
     Ok(())
 }
 
-/// Relative rounding error of storing a value in `format`: the unit
-/// roundoff `2^-p` of its `p` significant bits (round to nearest; Higham,
-/// *Accuracy and Stability of Numerical Algorithms*, 2nd ed., §2.1):
-/// `2⁻²⁴` for f32, `2⁻¹¹` for f16 (for values in the normal range,
-/// ≥ 2⁻¹⁴ ≈ 6.1e-5; below it the absolute error is ≤ 2⁻²⁵).
+/// Bound on the relative error of storing a value in `format` on the GPU:
+/// one unit in the last place of its `p` significant bits, `2^(1-p)`:
+/// `2⁻¹⁰` for f16 (11 bits), `2⁻²³` for f32. Not half of it: the Vulkan and
+/// OpenGL specifications let a conversion to a narrower float round to
+/// nearest *or toward zero*, and llvmpipe truncates (1.5·(1 − 1e-7)
+/// stored as f16 reads back as 1.5 − 2⁻¹⁰). For values in the normal range
+/// (f16: ≥ 2⁻¹⁴ ≈ 6.1e-5; below it the absolute error is < 2⁻²⁴).
 pub fn unit_roundoff(format: Tf) -> f32 {
     match format {
-        Tf::Rgba16Float => 2f32.powi(-11),
-        _ => 2f32.powi(-24),
+        Tf::Rgba16Float => 2f32.powi(-10),
+        _ => 2f32.powi(-23),
     }
 }
 
@@ -281,6 +283,6 @@ mod tests {
         decode_rgba_f32(Tf::Rgba32Float, &f, &mut out).unwrap();
         assert_eq!(out[0], v);
         assert!(decode_rgba_f32(Tf::Rgba8Unorm, &f, &mut out).is_err());
-        assert_eq!(unit_roundoff(Tf::Rgba16Float), 1.0 / 2048.0);
+        assert_eq!(unit_roundoff(Tf::Rgba16Float), 1.0 / 1024.0);
     }
 }

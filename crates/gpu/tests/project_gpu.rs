@@ -14,12 +14,12 @@
 //!
 //! Where the adapter stores the downsampled frame as f16 (no f32 storage
 //! textures, [`probelight_gpu::Capabilities::storage_target`]) each texel
-//! `L_p` is rounded once, by at most `u·|L_p|` with `u = 2⁻¹¹` (11
-//! significant bits). A coefficient then moves by at most
+//! `L_p` is rounded once, by less than `u·|L_p|` with `u = 2⁻¹⁰` (one ulp
+//! of 11 significant bits: the GPU may truncate). A coefficient then moves by at most
 //! `u · Σ_p |L_p| |Y_lm(ω_p)| Ω_p`. The addition theorem
 //! (`Σ_m Y_lm² = (2l+1)/4π`) bounds `|Y_lm| ≤ √(2l+1) · Y_00`, so for
 //! `L ≥ 0` the bound is `u · √(2·order − 1) · L00`: the tolerance becomes
-//! `1e-4 + 2⁻¹¹ √(2·order − 1)` of `L00` ([`tolerance`]). An f32 upload on
+//! `1e-4 + 2⁻¹⁰ √(2·order − 1)` of `L00` ([`tolerance`]). An f32 upload on
 //! an adapter that can only sample `Rgba16Float` is compared with the
 //! f16-rounded image, as the f16 upload is.
 
@@ -168,7 +168,7 @@ fn white_furnace_on(ctx: &GpuContext) {
 /// The GPU downsampling equals the CPU's (the projection stage's masked,
 /// downsampled, rim-normalised frame): f32 sums of ≤ (K+1)² weighted texels either way,
 /// so 1e-5 relative plus 1e-6 absolute; plus the rounding of the output
-/// texel, `u` relative (`2⁻¹¹` for an f16 storage texture, module docs).
+/// texel, `u` relative (`2⁻¹⁰` for an f16 storage texture, module docs).
 #[test]
 fn downsampling_matches_cpu() {
     for ctx in probelight_gpu::test_contexts() {
