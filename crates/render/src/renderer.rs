@@ -1,8 +1,14 @@
 //! The wgpu renderer: [`Renderer`].
 //!
-//! One render pass into a linear `Rgba32Float` target (supersampled by
+//! One render pass into a linear float target (supersampled by
 //! [`RenderSettings::supersample`], resolved by a box filter on read-back)
-//! with a `Depth32Float` buffer:
+//! with a `Depth32Float` buffer. The target is `Rgba32Float` where the
+//! adapter can render to it and `Rgba16Float` elsewhere (llvmpipe through
+//! GL): [`probelight_gpu::Capabilities::color_target`], whose docs give
+//! the error of the fallback. No blending is used, so neither format needs
+//! to be blendable; probe and plate are read with `textureLoad` (the
+//! bilinear weights are computed in the shader), so float32 filtering is
+//! never needed either.
 //!
 //! 1. the scene (indexed triangles, no culling): per vertex the PRT dot
 //!    products of [`scene`](crate::scene) from three storage buffers
@@ -21,9 +27,18 @@
 //! [`probelight_probe::mapping`]): bilinear filtering with the mapping's
 //! edge rules ([`Mapping::bilinear_taps`](probelight_probe::Mapping::bilinear_taps):
 //! lat-long wraps, cube faces clamp at seams, discs read only their inside).
+//!
+//! Pipelines and buffers are created inside error scopes
+//! ([`GpuContext::scoped`]), so an adapter that rejects one makes
+//! [`Renderer::new`] return [`RenderError::Gpu`] with a
+//! [`GpuError::Validation`](probelight_gpu::GpuError::Validation), not a
+//! panic; errors of later frames come back from
+//! [`Renderer::read_back_rgba_f32`].
 
 use bytemuck::{Pod, Zeroable};
-use probelight_gpu::{texture_2d, GpuContext, MappingUniform};
+use std::sync::Arc;
+
+use probelight_gpu::{texture_2d, DeviceHealth, GpuContext, MappingUniform};
 use probelight_probe::mapping::{Frame, MappingKind, MappingSpec};
 use probelight_probe::HdrImage;
 use probelight_sh::RadianceSh;
@@ -44,7 +59,9 @@ pub fn shader_source() -> String {
     format!("{}\n{}", probelight_gpu::mapping::MAPPING_WGSL, RENDER_WGSL)
 }
 
-/// Colour target format: linear f32 radiance + alpha.
+/// The preferred colour target format: linear f32 radiance + alpha. The
+/// format a renderer actually uses is [`Renderer::color_format`]
+/// (`Rgba16Float` where this one is not renderable).
 pub const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba32Float;
 /// Depth format.
 pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
@@ -141,6 +158,12 @@ struct Vertex {
 pub struct Renderer {
     device: wgpu::Device,
     queue: wgpu::Queue,
+    /// The context's error record, checked on read-back.
+    health: Arc<DeviceHealth>,
+    /// Format of the colour target.
+    color_format: wgpu::TextureFormat,
+    /// Format of the renderer's own probe and plate textures.
+    image_format: wgpu::TextureFormat,
     settings: RenderSettings,
     scene: PreparedScene,
     globals: GlobalsUniform,
@@ -181,8 +204,6 @@ impl Renderer {
     /// zero, the probe and plate as one black texel (lat-long).
     pub fn new(ctx: &GpuContext, scene: &PrtScene, settings: RenderSettings) -> Result<Self, RenderError> {
         let scene = PreparedScene::new(scene)?;
-        let device = ctx.device.clone();
-        let queue = ctx.queue.clone();
         let s = settings.supersample;
         if settings.width == 0 || settings.height == 0 || s == 0 {
             return Err(RenderError::BadOption(format!(
@@ -191,7 +212,7 @@ impl Renderer {
             )));
         }
         check_specular(settings.specular)?;
-        let max_dim = device.limits().max_texture_dimension_2d;
+        let max_dim = ctx.device.limits().max_texture_dimension_2d;
         let (tw, th) = (settings.width.checked_mul(s), settings.height.checked_mul(s));
         let (tw, th) = match (tw, th) {
             (Some(w), Some(h)) if w <= max_dim && h <= max_dim => (w, h),
@@ -202,7 +223,7 @@ impl Renderer {
                 )))
             }
         };
-        let max_storage: u64 = device.limits().max_storage_buffer_binding_size;
+        let max_storage: u64 = ctx.device.limits().max_storage_buffer_binding_size;
         if (scene.transfer.len() as u64) * 4 > max_storage {
             return Err(RenderError::TooLarge(format!(
                 "transfer of {} MB exceeds the device's storage-buffer limit of {} MB",
@@ -210,6 +231,23 @@ impl Renderer {
                 max_storage / 1_000_000
             )));
         }
+        let color_format = ctx.caps.require_color_target()?;
+        let image_format = ctx.caps.require_sampled(false)?;
+        ctx.scoped("the renderer's pipelines and buffers", || {
+            Self::create(ctx, scene, settings, (tw, th), color_format, image_format)
+        })
+    }
+
+    fn create(
+        ctx: &GpuContext,
+        scene: PreparedScene,
+        settings: RenderSettings,
+        (tw, th): (u32, u32),
+        color_format: wgpu::TextureFormat,
+        image_format: wgpu::TextureFormat,
+    ) -> Result<Self, RenderError> {
+        let device = ctx.device.clone();
+        let queue = ctx.queue.clone();
 
         use wgpu::util::DeviceExt;
         let storage = |label: &str, data: &[f32]| {
@@ -248,8 +286,8 @@ impl Renderer {
         let globals_buf = uniform("globals", std::mem::size_of::<GlobalsUniform>());
         let mapping_buf = uniform("probe mapping", std::mem::size_of::<MappingUniform>());
 
-        let probe_tex = float_texture(&device, "probe", 1, 1);
-        let plate_tex = float_texture(&device, "plate", 1, 1);
+        let probe_tex = float_texture(&device, "probe", 1, 1, image_format);
+        let plate_tex = float_texture(&device, "plate", 1, 1, image_format);
 
         let layout = bind_group_layout(&device);
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
@@ -261,24 +299,25 @@ impl Renderer {
             bind_group_layouts: &[Some(&layout)],
             immediate_size: 0,
         });
-        let backdrop_pipeline = pipeline(&device, &pipeline_layout, &module, "vs_backdrop", "fs_backdrop", &[], false);
+        let backdrop_pipeline = pipeline(&device, &pipeline_layout, &module, ("vs_backdrop", "fs_backdrop"), &[], false, color_format);
         let attrs = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x3];
         let vb = wgpu::VertexBufferLayout {
             array_stride: std::mem::size_of::<Vertex>() as u64,
             step_mode: wgpu::VertexStepMode::Vertex,
             attributes: &attrs,
         };
-        let scene_pipeline = pipeline(&device, &pipeline_layout, &module, "vs_scene", "fs_scene", &[Some(vb)], true);
+        let scene_pipeline = pipeline(&device, &pipeline_layout, &module, ("vs_scene", "fs_scene"), &[Some(vb)], true, color_format);
 
         let color = texture_2d(
             &device,
             "color",
             (tw, th),
-            COLOR_FORMAT,
+            color_format,
             wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC | wgpu::TextureUsages::TEXTURE_BINDING,
         );
         let depth = texture_2d(&device, "depth", (tw, th), DEPTH_FORMAT, wgpu::TextureUsages::RENDER_ATTACHMENT);
-        let padded_row = (tw * 16).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+        let texel = probelight_gpu::caps::bytes_per_texel(color_format)?;
+        let padded_row = (tw * texel).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
         let readback = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("readback"),
             size: padded_row as u64 * th as u64,
@@ -307,6 +346,9 @@ impl Renderer {
         let mut r = Self {
             device,
             queue,
+            health: Arc::clone(ctx.health()),
+            color_format,
+            image_format,
             settings,
             num_indices: (scene.triangles.len() * 3) as u32,
             scene,
@@ -378,7 +420,7 @@ impl Renderer {
             self.probe_tex = self.sized_texture("probe", image.width, image.height)?;
             self.own_probe_view = self.probe_tex.create_view(&Default::default());
         }
-        upload_rgb(&self.queue, &self.probe_tex, image);
+        upload_rgb(&self.queue, &self.probe_tex, image)?;
         self.probe_uploads += 1;
         self.bind_probe(self.own_probe_view.clone(), &uniform);
         Ok(())
@@ -451,7 +493,7 @@ impl Renderer {
             self.bind_cache.clear();
             self.rebind();
         }
-        upload_rgb(&self.queue, &self.plate_tex, image);
+        upload_rgb(&self.queue, &self.plate_tex, image)?;
         self.globals.viewport[2] = image.width as f32;
         self.globals.viewport[3] = image.height as f32;
         Ok(())
@@ -534,14 +576,30 @@ impl Renderer {
         }
     }
 
-    /// The render target (`Rgba32Float`, supersampled size), e.g. for a
-    /// viewer to blit or tone-map on the GPU.
+    /// The render target ([`color_format`](Self::color_format), supersampled
+    /// size), e.g. for a viewer to blit or tone-map on the GPU.
     pub fn target(&self) -> &wgpu::Texture {
         &self.color
     }
 
-    /// Copies the last rendered frame back and resolves the supersampling:
-    /// linear radiance RGB + coverage A, `width × height`.
+    /// The colour target's format: [`COLOR_FORMAT`] (`Rgba32Float`) where
+    /// the adapter renders to it, else `Rgba16Float`
+    /// ([`probelight_gpu::Capabilities::color_target`]).
+    pub fn color_format(&self) -> wgpu::TextureFormat {
+        self.color_format
+    }
+
+    /// The format of the renderer's own probe and plate textures
+    /// ([`probelight_gpu::Capabilities::sampled_f32`]: `Rgba32Float` where
+    /// it can be sampled).
+    pub fn image_format(&self) -> wgpu::TextureFormat {
+        self.image_format
+    }
+
+    /// Copies the last rendered frame back, converts it to f32 (exact from
+    /// either target format) and resolves the supersampling: linear
+    /// radiance RGB + coverage A, `width × height`. A device error of this
+    /// or an earlier frame is returned here ([`RenderError::Gpu`]).
     pub fn read_back_rgba_f32(&self) -> Result<RgbaImage, RenderError> {
         let (tw, th) = (self.color.width(), self.color.height());
         let mut enc = self.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("readback") });
@@ -564,19 +622,20 @@ impl Renderer {
         slice.map_async(wgpu::MapMode::Read, move |r| {
             let _ = tx.send(r);
         });
-        self.device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| RenderError::Device(e.to_string()))?;
-        rx.recv()
-            .map_err(|e| RenderError::Device(e.to_string()))?
-            .map_err(|e| RenderError::Device(e.to_string()))?;
+        let h = &self.health;
+        self.device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| h.device_error(e.to_string()))?;
+        h.check()?;
+        rx.recv().map_err(|e| h.device_error(e.to_string()))?.map_err(|e| h.device_error(e.to_string()))?;
         let mut full = RgbaImage::new(tw as usize, th as usize);
-        {
-            let data = slice.get_mapped_range().map_err(|e| RenderError::Device(e.to_string()))?;
-            for (y, row) in full.pixels.chunks_exact_mut(tw as usize).enumerate() {
-                let src = &data[y * self.padded_row as usize..][..tw as usize * 16];
-                row.copy_from_slice(bytemuck::cast_slice(src));
-            }
-        }
+        let decoded = {
+            let data = slice.get_mapped_range().map_err(|e| h.device_error(e.to_string()))?;
+            full.pixels
+                .chunks_exact_mut(tw as usize)
+                .enumerate()
+                .try_for_each(|(y, row)| probelight_gpu::caps::decode_rgba_f32(self.color_format, &data[y * self.padded_row as usize..], row))
+        };
         self.readback.unmap();
+        decoded?;
         Ok(full.downsample(self.settings.supersample as usize))
     }
 
@@ -603,7 +662,7 @@ impl Renderer {
         if w == 0 || h == 0 || w > max || h > max {
             return Err(RenderError::TooLarge(format!("{label} image {w}x{h}: the device allows 1 ..= {max} pixels per side")));
         }
-        Ok(float_texture(&self.device, label, w as u32, h as u32))
+        Ok(float_texture(&self.device, label, w as u32, h as u32, self.image_format))
     }
 
     /// Points the bind group at `probe_view` (cached per view; the cache
@@ -639,19 +698,30 @@ fn check_specular(specular: f32) -> Result<(), RenderError> {
     }
 }
 
-fn float_texture(device: &wgpu::Device, label: &str, w: u32, h: u32) -> wgpu::Texture {
+fn float_texture(device: &wgpu::Device, label: &str, w: u32, h: u32, format: wgpu::TextureFormat) -> wgpu::Texture {
     let usage = wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST;
-    texture_2d(device, label, (w, h), wgpu::TextureFormat::Rgba32Float, usage)
+    texture_2d(device, label, (w, h), format, usage)
 }
 
-fn upload_rgb(queue: &wgpu::Queue, tex: &wgpu::Texture, image: &HdrImage) {
-    let rgba: Vec<[f32; 4]> = image.pixels.iter().map(|p| [p[0], p[1], p[2], 1.0]).collect();
+/// Writes `image` (RGB, alpha 1) into `tex`, `Rgba32Float` as is or
+/// `Rgba16Float` rounded as [`probelight_gpu::project::pack_f16`] does
+/// (clamped to ±65504).
+fn upload_rgb(queue: &wgpu::Queue, tex: &wgpu::Texture, image: &HdrImage) -> Result<(), RenderError> {
+    let texel = probelight_gpu::caps::bytes_per_texel(tex.format())?;
+    let bytes: Vec<u8> = if tex.format() == wgpu::TextureFormat::Rgba16Float {
+        let rgba: Vec<[u16; 4]> = image.pixels.iter().map(|p| probelight_gpu::project::pack_f16(*p)).collect();
+        bytemuck::cast_slice(&rgba).to_vec()
+    } else {
+        let rgba: Vec<[f32; 4]> = image.pixels.iter().map(|p| [p[0], p[1], p[2], 1.0]).collect();
+        bytemuck::cast_slice(&rgba).to_vec()
+    };
     queue.write_texture(
         wgpu::TexelCopyTextureInfo { texture: tex, mip_level: 0, origin: wgpu::Origin3d::ZERO, aspect: wgpu::TextureAspect::All },
-        bytemuck::cast_slice(&rgba),
-        wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(image.width as u32 * 16), rows_per_image: Some(image.height as u32) },
+        &bytes,
+        wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(image.width as u32 * texel), rows_per_image: Some(image.height as u32) },
         wgpu::Extent3d { width: image.width as u32, height: image.height as u32, depth_or_array_layers: 1 },
     );
+    Ok(())
 }
 
 fn bind_group_layout(device: &wgpu::Device) -> wgpu::BindGroupLayout {
@@ -718,10 +788,10 @@ fn pipeline(
     device: &wgpu::Device,
     layout: &wgpu::PipelineLayout,
     module: &wgpu::ShaderModule,
-    vs: &str,
-    fs: &str,
+    (vs, fs): (&str, &str),
     buffers: &[Option<wgpu::VertexBufferLayout>],
     depth: bool,
+    color_format: wgpu::TextureFormat,
 ) -> wgpu::RenderPipeline {
     device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
         label: Some(vs),
@@ -745,7 +815,8 @@ fn pipeline(
             module,
             entry_point: Some(fs),
             compilation_options: Default::default(),
-            targets: &[Some(wgpu::ColorTargetState { format: COLOR_FORMAT, blend: None, write_mask: wgpu::ColorWrites::ALL })],
+            // no blending: the target need not be blendable (Rgba32Float is not, in WebGPU)
+            targets: &[Some(wgpu::ColorTargetState { format: color_format, blend: None, write_mask: wgpu::ColorWrites::ALL })],
         }),
         multiview_mask: None,
         cache: None,

@@ -109,9 +109,8 @@ pub fn constant_sh(order: usize, c: [f32; 3]) -> RadianceSh {
     sh
 }
 
-/// The GPU context, or `None` (skip) locally without an adapter; panics
-/// under CI=true. (Set `XDG_RUNTIME_DIR` to a mode-700 directory to silence
-/// lavapipe's harmless warning.)
-pub fn gpu() -> Option<probelight_gpu::GpuContext> {
-    probelight_gpu::test_context()
+/// One GPU context per available backend ([`probelight_gpu::test_contexts`]:
+/// a visible skip locally for a missing one, a failure under CI=true).
+pub fn gpu_contexts() -> Vec<probelight_gpu::GpuContext> {
+    probelight_gpu::test_contexts()
 }
