@@ -71,7 +71,13 @@ fn backends() -> Vec<Backend> {
     let mut b = vec![Backend::Obvhs];
     match Backend::Embree.available() {
         Ok(()) => b.push(Backend::Embree),
-        Err(e) => probelight_testkit::skip("Embree 3", &e.to_string()),
+        Err(e) => {
+            // one SKIPPED line per test, however often it asks
+            thread_local!(static REPORTED: std::cell::Cell<bool> = const { std::cell::Cell::new(false) });
+            if !REPORTED.with(|r| r.replace(true)) {
+                probelight_testkit::skip("Embree 3", &e.to_string());
+            }
+        }
     }
     b
 }

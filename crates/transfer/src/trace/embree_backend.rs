@@ -102,7 +102,7 @@ impl EmbreeCaster {
     }
 
     fn context() -> sys::RTCIntersectContext {
-        sys::RTCIntersectContext { flags: sys::RTC_INTERSECT_CONTEXT_FLAG_COHERENT, ..sys::RTCIntersectContext::new() }
+        sys::RTCIntersectContext { flags: sys::RTC_INTERSECT_CONTEXT_FLAG_COHERENT, ..Default::default() }
     }
 }
 

@@ -82,11 +82,11 @@ pub struct RTCIntersectContext {
     pub inst_id: [c_uint; RTC_MAX_INSTANCE_LEVEL_COUNT],
 }
 
-impl RTCIntersectContext {
+impl Default for RTCIntersectContext {
     /// `rtcInitIntersectContext` (an inline function of `rtcore_common.h`,
     /// hence not in the library): incoherent, no filter, every instance id
     /// `RTC_INVALID_GEOMETRY_ID`.
-    pub fn new() -> Self {
+    fn default() -> Self {
         RTCIntersectContext {
             flags: RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT,
             filter: None,
@@ -298,7 +298,10 @@ fn resolve(lib: libloading::Library, name: &OsString) -> Result<Api, String> {
         if dev.is_null() {
             return Err(format!("{file}: rtcNewDevice failed (unsupported CPU?)"));
         }
-        let r = ((api.get_device_property)(dev, RTC_DEVICE_PROPERTY_VERSION_MAJOR), (api.get_device_property)(dev, RTC_DEVICE_PROPERTY_VERSION));
+        let r = (
+            (api.get_device_property)(dev, RTC_DEVICE_PROPERTY_VERSION_MAJOR),
+            (api.get_device_property)(dev, RTC_DEVICE_PROPERTY_VERSION),
+        );
         (api.release_device)(dev);
         r
     };
@@ -401,7 +404,8 @@ int main(void) {
         .unwrap();
         let exe = dir.path().join("layout");
         let cc = std::env::var("CC").unwrap_or_else(|_| "cc".into());
-        let built = std::process::Command::new(&cc).arg("-std=c11").arg("-I").arg(inc).arg(&src).arg("-o").arg(&exe).output();
+        let built =
+            std::process::Command::new(&cc).arg("-std=c11").arg("-I").arg(inc).arg(&src).arg("-o").arg(&exe).output();
         let built = match built {
             Ok(o) if o.status.success() => o,
             Ok(o) => panic!("compiling the layout probe failed: {}", String::from_utf8_lossy(&o.stderr)),
