@@ -40,7 +40,7 @@ pub enum PatternArg {
 pub enum BackendArg {
     /// Pure Rust BVH (obvhs).
     Obvhs,
-    /// System Embree 3 (build with `--features embree`).
+    /// System Embree 3, loaded at run time when installed (Debian/Ubuntu: libembree3-3).
     Embree,
 }
 
@@ -82,7 +82,7 @@ pub struct BakeArgs {
     /// Worker threads (default: all cores).
     #[arg(long)]
     pub threads: Option<usize>,
-    /// Ray-casting backend (default: embree when compiled in, else obvhs).
+    /// Ray-casting backend (default: embree when the Embree 3 library loads, else obvhs).
     #[arg(long, value_enum)]
     pub backend: Option<BackendArg>,
     /// No progress bar or summary.

@@ -123,6 +123,60 @@ fn same_seed_gives_identical_bytes_for_any_thread_count() {
     assert_eq!(files[0], files[2]);
 }
 
+/// The backend recorded in a `.prt` file's metadata.
+fn baked_backend(prt: &Path) -> String {
+    let m: serde_json::Value = serde_json::from_str(&PrtScene::read(prt).unwrap().metadata).unwrap();
+    m["backend"].as_str().unwrap().to_string()
+}
+
+/// Embree 3 is loaded at run time: with the library hidden
+/// (`PROBELIGHT_EMBREE_LIB` names a file that does not exist) `--backend
+/// embree` fails with one line saying what to install and writes nothing,
+/// and the default backend falls back to obvhs; with it installed both
+/// bake through Embree.
+#[test]
+fn embree_is_used_when_installed_else_a_clear_line_says_what_to_install() {
+    let d = tempfile::tempdir().unwrap();
+    let mesh = write(d.path(), "sphere.obj", sphere_obj(2));
+    let bake = |backend: Option<&str>, hide: bool, out: &Path| {
+        let mut c = bin();
+        if hide {
+            c.env("PROBELIGHT_EMBREE_LIB", "/nonexistent/libembree3.so.3");
+        }
+        c.args(["bake", s(&mesh), "--samples", "64", "--order", "2", "-q", "-o", s(out)]);
+        if let Some(b) = backend {
+            c.args(["--backend", b]);
+        }
+        c.output().expect("probelight runs")
+    };
+
+    let out = d.path().join("hidden.prt");
+    let r = bake(Some("embree"), true, &out);
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert!(!r.status.success(), "baked without Embree?\n{err}");
+    assert_eq!(err.trim_end().lines().count(), 1, "one line:\n{err}");
+    assert!(
+        err.contains("Embree 3 is not installed (/nonexistent/libembree3.so.3 not found")
+            && err.contains("apt install libembree3-3"),
+        "{err}"
+    );
+    assert!(!out.exists());
+    let r = bake(None, true, &out);
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    assert_eq!(baked_backend(&out), "obvhs");
+
+    if let Err(e) = probelight_transfer::Backend::Embree.available() {
+        probelight_testkit::skip("Embree 3", &e.to_string());
+        return;
+    }
+    for backend in [Some("embree"), None] {
+        let out = d.path().join(format!("{backend:?}.prt"));
+        let r = bake(backend, false, &out);
+        assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+        assert_eq!(baked_backend(&out), "embree", "{backend:?}");
+    }
+}
+
 /// Each bad input: non-zero exit, a message naming the file and the fault, no output.
 #[test]
 fn bad_meshes_are_rejected_clearly() {
