@@ -16,7 +16,7 @@ use probelight_transfer::bake::TransferKind;
 
 fn synth(frames: usize) -> (SynthParams, LiveSource) {
     let params = SynthParams { frames, supersample: 2, ..SynthParams::default() };
-    (params.clone(), LiveSource::open(SourceSpec::Synthetic { params, width: 128, height: 64 }).unwrap())
+    (params.clone(), LiveSource::open(SourceSpec::synthetic_latlong(params, 128, 64)).unwrap())
 }
 
 fn cpu_pipeline(frames: usize, settings: LiveSettings, size: (u32, u32)) -> LivePipeline {

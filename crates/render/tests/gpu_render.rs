@@ -254,7 +254,7 @@ fn golden_on(ctx: &GpuContext) {
         assert!(255.0 * s * u < 1.0, "an f16 value moves the display by {} of a step", 255.0 * s * u);
         let golden_px = probelight_render::output::read_png_rgba8(&golden).unwrap().2;
         let (mean, max) = one_step_delta_e(&golden_px);
-        assert!(max < probelight_render::compare::JND, "one code step may exceed a JND ({max})");
+        assert!(max < probelight_testkit::compare::JND, "one code step may exceed a JND ({max})");
         tol.mean_delta_e += mean;
         eprintln!("{}: f16 target, display slope {s:.3}, mean bound +{mean:.3} ΔE (max step {max:.2})", ctx.describe());
     }
@@ -291,7 +291,7 @@ fn one_step_delta_e(px: &[u8]) -> (f32, f32) {
         for d in 0..27i32 {
             let step = [d % 3, (d / 3) % 3, d / 9].map(|s| s - 1);
             let q = [0, 1, 2].map(|k| (c[k] as i32 + step[k]).clamp(0, 255) as u8);
-            worst = worst.max(probelight_render::compare::delta_e76(c, q));
+            worst = worst.max(probelight_testkit::compare::delta_e76(c, q));
         }
         sum += worst as f64;
         max = max.max(worst);
