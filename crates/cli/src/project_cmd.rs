@@ -127,7 +127,6 @@ pub fn run(mut args: ProjectArgs) -> Result<()> {
         frames,
     };
     args.conv.apply(&mut file, format, args.quiet)?;
-    args.conv.apply(&mut file, format, args.quiet)?;
     write_output(args.output.as_deref(), &file.to_bytes(format))?;
 
     if !args.quiet {

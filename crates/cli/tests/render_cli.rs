@@ -141,7 +141,7 @@ fn wrong_size_mid_sequence_is_a_clear_error() {
     let Some(o) = run(&mut cmd) else { return };
     assert!(!o.status.success());
     let e = String::from_utf8_lossy(&o.stderr);
-    assert!(e.contains("probe frame 2") && e.contains("16x8") && e.contains("32x16") && e.contains("c.exr"), "{e}");
+    assert!(e.contains("frame 2") && e.contains("16x8") && e.contains("32x16") && e.contains("c.exr"), "{e}");
     assert!(d.path().join("f_00.exr").is_file() && d.path().join("f_01.exr").is_file());
     assert!(!d.path().join("f_02.exr").exists());
 }

@@ -272,7 +272,7 @@ fn wrong_size_frame_mid_sequence_names_the_file() {
         p.step(p.now(), &cam).unwrap();
         p.step(p.now(), &cam).unwrap();
         let e = p.step(p.now(), &cam).expect_err("frame 2 has another size").to_string();
-        assert!(e.contains("f2.pfm") && e.contains("(32, 16)") && e.contains("(64, 32)"), "{scheduling:?}: {e}");
+        assert!(e.contains("f2.pfm") && e.contains("32x16") && e.contains("64x32"), "{scheduling:?}: {e}");
     }
 }
 
