@@ -274,7 +274,7 @@ mod tests {
     #[test]
     fn basis_constants_match_the_basis() {
         // Y_i / p_i at a generic direction equals K_i (p as in BASIS_CONSTANTS).
-        let d = crate::vec3::normalize([0.3, -0.5, 0.7]);
+        let d = crate::linalg::normalize([0.3, -0.5, 0.7]);
         let [x, y, z] = d;
         let p = [1.0, y, z, x, x * y, y * z, 3.0 * z * z - 1.0, x * z, x * x - y * y];
         let mut b = [0.0; 9];

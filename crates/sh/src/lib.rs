@@ -46,12 +46,12 @@ pub mod basis;
 mod coeffs;
 pub mod convention;
 pub mod convolve;
+pub mod linalg;
 pub mod quadrature;
 pub mod rng;
 pub mod rotation;
 #[cfg(test)]
 mod test_util;
-mod vec3;
 pub mod window;
 
 pub use basis::{eval_basis, eval_basis_f32, eval_basis_recurrence};

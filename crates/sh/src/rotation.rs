@@ -273,29 +273,15 @@ fn band_from_previous(l: i64, r1: &[f64], prev: &[f64]) -> Vec<f64> {
     out
 }
 
-/// Row-major `a · b` of 3×3 matrices.
+/// Row-major `a · b` of 3×3 matrices: [`linalg::mat_mul`](crate::linalg::mat_mul).
 pub fn mat3_mul(a: [[f64; 3]; 3], b: [[f64; 3]; 3]) -> [[f64; 3]; 3] {
-    let mut c = [[0.0; 3]; 3];
-    for i in 0..3 {
-        for j in 0..3 {
-            c[i][j] = (0..3).map(|k| a[i][k] * b[k][j]).sum();
-        }
-    }
-    c
+    crate::linalg::mat_mul(&a, &b)
 }
 
 /// Rotation matrix (row-major, `v' = r·v`) of angle `angle` (radians,
-/// right-handed) about the unit `axis` (Rodrigues' formula).
+/// right-handed) about `axis`: [`linalg::axis_angle`](crate::linalg::axis_angle) (Rodrigues' formula).
 pub fn axis_angle(axis: [f64; 3], angle: f64) -> [[f64; 3]; 3] {
-    let n = (axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]).sqrt();
-    let [x, y, z] = [axis[0] / n, axis[1] / n, axis[2] / n];
-    let (s, c) = angle.sin_cos();
-    let t = 1.0 - c;
-    [
-        [t * x * x + c, t * x * y - s * z, t * x * z + s * y],
-        [t * x * y + s * z, t * y * y + c, t * y * z - s * x],
-        [t * x * z - s * y, t * y * z + s * x, t * z * z + c],
-    ]
+    crate::linalg::axis_angle(axis, angle)
 }
 
 #[cfg(test)]
@@ -305,12 +291,7 @@ mod tests {
     use crate::test_util::{assert_close, project, Rng};
     use crate::RadianceSh;
 
-    fn mat_vec(r: [[f64; 3]; 3], v: [f64; 3]) -> [f64; 3] {
-        [0, 1, 2].map(|i| r[i][0] * v[0] + r[i][1] * v[1] + r[i][2] * v[2])
-    }
-    fn transpose(r: [[f64; 3]; 3]) -> [[f64; 3]; 3] {
-        [0, 1, 2].map(|i| [r[0][i], r[1][i], r[2][i]])
-    }
+    use crate::linalg::{mul_vec, transpose};
 
     #[test]
     fn rotation_equals_reprojection() {
@@ -328,8 +309,8 @@ mod tests {
                 let f = RadianceSh::from_vec(f).unwrap();
                 let rot = ShRotation::new(order, r);
                 let g = rot.rotate(&f);
-                let rt = transpose(r);
-                let proj = project(order, &q, |d| f.eval(mat_vec(rt, d)));
+                let rt = transpose(&r);
+                let proj = project(order, &q, |d| f.eval(mul_vec(&rt, d)));
                 assert_close(&proj, g.coeffs(), 1e-9, &format!("order {order}"));
             }
         }

@@ -60,7 +60,7 @@ use std::str::FromStr;
 
 use crate::convolve::scale_bands;
 use crate::quadrature::gauss_legendre;
-use crate::vec3::{dot, normalize, tangent_frame};
+use crate::linalg::{dot, normalize, tangent_frame};
 use crate::{eval_basis, num_coeffs, RadianceSh, ShError};
 
 /// Default `σ` (radians, ≈ 14.3°) of `gaussian` without a value.
@@ -401,7 +401,7 @@ mod tests {
     use crate::convolve::zonal_rotated;
     use crate::quadrature::gauss_legendre;
     use crate::test_util::fibonacci_sphere;
-    use crate::vec3::normalize;
+    use crate::linalg::normalize;
 
     const FIXED: [Window; 5] = [Window::None, Window::Hanning, Window::Lanczos, Window::Gaussian { sigma: 0.25 }, Window::Gaussian { sigma: 1.0 }];
 

@@ -183,7 +183,7 @@ mod tests {
         // Filament's debug table TSH (3 bands) and, to order 6, the
         // Condon–Shortley basis above: raw(delta at d)_i = Y^CS_i(d), since a
         // unit delta's coefficients are the basis values. Rounding: 1e-6 (f32).
-        let d = crate::vec3::normalize([0.3, -0.5, 0.7]);
+        let d = crate::linalg::normalize([0.3, -0.5, 0.7]);
         let [x, y, z] = d;
         let r = PI.sqrt();
         let tsh = [
