@@ -43,7 +43,7 @@
 
 use std::f64::consts::PI;
 
-use probelight_sh::{eval_basis, num_coeffs, RadianceSh};
+use probelight_sh::{eval_basis, linalg::dot, num_coeffs, RadianceSh};
 use rayon::prelude::*;
 
 use crate::mapping::quadrature::gauss_legendre_on;
@@ -199,11 +199,6 @@ impl Sky {
 fn smootherstep(x: f64) -> f64 {
     let x = x.clamp(0.0, 1.0);
     x * x * x * (x * (6.0 * x - 15.0) + 10.0)
-}
-
-#[inline]
-fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
 /// World direction at azimuth `a` (from −Z toward +X) and elevation `e`,

@@ -4,7 +4,8 @@
 mod map_util;
 
 use map_util::{angle, Rng};
-use probelight_probe::mapping::{mul, BallCircle, Frame, Mapping, MappingError, MappingKind, MappingSpec, FLIP_V};
+use probelight_probe::mapping::{BallCircle, Frame, Mapping, MappingError, MappingKind, MappingSpec, FLIP_V};
+use probelight_sh::linalg::mul_vec;
 
 fn m(spec: &str) -> [[f64; 3]; 3] {
     spec.parse::<Frame>().unwrap_or_else(|e| panic!("{spec}: {e}")).world_from_probe().unwrap()
@@ -28,15 +29,15 @@ fn existing_spellings_still_parse() {
 fn rotations_are_right_handed_about_their_axis() {
     // +90° about X takes +Y to +Z; about Z takes +X to +Y; about Y takes −Z
     // to −X (the rotate-y convention); an unnormalised axis is normalised.
-    assert!(close(mul(&m("rotate:x:90"), [0.0, 1.0, 0.0]), [0.0, 0.0, 1.0]));
-    assert!(close(mul(&m("rotate-x:90"), [0.0, 1.0, 0.0]), [0.0, 0.0, 1.0]));
-    assert!(close(mul(&m("rotate:z:90"), [1.0, 0.0, 0.0]), [0.0, 1.0, 0.0]));
-    assert!(close(mul(&m("rotate-z:90"), [1.0, 0.0, 0.0]), [0.0, 1.0, 0.0]));
-    assert!(close(mul(&m("rotate:y:90"), [0.0, 0.0, -1.0]), [-1.0, 0.0, 0.0]));
+    assert!(close(mul_vec(&m("rotate:x:90"), [0.0, 1.0, 0.0]), [0.0, 0.0, 1.0]));
+    assert!(close(mul_vec(&m("rotate-x:90"), [0.0, 1.0, 0.0]), [0.0, 0.0, 1.0]));
+    assert!(close(mul_vec(&m("rotate:z:90"), [1.0, 0.0, 0.0]), [0.0, 1.0, 0.0]));
+    assert!(close(mul_vec(&m("rotate-z:90"), [1.0, 0.0, 0.0]), [0.0, 1.0, 0.0]));
+    assert!(close(mul_vec(&m("rotate:y:90"), [0.0, 0.0, -1.0]), [-1.0, 0.0, 0.0]));
     assert_eq!(m("rotate:y:37.5"), m("rotate-y:37.5"));
     assert_eq!(m("rotate:0,2,0:-20"), m("rotate-y:-20"));
     // 120° about (1,1,1) cycles the axes x → y → z
-    assert!(close(mul(&m("rotate:1,1,1:120"), [1.0, 0.0, 0.0]), [0.0, 1.0, 0.0]));
+    assert!(close(mul_vec(&m("rotate:1,1,1:120"), [1.0, 0.0, 0.0]), [0.0, 1.0, 0.0]));
     // every rotation is orthonormal with det +1
     let r = m("rotate:0.3,-0.5,0.8:71");
     let det = r[0][0] * (r[1][1] * r[2][2] - r[1][2] * r[2][1]) - r[0][1] * (r[1][0] * r[2][2] - r[1][2] * r[2][0])
@@ -49,20 +50,20 @@ fn composition_applies_the_first_step_first() {
     // x90 then z90: +Y → +Z (x90) → +Z (z90). The other order: +Y → −X
     // (z90) → −X (x90). A transposed product would swap the two.
     let y = [0.0, 1.0, 0.0];
-    assert!(close(mul(&m("rotate:x:90+rotate:z:90"), y), [0.0, 0.0, 1.0]));
-    assert!(close(mul(&m("rotate:z:90+rotate:x:90"), y), [-1.0, 0.0, 0.0]));
+    assert!(close(mul_vec(&m("rotate:x:90+rotate:z:90"), y), [0.0, 0.0, 1.0]));
+    assert!(close(mul_vec(&m("rotate:z:90+rotate:x:90"), y), [-1.0, 0.0, 0.0]));
     // the example of the docs, against the explicit product Ry(30)·Rx(90)
     let a = m("rotate:x:90+rotate-y:30");
     let (rx, ry) = (m("rotate:x:90"), m("rotate-y:30"));
     let v = [0.2, -0.7, 0.4];
-    assert!(close(mul(&a, v), mul(&ry, mul(&rx, v))));
+    assert!(close(mul_vec(&a, v), mul_vec(&ry, mul_vec(&rx, v))));
     // Frame::then is the same composition
     let t = Frame::Rotate { axis: [1.0, 0.0, 0.0], degrees: 90.0 }.then(&Frame::RotateY(30.0)).unwrap();
-    assert!(close(mul(&t.world_from_probe().unwrap(), v), mul(&a, v)));
+    assert!(close(mul_vec(&t.world_from_probe().unwrap(), v), mul_vec(&a, v)));
     // presets compose: flip-v then pbrt (rotate-y 90, which commutes with the flip)
-    assert!(close(mul(&m("flip-v+pbrt"), v), mul(&m("pbrt"), mul(&FLIP_V, v))));
+    assert!(close(mul_vec(&m("flip-v+pbrt"), v), mul_vec(&m("pbrt"), mul_vec(&FLIP_V, v))));
     // flip-v twice is the identity
-    assert!(close(mul(&m("flip-v+flip-v"), v), v));
+    assert!(close(mul_vec(&m("flip-v+flip-v"), v), v));
 }
 
 #[test]
@@ -135,7 +136,7 @@ fn flip_v_reflects_directions_in_every_mapping() {
             let (u, v) = (w as f64 * rng.uniform(), h as f64 * rng.uniform());
             match (d.direction(u, v), f.direction(u, v)) {
                 (Some(a), Some(b)) => {
-                    assert!(angle(mul(&FLIP_V, a), b) < 1e-12, "{name} ({u}, {v})");
+                    assert!(angle(mul_vec(&FLIP_V, a), b) < 1e-12, "{name} ({u}, {v})");
                     let (bu, bv) = f.coords(b);
                     let back = f.direction(bu, bv).unwrap();
                     assert!(angle(back, b) < 1e-9, "{name}: round trip at ({u}, {v})");

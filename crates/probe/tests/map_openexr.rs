@@ -89,7 +89,7 @@ fn openexr_strip_orientation_matches_latlong() {
                     for i in (2..n).step_by(7) {
                         let (sc, tc) = (2.0 * (i as f64 + 0.5) / n as f64 - 1.0, 2.0 * (j as f64 + 0.5) / n as f64 - 1.0);
                         let a = face.axis();
-                        let d = map_util::normalize([0, 1, 2].map(|c| a[c] + sc * s[c] + tc * t[c]));
+                        let d = probelight_sh::linalg::normalize([0, 1, 2].map(|c| a[c] + sc * s[c] + tc * t[c]));
                         e += diff(cube.2[(row * n + j) * n + i], lookup(&ll, &latlong, d));
                         k += 1;
                     }

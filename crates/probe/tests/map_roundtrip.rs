@@ -6,7 +6,8 @@ mod map_util;
 
 use std::f64::consts::{FRAC_1_SQRT_2, PI};
 
-use map_util::{all_mappings, angle, normalize, Rng};
+use map_util::{all_mappings, angle, Rng};
+use probelight_sh::linalg::normalize;
 use probelight_probe::mapping::{
     guess, Angular, CubeLayout, CubeMap, Equirect, Frame, Mapping, MappingError, MappingKind, MappingSpec, MirrorBall,
     IDENTITY,

@@ -4,7 +4,8 @@ use std::f64::consts::PI;
 
 use super::mirror_ball::{check_circle, disc_coords, disc_image_coords, disc_pixel_direction, pixel_rect};
 use super::radial::{disc_pixel_solid_angle, Radial, Rules};
-use super::{check_orthonormal, mul, mul_transpose, normalize, BallCircle, Mapping, MappingError, Mat3};
+use probelight_sh::linalg::{mul_transpose_vec, mul_vec, try_normalize};
+use super::{check_orthonormal, BallCircle, Mapping, MappingError, Mat3};
 
 /// Angular map (Debevec's light-probe page, quoted in `snogglethorpe/snogray`
 /// `texture/spheremap.h` l.67-84): "the center of the image is straight
@@ -101,12 +102,12 @@ impl Mapping for Angular {
         }
         let theta = PI * r;
         let k = if r < 1e-12 { PI } else { theta.sin() / r };
-        let p = normalize([k * x, k * y, -theta.cos()])?;
-        Some(mul(&self.world_from_probe, p))
+        let p = try_normalize([k * x, k * y, -theta.cos()])?;
+        Some(mul_vec(&self.world_from_probe, p))
     }
 
     fn coords(&self, dir: [f64; 3]) -> (f64, f64) {
-        let p = mul_transpose(&self.world_from_probe, dir);
+        let p = mul_transpose_vec(&self.world_from_probe, dir);
         let r = (-p[2]).clamp(-1.0, 1.0).acos() / PI;
         disc_image_coords(&self.circle, r, p)
     }

@@ -1,6 +1,7 @@
 //! Cube maps: horizontal and vertical crosses, OpenEXR's vertical strip.
 
-use super::{check_orthonormal, mul, mul_transpose, normalize, Mapping, MappingError, Mat3};
+use probelight_sh::linalg::{mul_transpose_vec, mul_vec, try_normalize};
+use super::{check_orthonormal, Mapping, MappingError, Mat3};
 
 /// One face of a cube map, named by the axis through its centre.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -222,7 +223,7 @@ impl CubeMap {
         let a = face.axis();
         let (sc, tc) = (2.0 * s - 1.0, 2.0 * t - 1.0);
         let v = [0, 1, 2].map(|k| a[k] + sc * sv[k] + tc * tv[k]);
-        normalize(v).unwrap_or(a)
+        try_normalize(v).unwrap_or(a)
     }
 }
 
@@ -260,13 +261,13 @@ impl Mapping for CubeMap {
         let row = ((v / n) as usize).min(gr - 1);
         let face = self.layout.face_at(col, row)?;
         let (s, t) = (u / n - col as f64, v / n - row as f64);
-        Some(mul(&self.world_from_probe, self.face_direction(face, s, t)))
+        Some(mul_vec(&self.world_from_probe, self.face_direction(face, s, t)))
     }
 
     /// The face is the one of the largest `|component|` (ties go to x, then
     /// y, then z); the point is clamped inside that face's block.
     fn coords(&self, dir: [f64; 3]) -> (f64, f64) {
-        let p = mul_transpose(&self.world_from_probe, dir);
+        let p = mul_transpose_vec(&self.world_from_probe, dir);
         let face = CubeFace::of_direction(p);
         let a = face.axis();
         let major = (p[0] * a[0] + p[1] * a[1] + p[2] * a[2]).max(f64::MIN_POSITIVE);

@@ -2,7 +2,8 @@
 
 use std::f64::consts::PI;
 
-use super::{check_orthonormal, mul, mul_transpose, Mapping, MappingError, Mat3};
+use probelight_sh::linalg::{mul_transpose_vec, mul_vec};
+use super::{check_orthonormal, Mapping, MappingError, Mat3};
 
 /// Lat-long mapping in the USC / Debevec / Probulator convention
 /// (`kayru/Probulator` `Source/Probulator/Math.h` l.110-131, citing the USC
@@ -97,13 +98,13 @@ impl Mapping for Equirect {
         if !(0.0..=self.height as f64).contains(&v) || !u.is_finite() {
             return None;
         }
-        Some(mul(&self.world_from_probe, self.probe_direction(u, v)))
+        Some(mul_vec(&self.world_from_probe, self.probe_direction(u, v)))
     }
 
     /// `u ∈ [0, W)` (the seam direction +Z of the probe frame gives `u = 0`),
     /// `v ∈ [0, H]`.
     fn coords(&self, dir: [f64; 3]) -> (f64, f64) {
-        let p = mul_transpose(&self.world_from_probe, dir);
+        let p = mul_transpose_vec(&self.world_from_probe, dir);
         let theta = p[0].atan2(-p[2]);
         let w = self.width as f64;
         let mut u = w * 0.5 * (1.0 + theta / PI);

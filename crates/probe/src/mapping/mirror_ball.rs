@@ -1,7 +1,8 @@
 //! Mirror-ball (chrome sphere) mapping.
 
 use super::radial::{disc_rect_area, rect_inside_disc, rim_pixel_direction, Radial};
-use super::{check_orthonormal, mul, mul_transpose, normalize, Mapping, MappingError, Mat3};
+use probelight_sh::linalg::{mul_transpose_vec, mul_vec, try_normalize};
+use super::{check_orthonormal, Mapping, MappingError, Mat3};
 
 /// Centre and radius of the ball's disc in image pixels (continuous
 /// coordinates: `(W/2, H/2)` is the centre of the image).
@@ -186,12 +187,12 @@ impl Mapping for MirrorBall {
         }
         let s = (1.0 - r2).sqrt();
         // already unit length; renormalise away rounding
-        let p = normalize([2.0 * x * s, 2.0 * y * s, 1.0 - 2.0 * r2])?;
-        Some(mul(&self.world_from_probe, p))
+        let p = try_normalize([2.0 * x * s, 2.0 * y * s, 1.0 - 2.0 * r2])?;
+        Some(mul_vec(&self.world_from_probe, p))
     }
 
     fn coords(&self, dir: [f64; 3]) -> (f64, f64) {
-        let p = mul_transpose(&self.world_from_probe, dir);
+        let p = mul_transpose_vec(&self.world_from_probe, dir);
         // r = sin(θ/2) = √((1 − cos θ)/2), azimuth of (p_x, p_y)
         let r = (0.5 * (1.0 - p[2].clamp(-1.0, 1.0))).sqrt();
         disc_image_coords(&self.circle, r, p)

@@ -46,11 +46,10 @@ pub use spec::{guess, MappingKind, MappingSpec};
 
 use std::str::FromStr;
 
-/// A 3×3 matrix, row-major: `m[row][col]`. Applied to column vectors.
-pub type Mat3 = [[f64; 3]; 3];
-
-/// The identity matrix.
-pub const IDENTITY: Mat3 = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+/// The workspace's 3×3 matrix, row-major on column vectors
+/// ([`probelight_sh::linalg`] states the convention), and its identity.
+pub use probelight_sh::linalg::{Mat3, IDENTITY};
+use probelight_sh::linalg::mat_mul;
 
 /// A parameterisation of the sphere of directions by the pixels of an image
 /// of a fixed size. Implementations are cheap to clone and thread-safe.
@@ -432,28 +431,7 @@ impl std::fmt::Display for Frame {
 /// `R = cos a·I + sin a·[k]ₓ + (1 − cos a)·k kᵀ`. Quarter turns about a
 /// coordinate axis come out as exact permutations.
 pub fn rotate_axis(axis: [f64; 3], deg: f64) -> Mat3 {
-    let n = (axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]).sqrt();
-    let [x, y, z] = axis.map(|c| c / n);
-    let (s, c) = deg.to_radians().sin_cos();
-    let snap = |v: f64| if v.abs() < 1e-15 { 0.0 } else { v };
-    let (s, c) = (snap(s), snap(c));
-    let t = 1.0 - c;
-    [
-        [t * x * x + c, t * x * y - s * z, t * x * z + s * y],
-        [t * x * y + s * z, t * y * y + c, t * y * z - s * x],
-        [t * x * z - s * y, t * y * z + s * x, t * z * z + c],
-    ]
-}
-
-/// Row-major product `a · b` (apply `b` first, then `a`, to column vectors).
-pub fn mat_mul(a: &Mat3, b: &Mat3) -> Mat3 {
-    let mut c = [[0.0; 3]; 3];
-    for (i, row) in c.iter_mut().enumerate() {
-        for (j, v) in row.iter_mut().enumerate() {
-            *v = (0..3).map(|k| a[i][k] * b[k][j]).sum();
-        }
-    }
-    c
+    probelight_sh::linalg::axis_angle(axis, deg.to_radians())
 }
 
 /// Rotation by `deg` degrees about +Y (right-handed):
@@ -464,26 +442,6 @@ pub fn rotate_y(deg: f64) -> Mat3 {
     let snap = |v: f64| if v.abs() < 1e-15 { 0.0 } else { v };
     let (s, c) = (snap(s), snap(c));
     [[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]]
-}
-
-/// `m · v`.
-#[inline]
-pub fn mul(m: &Mat3, v: [f64; 3]) -> [f64; 3] {
-    [
-        m[0][0] * v[0] + m[0][1] * v[1] + m[0][2] * v[2],
-        m[1][0] * v[0] + m[1][1] * v[1] + m[1][2] * v[2],
-        m[2][0] * v[0] + m[2][1] * v[1] + m[2][2] * v[2],
-    ]
-}
-
-/// `mᵀ · v` (the inverse of an orthonormal `m`).
-#[inline]
-pub fn mul_transpose(m: &Mat3, v: [f64; 3]) -> [f64; 3] {
-    [
-        m[0][0] * v[0] + m[1][0] * v[1] + m[2][0] * v[2],
-        m[0][1] * v[0] + m[1][1] * v[1] + m[2][1] * v[2],
-        m[0][2] * v[0] + m[1][2] * v[1] + m[2][2] * v[2],
-    ]
 }
 
 fn check_orthonormal(m: &Mat3) -> Result<(), MappingError> {
@@ -502,8 +460,3 @@ fn check_orthonormal(m: &Mat3) -> Result<(), MappingError> {
     }
 }
 
-/// Normalises a direction; `None` for a zero or non-finite vector.
-pub(crate) fn normalize(v: [f64; 3]) -> Option<[f64; 3]> {
-    let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-    (n > 0.0 && n.is_finite()).then(|| [v[0] / n, v[1] / n, v[2] / n])
-}

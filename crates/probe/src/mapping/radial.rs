@@ -21,6 +21,7 @@
 //!   integrand vanishes at the rim. Requires the rim pixels to stay away from
 //!   the origin, guaranteed by the ball radius ≥ 2 px.
 
+use probelight_sh::linalg::try_normalize;
 use super::quadrature::gauss_legendre;
 
 /// A radial Jacobian: `p(r) = P(r) = ∫_0^r ρ(s) s ds` and `g(r) = P(r)/r²`
@@ -199,7 +200,7 @@ pub(crate) fn rim_pixel_direction(
             }
         }
     }
-    super::normalize(acc).or_else(|| {
+    try_normalize(acc).or_else(|| {
         let (nx, ny) = (0.0f64.clamp(x0, x1), 0.0f64.clamp(y0, y1));
         let r = nx.hypot(ny);
         if r > 1.0 { None } else { dir(nx, ny) }

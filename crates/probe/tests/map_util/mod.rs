@@ -2,6 +2,7 @@
 #![allow(dead_code)]
 
 use probelight_probe::mapping::{Frame, Mapping, MappingKind, MappingSpec};
+use probelight_sh::linalg::{cross, dot, length};
 
 /// Deterministic xorshift64* generator (tests must be reproducible).
 pub struct Rng(u64);
@@ -27,15 +28,7 @@ impl Rng {
 
 /// Angle in radians between two unit vectors (stable for small angles).
 pub fn angle(a: [f64; 3], b: [f64; 3]) -> f64 {
-    let c = [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
-    let cross = (c[0] * c[0] + c[1] * c[1] + c[2] * c[2]).sqrt();
-    let dot = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-    cross.atan2(dot)
-}
-
-pub fn normalize(v: [f64; 3]) -> [f64; 3] {
-    let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-    [v[0] / n, v[1] / n, v[2] / n]
+    length(cross(a, b)).atan2(dot(a, b))
 }
 
 /// One mapping of each kind at (roughly) `n` pixels across, default frame.
