@@ -7,11 +7,11 @@ mod map_util;
 use std::f64::consts::{FRAC_1_SQRT_2, PI};
 
 use map_util::{all_mappings, angle, Rng};
-use probelight_sh::linalg::normalize;
 use probelight_probe::mapping::{
     guess, Angular, CubeLayout, CubeMap, Equirect, Frame, Mapping, MappingError, MappingKind, MappingSpec, MirrorBall,
     IDENTITY,
 };
+use probelight_sh::linalg::normalize;
 
 /// Round-trip tolerance: the formulas are closed-form inverses evaluated in
 /// f64 (acos/atan2 near ±1 lose up to ~√ε ≈ 1e-8 rad for directions within

@@ -116,10 +116,10 @@ pub(crate) fn scale_bands(c: &[[f64; 3]], factor: impl Fn(usize) -> f64) -> Vec<
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::linalg::{dot, tangent_frame};
     use crate::quadrature::{gauss_legendre, SphereQuadrature};
     use crate::rotation::ShRotation;
     use crate::test_util::{project, Rng};
-    use crate::linalg::{dot, tangent_frame};
 
     /// `2π ∫_a^1 h(t) Y_l0(t) dt` by an `n`-point Gauss–Legendre rule on [a, 1].
     fn zonal_by_quadrature(order: usize, lower: f64, n: usize, h: impl Fn(f64) -> f64) -> Vec<f64> {

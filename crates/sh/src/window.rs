@@ -59,8 +59,8 @@ use std::f64::consts::PI;
 use std::str::FromStr;
 
 use crate::convolve::scale_bands;
-use crate::quadrature::gauss_legendre;
 use crate::linalg::{dot, normalize, tangent_frame};
+use crate::quadrature::gauss_legendre;
 use crate::{eval_basis, num_coeffs, RadianceSh, ShError};
 
 /// Default `σ` (radians, ≈ 14.3°) of `gaussian` without a value.
@@ -399,9 +399,9 @@ impl Scratch {
 mod tests {
     use super::*;
     use crate::convolve::zonal_rotated;
+    use crate::linalg::normalize;
     use crate::quadrature::gauss_legendre;
     use crate::test_util::fibonacci_sphere;
-    use crate::linalg::normalize;
 
     const FIXED: [Window; 5] = [Window::None, Window::Hanning, Window::Lanczos, Window::Gaussian { sigma: 0.25 }, Window::Gaussian { sigma: 1.0 }];
 

@@ -2,9 +2,10 @@
 
 use std::f64::consts::PI;
 
+use probelight_sh::linalg::{mul_transpose_vec, mul_vec, try_normalize};
+
 use super::mirror_ball::{check_circle, disc_coords, disc_image_coords, disc_pixel_direction, pixel_rect};
 use super::radial::{disc_pixel_solid_angle, Radial, Rules};
-use probelight_sh::linalg::{mul_transpose_vec, mul_vec, try_normalize};
 use super::{check_orthonormal, BallCircle, Mapping, MappingError, Mat3};
 
 /// Angular map (Debevec's light-probe page, quoted in `snogglethorpe/snogray`

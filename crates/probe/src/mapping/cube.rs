@@ -1,6 +1,7 @@
 //! Cube maps: horizontal and vertical crosses, OpenEXR's vertical strip.
 
-use probelight_sh::linalg::{mul_transpose_vec, mul_vec, try_normalize};
+use probelight_sh::linalg::{dot, mul_transpose_vec, mul_vec, try_normalize};
+
 use super::{check_orthonormal, Mapping, MappingError, Mat3};
 
 /// One face of a cube map, named by the axis through its centre.
@@ -270,13 +271,12 @@ impl Mapping for CubeMap {
         let p = mul_transpose_vec(&self.world_from_probe, dir);
         let face = CubeFace::of_direction(p);
         let a = face.axis();
-        let major = (p[0] * a[0] + p[1] * a[1] + p[2] * a[2]).max(f64::MIN_POSITIVE);
+        let major = dot(p, a).max(f64::MIN_POSITIVE);
         let (sv, tv) = self.layout.face_basis(face);
-        let dot = |q: [f64; 3]| p[0] * q[0] + p[1] * q[1] + p[2] * q[2];
         let n = self.face as f64;
         let inside = |c: f64| (0.5 * (c + 1.0) * n).clamp(0.0, n * (1.0 - 1e-12));
         let (col, row) = self.layout.face_origin(face);
-        (col as f64 * n + inside(dot(sv) / major), row as f64 * n + inside(dot(tv) / major))
+        (col as f64 * n + inside(dot(p, sv) / major), row as f64 * n + inside(dot(p, tv) / major))
     }
 
     fn solid_angle(&self, i: usize, j: usize) -> f64 {

@@ -3,6 +3,7 @@
 use std::f64::consts::PI;
 
 use probelight_sh::linalg::{mul_transpose_vec, mul_vec};
+
 use super::{check_orthonormal, Mapping, MappingError, Mat3};
 
 /// Lat-long mapping in the USC / Debevec / Probulator convention

@@ -1,7 +1,8 @@
 //! Mirror-ball (chrome sphere) mapping.
 
-use super::radial::{disc_rect_area, rect_inside_disc, rim_pixel_direction, Radial};
 use probelight_sh::linalg::{mul_transpose_vec, mul_vec, try_normalize};
+
+use super::radial::{disc_rect_area, rect_inside_disc, rim_pixel_direction, Radial};
 use super::{check_orthonormal, Mapping, MappingError, Mat3};
 
 /// Centre and radius of the ball's disc in image pixels (continuous

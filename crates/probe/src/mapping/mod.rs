@@ -46,10 +46,11 @@ pub use spec::{guess, MappingKind, MappingSpec};
 
 use std::str::FromStr;
 
+use probelight_sh::linalg::mat_mul;
+
 /// The workspace's 3×3 matrix, row-major on column vectors
 /// ([`probelight_sh::linalg`] states the convention), and its identity.
 pub use probelight_sh::linalg::{Mat3, IDENTITY};
-use probelight_sh::linalg::mat_mul;
 
 /// A parameterisation of the sphere of directions by the pixels of an image
 /// of a fixed size. Implementations are cheap to clone and thread-safe.

@@ -22,6 +22,7 @@
 //!   the origin, guaranteed by the ball radius ≥ 2 px.
 
 use probelight_sh::linalg::try_normalize;
+
 use super::quadrature::gauss_legendre;
 
 /// A radial Jacobian: `p(r) = P(r) = ∫_0^r ρ(s) s ds` and `g(r) = P(r)/r²`
