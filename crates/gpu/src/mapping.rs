@@ -19,7 +19,7 @@
 //! `√(2·6e-8) ≈ 3.5e-4` rad at the pole: 0.1 px on a 1000 px ball.
 
 use bytemuck::{Pod, Zeroable};
-use probelight_probe::mapping::{BallCircle, CubeFace, CubeLayout, CubeMap, Frame, MappingKind, MappingSpec, Mat3};
+use probelight_probe::mapping::{BallCircle, CubeFace, CubeLayout, CubeMap, Frame, MappingKind, MappingSpec};
 
 use crate::GpuError;
 
@@ -48,7 +48,9 @@ pub const MAX_GRID_ROWS: usize = 6;
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Pod, Zeroable)]
 pub struct MappingUniform {
-    /// Rows of `world_from_probe` (`.w` unused): `world = M · probe`.
+    /// Rows of `world_from_probe` (`.w` unused): `world = M · probe`. The
+    /// WGSL side is `array<vec4<f32>, 3>` of **rows** (not a column-major
+    /// `mat3x3`), filled by [`to_rows_f32_padded`](probelight_sh::linalg::to_rows_f32_padded).
     pub world_from_probe: [[f32; 4]; 3],
     /// One of the `KIND_*` constants.
     pub kind: u32,
@@ -84,7 +86,7 @@ impl MappingUniform {
         spec.build(width, height, frame)?;
         let m = frame.world_from_probe()?;
         let mut u = Self::zeroed();
-        u.world_from_probe = rows_f32(&m);
+        u.world_from_probe = probelight_sh::linalg::to_rows_f32_padded(&m);
         u.width = to_u32(width)?;
         u.height = to_u32(height)?;
         match spec.kind {
@@ -128,10 +130,6 @@ impl MappingUniform {
     pub fn as_bytes(&self) -> &[u8] {
         bytemuck::bytes_of(self)
     }
-}
-
-fn rows_f32(m: &Mat3) -> [[f32; 4]; 3] {
-    m.map(|r| [r[0] as f32, r[1] as f32, r[2] as f32, 0.0])
 }
 
 fn to_u32(v: usize) -> Result<u32, GpuError> {

@@ -16,13 +16,12 @@ use probelight_gpu::mapping::MAPPING_WGSL;
 use probelight_gpu::wgsl::compose;
 use probelight_gpu::MappingUniform;
 use probelight_probe::mapping::{BallCircle, Frame, MappingKind, MappingSpec};
+use probelight_sh::linalg::{cross, dot, length};
 
 const KERNEL: &str = include_str!("wgsl/mapping_eval.wgsl");
 
 fn angle(a: [f64; 3], b: [f64; 3]) -> f64 {
-    let c = [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
-    let s = (c[0] * c[0] + c[1] * c[1] + c[2] * c[2]).sqrt();
-    s.atan2(a[0] * b[0] + a[1] * b[1] + a[2] * b[2])
+    length(cross(a, b)).atan2(dot(a, b))
 }
 
 #[test]

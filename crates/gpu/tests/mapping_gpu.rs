@@ -34,7 +34,8 @@ use common::{fibonacci_sphere, read, run_compute, storage, uniform, Rng};
 use probelight_gpu::mapping::MAPPING_WGSL;
 use probelight_gpu::wgsl::compose;
 use probelight_gpu::{GpuContext, MappingUniform};
-use probelight_probe::mapping::{BallCircle, Frame, MappingKind, MappingSpec};
+use probelight_probe::mapping::{BallCircle, Frame, Mapping, MappingKind, MappingSpec};
+use probelight_sh::linalg::{cross, dot, length, mat_mul, mul_transpose_vec, mul_vec, transpose};
 
 const TOL_DIR: f64 = 4e-6;
 const TOL_PX: f64 = 1e-6;
@@ -44,9 +45,7 @@ const KERNEL: &str = include_str!("wgsl/mapping_eval.wgsl");
 const TAPS_KERNEL: &str = include_str!("wgsl/taps_eval.wgsl");
 
 fn angle(a: [f64; 3], b: [f64; 3]) -> f64 {
-    let c = [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
-    let s = (c[0] * c[0] + c[1] * c[1] + c[2] * c[2]).sqrt();
-    s.atan2(a[0] * b[0] + a[1] * b[1] + a[2] * b[2])
+    length(cross(a, b)).atan2(dot(a, b))
 }
 
 /// A generic rotation (not a permutation) so that every matrix entry matters.
@@ -57,13 +56,7 @@ fn tilted() -> Frame {
     // R = Rx(b) · Ry(a)
     let ry = [[ca, 0.0, sa], [0.0, 1.0, 0.0], [-sa, 0.0, ca]];
     let rx = [[1.0, 0.0, 0.0], [0.0, cb, -sb], [0.0, sb, cb]];
-    let mut m = [[0.0; 3]; 3];
-    for i in 0..3 {
-        for j in 0..3 {
-            m[i][j] = (0..3).map(|k| rx[i][k] * ry[k][j]).sum();
-        }
-    }
-    Frame::Matrix(m)
+    Frame::Matrix(mat_mul(&rx, &ry))
 }
 
 struct Case {
@@ -165,7 +158,7 @@ fn directions(frame: &Frame) -> Vec<[f64; 3]> {
         let n = (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
         *p = p.map(|c| c / n);
     }
-    d.extend(probe.iter().map(|p| probelight_probe::mapping::mul(&m, *p)));
+    d.extend(probe.iter().map(|p| mul_vec(&m, *p)));
     d
 }
 
@@ -342,4 +335,31 @@ fn uniform_rejects_what_the_cpu_rejects() {
     assert!(MappingUniform::new(&spec, 20, 20, &Frame::Default).is_err());
     let bad = Frame::Matrix([[1.0, 0.0, 0.0], [0.0, 2.0, 0.0], [0.0, 0.0, 1.0]]);
     assert!(MappingUniform::new(&MappingSpec::new(MappingKind::CubeCross), 64, 48, &bad).is_err());
+}
+
+/// The uniform's `world_from_probe` rows, applied as `mapping.wgsl` applies
+/// them (`mapping_world_from_probe`: one `dot` per row; `mapping_probe_from_world`:
+/// rows weighted by `d`), give the CPU mapping's directions for a rotation
+/// with no symmetry; the transposed matrix (what a column-major upload would
+/// give) does not. CPU only, so it runs without an adapter. Tolerance 1e-6:
+/// f32 rounding of the matrix entries (~6e-8 each) summed over 3 terms.
+#[test]
+fn uniform_rows_apply_world_from_probe_not_its_transpose() {
+    let frame = tilted();
+    let m = frame.world_from_probe().unwrap();
+    let spec = MappingSpec::new(MappingKind::Equirect);
+    let u = MappingUniform::new(&spec, 64, 32, &frame).unwrap();
+    let rows = u.world_from_probe.map(|r| [r[0] as f64, r[1] as f64, r[2] as f64]);
+    let shader_world_from_probe = |p: [f64; 3]| [dot(rows[0], p), dot(rows[1], p), dot(rows[2], p)];
+    let shader_probe_from_world = |d: [f64; 3]| [0, 1, 2].map(|c| rows[0][c] * d[0] + rows[1][c] * d[1] + rows[2][c] * d[2]);
+    let mapping = probelight_probe::mapping::Equirect::new(64, 32, m).unwrap();
+    let default = probelight_probe::mapping::Equirect::new(64, 32, probelight_probe::mapping::IDENTITY).unwrap();
+    for (x, y) in [(3.5, 4.5), (20.25, 11.0), (47.0, 27.75)] {
+        let p = default.direction(x, y).unwrap();
+        let d = mapping.direction(x, y).unwrap();
+        assert!(angle(shader_world_from_probe(p), d) < 1e-6, "world_from_probe at ({x}, {y})");
+        assert!(angle(shader_probe_from_world(d), p) < 1e-6, "probe_from_world at ({x}, {y})");
+        assert!(angle(mul_vec(&m, p), d) < 1e-12 && angle(mul_transpose_vec(&m, d), p) < 1e-12);
+        assert!(angle(mul_vec(&transpose(&m), p), d) > 0.1, "the transpose must differ at ({x}, {y})");
+    }
 }

@@ -64,6 +64,7 @@
 //! running sum over the frame loses 0.2–2 % instead.
 
 use probelight_probe::mapping::{Equirect, Mapping};
+use probelight_sh::linalg::{det, mat_mul};
 use probelight_sh::{eval_basis, ShRotation};
 
 use crate::lanes::{BasisConsts, Isa, MAX_SIMD_ORDER};
@@ -97,16 +98,6 @@ pub(crate) struct LatLongWeights {
 /// `probe_from_local`: columns are the local axes in probe coordinates,
 /// `a = −Z_p`, `b = −X_p`, `c = +Y_p` (so `p = M·d_loc`).
 const PROBE_FROM_LOCAL: [[f64; 3]; 3] = [[0.0, -1.0, 0.0], [0.0, 0.0, 1.0], [-1.0, 0.0, 0.0]];
-
-fn mat_mul(a: &[[f64; 3]; 3], b: &[[f64; 3]; 3]) -> [[f64; 3]; 3] {
-    std::array::from_fn(|r| std::array::from_fn(|c| (0..3).map(|k| a[r][k] * b[k][c]).sum()))
-}
-
-fn det(m: &[[f64; 3]; 3]) -> f64 {
-    m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
-        - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
-        + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
-}
 
 /// Rows per task: about 64 k pixels.
 fn rows_per_task(width: usize) -> usize {

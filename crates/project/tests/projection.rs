@@ -9,6 +9,7 @@ use probelight_probe::HdrImage;
 use probelight_project::{
     project_reference, Isa, ProjectError, ProjectionPath, Projector, Threads,
 };
+use probelight_sh::linalg::mat_mul;
 use probelight_sh::RadianceSh;
 
 struct Rng(u64);
@@ -54,10 +55,7 @@ fn tilted() -> [[f64; 3]; 3] {
         [0.0, 0.0, 1.0],
     ];
     let ry = rotate_y(23.0);
-    let m = |p: [[f64; 3]; 3], q: [[f64; 3]; 3]| -> [[f64; 3]; 3] {
-        std::array::from_fn(|r| std::array::from_fn(|c| (0..3).map(|k| p[r][k] * q[k][c]).sum()))
-    };
-    m(ry, m(rz, rx))
+    mat_mul(&ry, &mat_mul(&rz, &rx))
 }
 
 fn mappings() -> Vec<(&'static str, Box<dyn Mapping>)> {

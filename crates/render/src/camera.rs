@@ -32,6 +32,8 @@
 
 use std::str::FromStr;
 
+use probelight_sh::linalg::f32::{cross, dot, length, normalize, sub};
+
 use crate::RenderError;
 
 /// Default vertical field of view, degrees.
@@ -41,7 +43,10 @@ pub const DEFAULT_AZIMUTH_DEG: f32 = 30.0;
 /// Default orbit elevation (degrees) of the framing camera.
 pub const DEFAULT_ELEVATION_DEG: f32 = 15.0;
 
-/// A column-major 4×4 matrix, `m[column][row]` (WGSL `mat4x4<f32>` layout).
+/// A column-major 4×4 matrix, `m[column][row]` (WGSL `mat4x4<f32>` layout,
+/// uploaded as is). Unlike the workspace's row-major 3×3
+/// [`Mat3`](probelight_sh::linalg::Mat3), which the GPU crate converts at the
+/// edge; camera matrices exist only for the shaders, so they keep WGSL's layout.
 pub type Mat4 = [[f32; 4]; 4];
 
 /// A sphere bounding (part of) a scene.
@@ -332,23 +337,6 @@ pub fn transform_point(m: &Mat4, p: [f32; 3]) -> [f32; 4] {
         *o = m[0][r] * p[0] + m[1][r] * p[1] + m[2][r] * p[2] + m[3][r];
     }
     out
-}
-
-pub(crate) fn sub(a: [f32; 3], b: [f32; 3]) -> [f32; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-pub(crate) fn dot(a: [f32; 3], b: [f32; 3]) -> f32 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-pub(crate) fn cross(a: [f32; 3], b: [f32; 3]) -> [f32; 3] {
-    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
-}
-pub(crate) fn length(a: [f32; 3]) -> f32 {
-    dot(a, a).sqrt()
-}
-pub(crate) fn normalize(a: [f32; 3]) -> [f32; 3] {
-    let l = length(a);
-    [a[0] / l, a[1] / l, a[2] / l]
 }
 
 #[cfg(test)]

@@ -35,9 +35,10 @@
 //! order, so the frame is the same bytes for any thread count.
 
 use probelight_probe::HdrImage;
+use probelight_sh::linalg::f32::{cross, dot, normalize, sub};
 use rayon::prelude::*;
 
-use crate::camera::{cross, dot, normalize, sub, Camera};
+use crate::camera::Camera;
 use crate::output::RgbaImage;
 use crate::reference::ProbeView;
 use crate::renderer::Backdrop;

@@ -44,6 +44,7 @@
 
 use std::sync::atomic::{AtomicBool, AtomicU32, AtomicU64, Ordering};
 
+use probelight_sh::linalg::{self, dot};
 use rayon::prelude::*;
 
 use crate::mesh::Scene;
@@ -258,7 +259,7 @@ pub fn bake(
             s.cos.clear();
             s.dirs.clear();
             for (i, d) in samples.dirs.iter().enumerate() {
-                let c = n[0] * d[0] + n[1] * d[1] + n[2] * d[2];
+                let c = dot(n, *d);
                 if c > 0.0 {
                     s.idx.push(i as u32);
                     s.cos.push(c);
@@ -386,7 +387,7 @@ fn faces(scene: &Scene, h: &Hit, d: [f32; 3]) -> bool {
             *nc += bw[k] * scene.normals[t[k] as usize][c];
         }
     }
-    n[0] * d[0] + n[1] * d[1] + n[2] * d[2] < 0.0
+    linalg::f32::dot(n, d) < 0.0
 }
 
 /// One Neumann bounce: `T^b(x) = (4π/N) Σ_hits cos · ρ(y)/π · T^{b-1}(y)`.

@@ -7,6 +7,8 @@
 //! duplicated seam vertices, so the baked transfer is continuous there).
 //! Triangles are counter-clockwise seen from outside, as the loaders produce.
 
+use probelight_sh::linalg::{cross, normalize};
+
 use crate::mesh::Mesh;
 
 /// A `(p, q)` torus knot tube (the curve winds `p` times around the torus'
@@ -162,25 +164,17 @@ pub fn uv_sphere(centre: [f64; 3], radius: f64, stacks: u32, slices: u32, color:
     Mesh { positions, normals: Some(normals.iter().map(|n| n.map(|v| v as f32)).collect()), colors, triangles }
 }
 
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
-}
-
-fn normalize(a: [f64; 3]) -> [f64; 3] {
-    let l = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
-    a.map(|v| v / l)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use probelight_sh::linalg::length;
 
     fn face_normal(m: &Mesh, t: [u32; 3]) -> ([f64; 3], f64) {
         let p = t.map(|i| m.positions[i as usize].map(|c| c as f64));
         let e1 = [0, 1, 2].map(|k| p[1][k] - p[0][k]);
         let e2 = [0, 1, 2].map(|k| p[2][k] - p[0][k]);
         let n = cross(e1, e2);
-        let area2 = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+        let area2 = length(n);
         (n.map(|v| v / area2), area2 / 2.0)
     }
 

@@ -27,6 +27,7 @@
 //! estimator with `V = 1`, summed in the same order, with the standard error
 //! of the mean, for statistical tests of the closed form.
 
+use probelight_sh::linalg::dot;
 use probelight_sh::{clamped_cosine_zonal, num_coeffs, zonal_rotated};
 
 use crate::sampling::SphereSamples;
@@ -67,7 +68,7 @@ pub fn unshadowed_monte_carlo(samples: &SphereSamples, n: [f64; 3]) -> Estimate 
     let mut acc = vec![0.0f64; nc];
     let mut sq = vec![0.0f64; nc];
     for (s, d) in samples.dirs.iter().enumerate() {
-        let c = n[0] * d[0] + n[1] * d[1] + n[2] * d[2];
+        let c = dot(n, *d);
         if c > 0.0 {
             for ((a, q), yj) in acc.iter_mut().zip(sq.iter_mut()).zip(samples.basis(s)) {
                 *a += c * yj;

@@ -142,7 +142,7 @@ fn append_primitive(
             for (row, x) in r.iter_mut().enumerate() {
                 *x = (0..3).map(|c| cof(row, c) * v[c] as f64).sum::<f64>() * det.signum();
             }
-            super::normalize(r).map_or([0.0, 1.0, 0.0], |u| u.map(|x| x as f32))
+            probelight_sh::linalg::try_normalize(r).map_or([0.0, 1.0, 0.0], |u| u.map(|x| x as f32))
         })),
         Some(_) => return Err(syntax("NORMAL and POSITION counts differ")),
         None => out_n.extend(std::iter::repeat_n([f32::NAN; 3], n)),

@@ -28,6 +28,8 @@ mod ply;
 
 use std::path::{Path, PathBuf};
 
+use probelight_sh::linalg::{self, cross, dot, try_normalize};
+
 /// One loaded triangle mesh, in file vertex order.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Mesh {
@@ -161,18 +163,9 @@ pub fn srgb_to_linear(c: f32) -> f32 {
     }
 }
 
+/// `a − b` in `f32`, widened to `f64` (the edge vectors of a triangle).
 fn sub(a: [f32; 3], b: [f32; 3]) -> [f64; 3] {
-    [(a[0] - b[0]) as f64, (a[1] - b[1]) as f64, (a[2] - b[2]) as f64]
-}
-pub(crate) fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
-}
-pub(crate) fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-pub(crate) fn normalize(a: [f64; 3]) -> Option<[f64; 3]> {
-    let l = dot(a, a).sqrt();
-    (l > 0.0 && l.is_finite()).then(|| [a[0] / l, a[1] / l, a[2] / l])
+    linalg::f32::sub(a, b).map(f64::from)
 }
 
 /// Angle-weighted vertex normals (Thürmer & Wüthrich 1998):
@@ -182,10 +175,10 @@ pub fn angle_weighted_normals(positions: &[[f32; 3]], triangles: &[[u32; 3]]) ->
     let mut acc = vec![[0.0f64; 3]; positions.len()];
     for t in triangles {
         let p = t.map(|i| positions[i as usize]);
-        let Some(nf) = normalize(cross(sub(p[1], p[0]), sub(p[2], p[0]))) else { continue };
+        let Some(nf) = try_normalize(cross(sub(p[1], p[0]), sub(p[2], p[0]))) else { continue };
         for k in 0..3 {
             let (Some(e1), Some(e2)) =
-                (normalize(sub(p[(k + 1) % 3], p[k])), normalize(sub(p[(k + 2) % 3], p[k])))
+                (try_normalize(sub(p[(k + 1) % 3], p[k])), try_normalize(sub(p[(k + 2) % 3], p[k])))
             else {
                 continue;
             };
@@ -197,7 +190,7 @@ pub fn angle_weighted_normals(positions: &[[f32; 3]], triangles: &[[u32; 3]]) ->
         }
     }
     acc.into_iter()
-        .map(|a| normalize(a).map_or([0.0, 1.0, 0.0], |n| n.map(|c| c as f32)))
+        .map(|a| try_normalize(a).map_or([0.0, 1.0, 0.0], |n| n.map(|c| c as f32)))
         .collect()
 }
 
@@ -263,7 +256,7 @@ impl Scene {
                         .any(|v| !v.iter().all(|c| c.is_finite()))
                         .then(|| angle_weighted_normals(&m.positions, &m.triangles));
                     s.normals.extend(n.iter().enumerate().map(|(i, &v)| {
-                        match (normalize(v.map(|c| c as f64)), &computed) {
+                        match (try_normalize(v.map(|c| c as f64)), &computed) {
                             (Some(u), _) => u.map(|c| c as f32),
                             (None, Some(c)) => c[i],
                             (None, None) => [0.0, 1.0, 0.0],

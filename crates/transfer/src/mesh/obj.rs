@@ -4,7 +4,9 @@
 //! averaged per position (OBJ normals belong to face corners). Groups,
 //! materials and texture coordinates are ignored.
 
-use super::{normalize, push_polygon, Mesh, MeshErrorKind};
+use probelight_sh::linalg::try_normalize;
+
+use super::{push_polygon, Mesh, MeshErrorKind};
 
 pub(super) fn parse(bytes: &[u8]) -> Result<Mesh, MeshErrorKind> {
     let text = std::str::from_utf8(bytes).map_err(|_| MeshErrorKind::Syntax("OBJ file is not UTF-8 text".into()))?;
@@ -85,7 +87,7 @@ pub(super) fn parse(bytes: &[u8]) -> Result<Mesh, MeshErrorKind> {
         let mut acc = vec![[0.0f64; 3]; mesh.positions.len()];
         let mut seen = vec![false; mesh.positions.len()];
         for (p, n) in corner_normals {
-            let u = normalize(vn[n]).unwrap_or([0.0; 3]);
+            let u = try_normalize(vn[n]).unwrap_or([0.0; 3]);
             for c in 0..3 {
                 acc[p][c] += u[c];
             }
@@ -95,7 +97,7 @@ pub(super) fn parse(bytes: &[u8]) -> Result<Mesh, MeshErrorKind> {
         if seen.iter().all(|&s| s) {
             mesh.normals = Some(
                 acc.into_iter()
-                    .map(|a| normalize(a).map_or([0.0, 1.0, 0.0], |n| n.map(|c| c as f32)))
+                    .map(|a| try_normalize(a).map_or([0.0, 1.0, 0.0], |n| n.map(|c| c as f32)))
                     .collect(),
             );
         }

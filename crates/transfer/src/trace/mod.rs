@@ -91,7 +91,7 @@ impl Backend {
 /// Möller–Trumbore ray–triangle test in `f64`: `Some((t, u, v))` for a hit
 /// with `t ≥ tnear`, two-sided. Reference for the backends' own kernels.
 pub fn intersect_triangle(o: [f64; 3], d: [f64; 3], p: [[f64; 3]; 3], tnear: f64) -> Option<(f64, f64, f64)> {
-    use crate::mesh::{cross, dot};
+    use probelight_sh::linalg::{cross, dot};
     let e1 = [p[1][0] - p[0][0], p[1][1] - p[0][1], p[1][2] - p[0][2]];
     let e2 = [p[2][0] - p[0][0], p[2][1] - p[0][1], p[2][2] - p[0][2]];
     let pv = cross(d, e2);
