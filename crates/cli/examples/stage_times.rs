@@ -49,6 +49,12 @@ fn main() {
     let n = paths.len() as f64;
     println!(
         "{} frames {}x{}: decode {:.1} ms, sanitize {:.1} ms, decode+sanitize fused {:.1} ms, project (1 thread) {:.1} ms per frame",
-        paths.len(), img.width, img.height, 1e3 * td / n, 1e3 * ts / n, 1e3 * tf / n, 1e3 * tp / n
+        paths.len(),
+        img.width,
+        img.height,
+        1e3 * td / n,
+        1e3 * ts / n,
+        1e3 * tf / n,
+        1e3 * tp / n
     );
 }

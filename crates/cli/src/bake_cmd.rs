@@ -11,8 +11,7 @@ use clap::{Args, Subcommand, ValueEnum};
 use probelight_transfer::export::{ExportFormat, GltfContainer};
 use probelight_transfer::prt::write_atomic;
 use probelight_transfer::{
-    bake::MAX_TRANSFER_ORDER, BakeError, BakeOptions, Backend, GroundPlane, Mesh, Progress, PrtScene, SamplePattern,
-    Scene, TransferKind,
+    bake::MAX_TRANSFER_ORDER, Backend, BakeError, BakeOptions, GroundPlane, Mesh, Progress, PrtScene, SamplePattern, Scene, TransferKind,
 };
 
 /// Transfer kind on the command line.
@@ -189,10 +188,7 @@ pub fn bake(a: BakeArgs) -> anyhow::Result<()> {
     let scene = Scene::build(&meshes, albedo, DEFAULT_ALBEDO, ground);
     let t_load = t0.elapsed();
 
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(a.threads.unwrap_or(0))
-        .build()
-        .context("creating the worker threads")?;
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(a.threads.unwrap_or(0)).build().context("creating the worker threads")?;
     let t1 = Instant::now();
     let caster = if kind.needs_rays() { Some(pool.install(|| backend.build(&scene.positions, &scene.triangles))?) } else { None };
     let t_bvh = t1.elapsed();
@@ -336,11 +332,23 @@ fn info(file: &std::path::Path, s: &PrtScene) -> String {
     use std::fmt::Write;
     let _ = writeln!(out, "file:        {}", file.display());
     let _ = writeln!(out, "format:      .prt version {}", probelight_transfer::prt::VERSION);
-    let _ = writeln!(out, "transfer:    {} (order {}, {} coefficients, {} channel{})", t.kind.name(), t.order, nc, t.channels, if t.channels == 1 { "" } else { "s" });
+    let _ = writeln!(
+        out,
+        "transfer:    {} (order {}, {} coefficients, {} channel{})",
+        t.kind.name(),
+        t.order,
+        nc,
+        t.channels,
+        if t.channels == 1 { "" } else { "s" }
+    );
     if t.kind == TransferKind::Interreflected {
         let _ = writeln!(out, "bounces:     {}", t.bounces);
     }
-    let _ = if t.samples == 0 { writeln!(out, "samples:     none (closed form)") } else { writeln!(out, "samples:     {} ({:?}, seed {})", t.samples, t.pattern, t.seed) };
+    let _ = if t.samples == 0 {
+        writeln!(out, "samples:     none (closed form)")
+    } else {
+        writeln!(out, "samples:     {} ({:?}, seed {})", t.samples, t.pattern, t.seed)
+    };
     let _ = writeln!(out, "vertices:    {}", s.num_vertices());
     let _ = writeln!(out, "triangles:   {}", s.triangles.len());
     match s.ground_start {

@@ -39,10 +39,16 @@ impl ConventionArgs {
             f.coefficients = convert(&sh, c, k);
         }
         if !quiet && order != file.order {
-            eprintln!("note: --convention {c} --kind {k} has {order} bands: order {} {} to {order}", file.order, if order < file.order { "truncated" } else { "zero-padded" });
+            eprintln!(
+                "note: --convention {c} --kind {k} has {order} bands: order {} {} to {order}",
+                file.order,
+                if order < file.order { "truncated" } else { "zero-padded" }
+            );
         }
         if !quiet && (c, k) != (Convention::Probelight, Kind::Radiance) && !format.records_convention() {
-            eprintln!("note: .csv/.npy files do not record the convention: read them back with `probe reconstruct --convention {c} --kind {k}`");
+            eprintln!(
+                "note: .csv/.npy files do not record the convention: read them back with `probe reconstruct --convention {c} --kind {k}`"
+            );
         }
         (file.order, file.convention, file.kind) = (order, c, k);
         Ok(())

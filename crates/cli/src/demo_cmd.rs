@@ -106,7 +106,8 @@ pub fn demo(a: DemoArgs) -> Result<()> {
         None => bail!("no cache directory: set XDG_CACHE_HOME or HOME, or pass --cache-dir"),
     };
     let Size(sw, sh) = a.synth_size;
-    let lighting = LightingConfig { order: demo.order, mapping: Some(MappingSpec::new(MappingKind::Equirect)), ..LightingConfig::default() };
+    let lighting =
+        LightingConfig { order: demo.order, mapping: Some(MappingSpec::new(MappingKind::Equirect)), ..LightingConfig::default() };
     let settings = LiveSettings { specular: a.specular, exposure: a.exposure, lighting, ..LiveSettings::default() };
     let display = probelight_viewer::display_available();
     if let (false, Err(_)) = (a.headless, &display) {

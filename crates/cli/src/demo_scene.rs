@@ -148,11 +148,7 @@ impl DemoScene {
 
     /// Every parameter that changes the baked file, as text (the cache key's input).
     pub fn fingerprint(&self, kind: TransferKind) -> String {
-        format!(
-            "probelight-demo v{CACHE_VERSION} prt v{} {self:?} {:?}",
-            probelight_transfer::prt::VERSION,
-            self.bake_options(kind)
-        )
+        format!("probelight-demo v{CACHE_VERSION} prt v{} {self:?} {:?}", probelight_transfer::prt::VERSION, self.bake_options(kind))
     }
 
     /// The cache file name for `kind`: `demo-<kind>-<16 hex digits>.prt`.

@@ -4,10 +4,10 @@ use std::path::PathBuf;
 
 use anyhow::{Context, Result};
 use clap::{Args, Subcommand};
+use probelight_coeffs::{CoeffsFile, Format, FrameCoeffs};
 use probelight_probe::mapping::MappingKind;
 use probelight_probe::sequence::FramePattern;
 use probelight_probe::synth::SynthParams;
-use probelight_coeffs::{CoeffsFile, Format, FrameCoeffs};
 use probelight_sh::convention::{Convention, Kind};
 
 use crate::util::{progress_bar, write_frame, ExrArgs, MappingArgs, Size};
@@ -172,10 +172,9 @@ fn reconstruct(a: ReconstructArgs) -> Result<()> {
     let mut file = CoeffsFile::read(&a.coeffs)?;
     let path = a.coeffs.display();
     if Format::from_path(&a.coeffs)?.records_convention() {
-        for (given, recorded, what) in [
-            (a.convention.map(|c| c.name()), file.convention.name(), "convention"),
-            (a.kind.map(|k| k.name()), file.kind.name(), "kind"),
-        ] {
+        for (given, recorded, what) in
+            [(a.convention.map(|c| c.name()), file.convention.name(), "convention"), (a.kind.map(|k| k.name()), file.kind.name(), "kind")]
+        {
             if let Some(given) = given.filter(|g| *g != recorded) {
                 anyhow::bail!("{path} records {what} {recorded}, not {given}: drop --{what} (JSON files say what they hold)");
             }
@@ -184,12 +183,7 @@ fn reconstruct(a: ReconstructArgs) -> Result<()> {
         file.convention = a.convention.unwrap_or_default();
         file.kind = a.kind.unwrap_or_default();
     }
-    anyhow::ensure!(
-        a.frame_index < file.frames.len(),
-        "{path} holds {} frames, there is no frame {}",
-        file.frames.len(),
-        a.frame_index
-    );
+    anyhow::ensure!(a.frame_index < file.frames.len(), "{path} holds {} frames, there is no frame {}", file.frames.len(), a.frame_index);
     let sh = file.radiance(a.frame_index).with_context(|| format!("{path}: frame {}", a.frame_index))?;
     if (file.convention, file.kind) != (Convention::Probelight, Kind::Radiance) {
         eprintln!("converted {} {} coefficients to probelight radiance", file.convention, file.kind);

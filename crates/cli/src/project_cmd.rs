@@ -53,11 +53,14 @@ pub fn run(mut args: ProjectArgs) -> Result<()> {
     let config = args.lighting.config(4, synth.then_some(MappingKind::Equirect))?;
     let mut source = crate::source::open(&args.probe, config.mapping, &config.frame, (512, 256), 120)?;
     // the synthetic sequence's analytic coefficients, for the summary
-    let synth_params = synth.then(|| probelight_probe::synth::SynthParams { frames: args.probe.synth_frames.unwrap_or(120), fps, ..Default::default() });
+    let synth_params =
+        synth.then(|| probelight_probe::synth::SynthParams { frames: args.probe.synth_frames.unwrap_or(120), fps, ..Default::default() });
     // the GPU only where it is asked for or a hardware adapter exists
     let gpu = match args.lighting.projection {
         ProjectionArg::Cpu => None,
-        ProjectionArg::Gpu => Some(crate::gpu_choice::headless_gpu("projecting", args.quiet).context("--projection gpu needs a GPU adapter")?),
+        ProjectionArg::Gpu => {
+            Some(crate::gpu_choice::headless_gpu("projecting", args.quiet).context("--projection gpu needs a GPU adapter")?)
+        }
         ProjectionArg::Auto => {
             probelight_gpu::GpuContext::new_headless().ok().filter(|c| !probelight_lighting::is_software(c)).map(std::sync::Arc::new)
         }

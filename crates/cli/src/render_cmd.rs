@@ -108,7 +108,8 @@ pub fn render(a: RenderArgs) -> anyhow::Result<()> {
     let frames = source.len().unwrap_or(usize::MAX);
     let gpu = crate::gpu_choice::headless_gpu("rendering", a.quiet);
     let (width, height) = a.size.to_u32();
-    let settings = LiveSettings { lighting, specular: a.specular, backdrop, exposure: a.exposure, transfer: 0, scheduling: Scheduling::Overlapped };
+    let settings =
+        LiveSettings { lighting, specular: a.specular, backdrop, exposure: a.exposure, transfer: 0, scheduling: Scheduling::Overlapped };
     let parts = PipelineParts {
         gpu,
         scenes: vec![scene],

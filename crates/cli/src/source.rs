@@ -14,7 +14,13 @@ use crate::util::Size;
 /// the synthetic sequence (`synth_size` and `synth_frames` unless given) in
 /// `mapping` (a lat-long by default) when no input is given. Warns about
 /// files after a gap in a pattern's numbering.
-pub fn open(a: &ProbeArgs, mapping: Option<MappingSpec>, frame: &Frame, synth_size: (usize, usize), synth_frames: usize) -> Result<FrameSource> {
+pub fn open(
+    a: &ProbeArgs,
+    mapping: Option<MappingSpec>,
+    frame: &Frame,
+    synth_size: (usize, usize),
+    synth_frames: usize,
+) -> Result<FrameSource> {
     a.check()?;
     if a.synthetic() {
         let Size(w, h) = a.synth_size.unwrap_or(Size(synth_size.0, synth_size.1));

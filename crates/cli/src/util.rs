@@ -44,11 +44,8 @@ pub fn progress_bar(len: Option<usize>, quiet: bool, what: &str) -> ProgressBar 
     if quiet {
         bar.set_draw_target(ProgressDrawTarget::hidden());
     }
-    let template = if len.is_some() {
-        "{msg} [{bar:30}] {pos}/{len} frames, {per_sec}, ETA {eta}"
-    } else {
-        "{msg} {spinner} {pos} frames, {per_sec}"
-    };
+    let template =
+        if len.is_some() { "{msg} [{bar:30}] {pos}/{len} frames, {per_sec}, ETA {eta}" } else { "{msg} {spinner} {pos} frames, {per_sec}" };
     bar.set_style(ProgressStyle::with_template(template).expect("valid template").progress_chars("=> "));
     bar.set_message(what.to_string());
     bar
@@ -66,10 +63,8 @@ pub fn set_threads(threads: Option<usize>) -> Result<()> {
 /// Writes `bytes` to `path` atomically (temp file + rename), or to stdout.
 pub fn write_output(path: Option<&Path>, bytes: &[u8]) -> Result<()> {
     match path {
-        Some(p) => probelight_probe::io::write_atomic(p, |w| {
-            w.write_all(bytes).map_err(|e| probelight_probe::ProbeError::io(p, e))
-        })
-        .with_context(|| format!("writing {}", p.display())),
+        Some(p) => probelight_probe::io::write_atomic(p, |w| w.write_all(bytes).map_err(|e| probelight_probe::ProbeError::io(p, e)))
+            .with_context(|| format!("writing {}", p.display())),
         None => {
             let mut out = std::io::stdout().lock();
             out.write_all(bytes).and_then(|_| out.flush()).context("writing to stdout")
@@ -84,7 +79,10 @@ pub struct BallArg(pub probelight_probe::mapping::BallCircle);
 impl FromStr for BallArg {
     type Err = String;
     fn from_str(s: &str) -> Result<Self, Self::Err> {
-        let v: Vec<f64> = s.split(',').map(|p| p.trim().parse::<f64>()).collect::<Result<_, _>>()
+        let v: Vec<f64> = s
+            .split(',')
+            .map(|p| p.trim().parse::<f64>())
+            .collect::<Result<_, _>>()
             .map_err(|_| format!("expected CX,CY,RADIUS in pixels, got {s:?}"))?;
         match v[..] {
             [cx, cy, radius] if v.iter().all(|x| x.is_finite()) && radius > 0.0 => {
@@ -169,12 +167,8 @@ impl ExrArgs {
 /// Writes a frame: EXR with the given options, or PFM, by extension.
 pub fn write_frame(path: &Path, img: &probelight_probe::HdrImage, exr: &ExrArgs) -> Result<()> {
     let is_exr = path.extension().and_then(|e| e.to_str()).is_some_and(|e| e.eq_ignore_ascii_case("exr"));
-    if is_exr {
-        probelight_probe::io::exr::write(path, img, exr.options())
-    } else {
-        probelight_probe::io::write_image(path, img)
-    }
-    .with_context(|| format!("writing {}", path.display()))
+    if is_exr { probelight_probe::io::exr::write(path, img, exr.options()) } else { probelight_probe::io::write_image(path, img) }
+        .with_context(|| format!("writing {}", path.display()))
 }
 
 #[cfg(test)]

@@ -74,7 +74,11 @@ pub fn load_scenes(a: &ViewArgs) -> Result<(Vec<PrtScene>, Vec<String>)> {
     let mut names = Vec::new();
     for p in std::iter::once(&a.scene).chain(&a.alt) {
         let s = PrtScene::read(p).with_context(|| format!("reading scene {}", p.display()))?;
-        names.push(format!("{} ({})", s.transfer.kind.name(), p.file_name().map_or_else(|| p.display().to_string(), |f| f.to_string_lossy().into_owned())));
+        names.push(format!(
+            "{} ({})",
+            s.transfer.kind.name(),
+            p.file_name().map_or_else(|| p.display().to_string(), |f| f.to_string_lossy().into_owned())
+        ));
         scenes.push(s);
     }
     Ok((scenes, names))
@@ -116,7 +120,12 @@ pub fn view(a: ViewArgs) -> Result<()> {
 }
 
 /// Opens the viewer on `scenes` lit by `source` (shared with `probelight demo`).
-pub fn run_viewer(options: probelight_viewer::ViewerOptions, scenes: Vec<PrtScene>, source: LiveSource, settings: LiveSettings) -> Result<()> {
+pub fn run_viewer(
+    options: probelight_viewer::ViewerOptions,
+    scenes: Vec<PrtScene>,
+    source: LiveSource,
+    settings: LiveSettings,
+) -> Result<()> {
     let looping = options.looping;
     let build: probelight_viewer::PipelineBuilder = Box::new(move |ctx: Arc<probelight_live::gpu::GpuContext>, (rw, rh)| {
         let size = RenderSize { width: rw, height: rh, supersample: 1 };

@@ -56,11 +56,7 @@ fn write(dir: &Path, name: &str, bytes: impl AsRef<[u8]>) -> PathBuf {
 }
 
 fn no_files_but(dir: &Path, keep: &[&Path]) {
-    let extra: Vec<_> = std::fs::read_dir(dir)
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .filter(|p| !keep.iter().any(|k| k == p))
-        .collect();
+    let extra: Vec<_> = std::fs::read_dir(dir).unwrap().map(|e| e.unwrap().path()).filter(|p| !keep.iter().any(|k| k == p)).collect();
     assert!(extra.is_empty(), "unexpected files left: {extra:?}");
 }
 
@@ -113,8 +109,24 @@ fn same_seed_gives_identical_bytes_for_any_thread_count() {
     for t in ["1", "2", "3"] {
         let out = d.path().join(format!("t{t}.prt"));
         let r = run(&[
-            "bake", s(&mesh), "--ground-plane", "--ground-cells", "8", "--transfer", "interreflected", "--bounces", "2",
-            "--samples", "144", "--seed", "9", "--threads", t, "-q", "-o", s(&out),
+            "bake",
+            s(&mesh),
+            "--ground-plane",
+            "--ground-cells",
+            "8",
+            "--transfer",
+            "interreflected",
+            "--bounces",
+            "2",
+            "--samples",
+            "144",
+            "--seed",
+            "9",
+            "--threads",
+            t,
+            "-q",
+            "-o",
+            s(&out),
         ]);
         assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
         files.push(std::fs::read(out).unwrap());
@@ -156,8 +168,7 @@ fn embree_is_used_when_installed_else_a_clear_line_says_what_to_install() {
     assert!(!r.status.success(), "baked without Embree?\n{err}");
     assert_eq!(err.trim_end().lines().count(), 1, "one line:\n{err}");
     assert!(
-        err.contains("Embree 3 is not installed (/nonexistent/libembree3.so.3 not found")
-            && err.contains("apt install libembree3-3"),
+        err.contains("Embree 3 is not installed (/nonexistent/libembree3.so.3 not found") && err.contains("apt install libembree3-3"),
         "{err}"
     );
     assert!(!out.exists());
@@ -228,11 +239,7 @@ fn interrupt_leaves_no_partial_file() {
     let mesh = write(d.path(), "sphere.obj", sphere_obj(4));
     let out = d.path().join("scene.prt");
     // ~1000 vertices × 125k rays: a minute of work, cut short
-    let mut child = bin()
-        .args(["bake", s(&mesh), "--samples", "250000", "-q", "-o", s(&out)])
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
+    let mut child = bin().args(["bake", s(&mesh), "--samples", "250000", "-q", "-o", s(&out)]).stderr(Stdio::piped()).spawn().unwrap();
     std::thread::sleep(Duration::from_millis(1500));
     let k = Command::new("kill").args(["-INT", &child.id().to_string()]).status().unwrap();
     assert!(k.success());

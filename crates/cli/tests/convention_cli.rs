@@ -95,7 +95,13 @@ fn reconstruct_converts_back_and_refuses_contradictions() {
         let img = env(&format!("{c}-{k}-npy.pfm"));
         ok(&["probe", "reconstruct", s(&npy), "--convention", c, "--kind", k, "-o", s(&img), "--size", "32x16"]);
         let got = probelight_probe::io::read_image(&img).unwrap();
-        let worst = got.pixels.iter().flatten().zip(reference.pixels.iter().flatten()).map(|(a, b)| (a - b).abs() / b.abs().max(1e-3)).fold(0.0f32, f32::max);
+        let worst = got
+            .pixels
+            .iter()
+            .flatten()
+            .zip(reference.pixels.iter().flatten())
+            .map(|(a, b)| (a - b).abs() / b.abs().max(1e-3))
+            .fold(0.0f32, f32::max);
         // .npy stores f32: ~1e-7 relative per coefficient
         assert!(worst < 1e-4, "{c} npy: {worst}");
     }

@@ -56,7 +56,8 @@ fn probe() -> HdrImage {
     let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
     for j in 0..h {
         for i in 0..w {
-            let (t, p) = (std::f64::consts::PI * (2.0 * (i as f64 + 0.5) / w as f64 - 1.0), std::f64::consts::PI * (j as f64 + 0.5) / h as f64);
+            let (t, p) =
+                (std::f64::consts::PI * (2.0 * (i as f64 + 0.5) / w as f64 - 1.0), std::f64::consts::PI * (j as f64 + 0.5) / h as f64);
             let d = [p.sin() * t.sin(), p.cos(), -p.sin() * t.cos()];
             let s = 30.0 * (60.0 * (dot(d, sun) - 1.0)).exp();
             let l = 4.0 * (30.0 * (dot(d, lamp) - 1.0)).exp();
@@ -99,14 +100,8 @@ fn project(input: &Path, out: &Path, convention: &str) {
 /// Runs three.js on `input` and returns each coefficient file's largest
 /// relative irradiance difference from three's own.
 fn three_max_rel(input: &Path, files: &[&Path]) -> Vec<f64> {
-    let o = Command::new("node")
-        .current_dir(js_dir())
-        .arg("threejs_probe.mjs")
-        .arg(input)
-        .arg("128")
-        .args(files)
-        .output()
-        .expect("node runs");
+    let o =
+        Command::new("node").current_dir(js_dir()).arg("threejs_probe.mjs").arg(input).arg("128").args(files).output().expect("node runs");
     assert!(o.status.success(), "node threejs_probe.mjs: {}", String::from_utf8_lossy(&o.stderr));
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("JSON from threejs_probe.mjs");
     eprintln!("three.js on {}: {}", input.display(), String::from_utf8_lossy(&o.stdout));

@@ -51,7 +51,8 @@ fn have_gpu() -> bool {
 }
 
 fn pngs(dir: &Path) -> Vec<std::path::PathBuf> {
-    let mut v: Vec<_> = std::fs::read_dir(dir).unwrap().map(|e| e.unwrap().path()).filter(|p| p.extension().is_some_and(|e| e == "png")).collect();
+    let mut v: Vec<_> =
+        std::fs::read_dir(dir).unwrap().map(|e| e.unwrap().path()).filter(|p| p.extension().is_some_and(|e| e == "png")).collect();
     v.sort();
     v
 }
@@ -68,7 +69,10 @@ fn headless_demo_renders_deterministic_non_empty_frames() {
     let cache = tempfile::tempdir().unwrap();
     let (o1, o2) = (tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap());
     let demo = |out: &Path| {
-        run(bin().args(["demo", "--preview", "--frames", "3", "--size", "160x90", "--exr", "-o"]).arg(out).env("XDG_CACHE_HOME", cache.path()))
+        run(bin()
+            .args(["demo", "--preview", "--frames", "3", "--size", "160x90", "--exr", "-o"])
+            .arg(out)
+            .env("XDG_CACHE_HOME", cache.path()))
     };
     let r1 = demo(o1.path());
     assert!(r1.status.success(), "{}", stderr(&r1));
@@ -131,8 +135,9 @@ fn headless_demo_runs_on_gl_and_without_an_adapter() {
     let (_, reference) = frames.last().expect("the CPU renderer always runs");
     let mean = reference.pixels.iter().map(|p| (p[0] + p[1] + p[2]) as f64).sum::<f64>() / (3 * reference.pixels.len()) as f64;
     for (backend, img) in &frames {
-        let diff = img.pixels.iter().zip(&reference.pixels).map(|(a, b)| (0..3).map(|c| (a[c] - b[c]).abs() as f64).sum::<f64>()).sum::<f64>()
-            / (3 * img.pixels.len()) as f64;
+        let diff =
+            img.pixels.iter().zip(&reference.pixels).map(|(a, b)| (0..3).map(|c| (a[c] - b[c]).abs() as f64).sum::<f64>()).sum::<f64>()
+                / (3 * img.pixels.len()) as f64;
         assert!(diff < 0.01 * mean, "{backend} vs CPU renderer: mean |diff| {diff} vs mean {mean}");
     }
 }
@@ -190,7 +195,8 @@ fn view_opens_a_window_and_presents_frames() {
         .arg("--cache-dir")
         .arg(cache.path()));
     assert!(r.status.success(), "{}", stderr(&r));
-    let prt = std::fs::read_dir(cache.path()).unwrap().map(|e| e.unwrap().path()).find(|p| p.extension().is_some_and(|e| e == "prt")).unwrap();
+    let prt =
+        std::fs::read_dir(cache.path()).unwrap().map(|e| e.unwrap().path()).find(|p| p.extension().is_some_and(|e| e == "prt")).unwrap();
     // xvfb-run starts the server and runs the binary with DISPLAY set;
     // everything else as the other tests run it (bin()'s environment)
     let mut x = Command::new("xvfb-run");

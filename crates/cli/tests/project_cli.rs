@@ -33,12 +33,7 @@ fn fails(args: &[&str]) -> String {
 fn coeffs(json: &[u8]) -> (usize, Vec<Vec<[f64; 3]>>) {
     let v: serde_json::Value = serde_json::from_slice(json).expect("valid JSON");
     let order = v["order"].as_u64().unwrap() as usize;
-    let frames = v["frames"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|f| serde_json::from_value(f["coefficients"].clone()).unwrap())
-        .collect();
+    let frames = v["frames"].as_array().unwrap().iter().map(|f| serde_json::from_value(f["coefficients"].clone()).unwrap()).collect();
     (order, frames)
 }
 
@@ -49,8 +44,21 @@ fn max_rel_diff(a: &[[f64; 3]], b: &[[f64; 3]]) -> f64 {
 
 fn synth(dir: &Path, mapping: &str, size: &str, frames: usize) -> PathBuf {
     let pat = dir.join(format!("{mapping}_%03d.exr"));
-    ok(&["probe", "synth", "-q", "-o", pat.to_str().unwrap(), "--mapping", mapping, "--size", size,
-         "--frames", &frames.to_string(), "--reference-order", "4"]);
+    ok(&[
+        "probe",
+        "synth",
+        "-q",
+        "-o",
+        pat.to_str().unwrap(),
+        "--mapping",
+        mapping,
+        "--size",
+        size,
+        "--frames",
+        &frames.to_string(),
+        "--reference-order",
+        "4",
+    ]);
     pat
 }
 
@@ -74,8 +82,9 @@ fn default_run_projects_the_synthetic_sequence_close_to_its_reference() {
 #[test]
 fn all_mappings_agree_with_the_reference_through_exr_files() {
     let dir = tempfile::tempdir().unwrap();
-    for (mapping, size) in [("equirect", "512x256"), ("mirror-ball", "512x512"), ("angular", "512x512"),
-                            ("cube-cross", "512x384"), ("cube-strip", "96x576")] {
+    for (mapping, size) in
+        [("equirect", "512x256"), ("mirror-ball", "512x512"), ("angular", "512x512"), ("cube-cross", "512x384"), ("cube-strip", "96x576")]
+    {
         let pat = synth(dir.path(), mapping, size, 2);
         let o = ok(&["project", "-q", pat.to_str().unwrap(), "--mapping", mapping]);
         let (_, got) = coeffs(&o.stdout);
@@ -255,8 +264,20 @@ fn reconstruct_round_trips_band_limited_coefficients() {
     let c = dir.path().join("c.json");
     // deringed, so the reconstruction is non-negative and survives the
     // reader's negative-pixel clamp unchanged
-    ok(&["project", "-q", "--synth-frames", "1", "--synth-size", "128x64", "--order", "3", "--window", "dering",
-         "-o", c.to_str().unwrap()]);
+    ok(&[
+        "project",
+        "-q",
+        "--synth-frames",
+        "1",
+        "--synth-size",
+        "128x64",
+        "--order",
+        "3",
+        "--window",
+        "dering",
+        "-o",
+        c.to_str().unwrap(),
+    ]);
     let env = dir.path().join("env.exr");
     ok(&["probe", "reconstruct", c.to_str().unwrap(), "-o", env.to_str().unwrap(), "--size", "256x128"]);
     // re-projecting the reconstruction gives back the same coefficients
@@ -301,8 +322,9 @@ fn real_probes_project_and_agree_across_mappings() {
 fn downsampled_projection_stays_close_to_full_resolution() {
     let full = coeffs(&ok(&["project", "-q", "--synth-frames", "1", "--synth-size", "512x256"]).stdout).1;
     for mode in ["area", "pyramid"] {
-        let got = coeffs(&ok(&["project", "-q", "--synth-frames", "1", "--synth-size", "512x256", "-d", "4",
-                               "--downsample-mode", mode]).stdout).1;
+        let got =
+            coeffs(&ok(&["project", "-q", "--synth-frames", "1", "--synth-size", "512x256", "-d", "4", "--downsample-mode", mode]).stdout)
+                .1;
         // 4x coarser pixels (128x64) still resolve order-4 lighting: the sun's
         // disc (2.5°) is averaged, not lost, so the error is the basis'
         // variation over a 2.8° cell, well under 1 % of L00

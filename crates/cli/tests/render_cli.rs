@@ -34,7 +34,8 @@ fn run(cmd: &mut Command) -> Option<std::process::Output> {
 
 /// An octahedron subdivided `n` times and pushed onto the unit sphere.
 fn sphere_mesh(n: u32) -> Mesh {
-    let mut p: Vec<[f32; 3]> = vec![[1.0, 0.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0], [0.0, 0.0, -1.0]];
+    let mut p: Vec<[f32; 3]> =
+        vec![[1.0, 0.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0], [0.0, 0.0, -1.0]];
     let mut f: Vec<[u32; 3]> = vec![[0, 2, 4], [2, 1, 4], [1, 3, 4], [3, 0, 4], [2, 0, 5], [1, 2, 5], [3, 1, 5], [0, 3, 5]];
     for _ in 0..n {
         let mut g = Vec::new();
@@ -65,7 +66,16 @@ fn furnace_prt(dir: &Path, rho: [f32; 3]) -> PathBuf {
     let scene = Scene::build(&[sphere_mesh(3)], Some(rho), rho, None);
     let z = clamped_cosine_zonal(order);
     let data = scene.normals.iter().flat_map(|n| zonal_rotated(order, &z, n.map(|c| c as f64)).into_iter().map(|x| x as f32)).collect();
-    let t = Transfer { order, kind: TransferKind::Unshadowed, channels: 1, samples: 0, pattern: SamplePattern::Hammersley, seed: 0, bounces: 0, data };
+    let t = Transfer {
+        order,
+        kind: TransferKind::Unshadowed,
+        channels: 1,
+        samples: 0,
+        pattern: SamplePattern::Hammersley,
+        seed: 0,
+        bounces: 0,
+        data,
+    };
     let path = dir.join("sphere.prt");
     PrtScene::new(&scene, t, "{}".into()).write(&path).unwrap();
     path

@@ -21,7 +21,11 @@ fn env_or<T: std::str::FromStr>(name: &str, default: T) -> T {
 
 fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);
-    if v.is_empty() { f64::NAN } else { v[v.len() / 2] }
+    if v.is_empty() {
+        f64::NAN
+    } else {
+        v[v.len() / 2]
+    }
 }
 
 /// A deterministic HDR frame: smooth sky gradient plus a bright spot.
@@ -57,10 +61,17 @@ fn main() {
         .collect();
     let (w, h) = if quick { (240, 170) } else { (2400, 1700) };
     let img = frame(w, h);
-    let spec = MappingSpec::new(MappingKind::MirrorBall).with_circle(BallCircle { cx: w as f64 / 2.0, cy: h as f64 / 2.0, radius: h as f64 / 2.0 });
+    let spec = MappingSpec::new(MappingKind::MirrorBall).with_circle(BallCircle {
+        cx: w as f64 / 2.0,
+        cy: h as f64 / 2.0,
+        radius: h as f64 / 2.0,
+    });
     println!("adapter: {}", ctx.describe());
     println!("frames per point: {frames}; wall clock with a queue wait after each stage; medians in ms");
-    println!("{:<44} {:>6} {:>9} {:>9} {:>9} {:>9} {:>9} {:>10}", "bench", "upload", "up ms", "down ms", "proj ms", "read ms", "sum ms", "e2e fps");
+    println!(
+        "{:<44} {:>6} {:>9} {:>9} {:>9} {:>9} {:>9} {:>10}",
+        "bench", "upload", "up ms", "down ms", "proj ms", "read ms", "sum ms", "e2e fps"
+    );
     for &k in &factors {
         for fmt in [UploadFormat::F32, UploadFormat::F16] {
             let mut c = ProjectorConfig::new(spec, w, h, order);

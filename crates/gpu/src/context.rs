@@ -85,8 +85,7 @@ impl GpuContext {
             desc.backends = b;
         }
         let instance = wgpu::Instance::new(desc);
-        let power_preference =
-            wgpu::PowerPreference::from_env().unwrap_or(wgpu::PowerPreference::HighPerformance);
+        let power_preference = wgpu::PowerPreference::from_env().unwrap_or(wgpu::PowerPreference::HighPerformance);
         let adapter = instance
             .request_adapter(&wgpu::RequestAdapterOptions {
                 power_preference,
@@ -239,10 +238,7 @@ impl GpuContext {
         rx.recv()
             .map_err(|e| self.health.device_error(format!("buffer map callback dropped: {e}")))?
             .map_err(|e| self.health.device_error(format!("buffer map failed: {e}")))?;
-        let bytes = staging
-            .get_mapped_range(..)
-            .map_err(|e| self.health.device_error(format!("mapped range: {e}")))?
-            .to_vec();
+        let bytes = staging.get_mapped_range(..).map_err(|e| self.health.device_error(format!("mapped range: {e}")))?.to_vec();
         staging.unmap();
         Ok(bytes)
     }
@@ -250,9 +246,7 @@ impl GpuContext {
     /// Blocks until all submitted work has finished, then
     /// [`check`](Self::check)s the device.
     pub fn wait_idle(&self) -> Result<(), GpuError> {
-        self.device
-            .poll(wgpu::PollType::wait_indefinitely())
-            .map_err(|e| self.health.device_error(e.to_string()))?;
+        self.device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| self.health.device_error(e.to_string()))?;
         self.check()
     }
 }

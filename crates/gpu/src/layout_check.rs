@@ -10,18 +10,12 @@ pub fn assert_struct_layout(src: &str, name: &str, size: usize, expected: &[(&st
     naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::empty())
         .validate(&module)
         .unwrap_or_else(|e| panic!("{}", e.emit_to_string(src)));
-    let (_, ty) = module
-        .types
-        .iter()
-        .find(|(_, t)| t.name.as_deref() == Some(name))
-        .unwrap_or_else(|| panic!("no struct {name} in the shader"));
+    let (_, ty) =
+        module.types.iter().find(|(_, t)| t.name.as_deref() == Some(name)).unwrap_or_else(|| panic!("no struct {name} in the shader"));
     let naga::TypeInner::Struct { members, span } = &ty.inner else { panic!("{name} is not a struct") };
     assert_eq!(*span as usize, size, "size of {name}");
     for &(member, off) in expected {
-        let m = members
-            .iter()
-            .find(|m| m.name.as_deref() == Some(member))
-            .unwrap_or_else(|| panic!("member {member}"));
+        let m = members.iter().find(|m| m.name.as_deref() == Some(member)).unwrap_or_else(|| panic!("member {member}"));
         assert_eq!(m.offset as usize, off, "offset of {member}");
     }
     module

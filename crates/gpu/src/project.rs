@@ -82,10 +82,10 @@ use std::time::Instant;
 use bytemuck::{Pod, Zeroable};
 use probelight_probe::downsample::output_size;
 use probelight_probe::mapping::{Frame, MappingSpec};
-use probelight_probe::Mapping;
-use rayon::prelude::*;
 use probelight_probe::HdrImage;
+use probelight_probe::Mapping;
 use probelight_sh::{num_coeffs, RadianceSh};
+use rayon::prelude::*;
 use wgpu::util::DeviceExt;
 
 use crate::mapping::MappingUniform;
@@ -288,10 +288,9 @@ impl std::fmt::Debug for GpuProjector {
 }
 
 fn pipeline(ctx: &GpuContext, label: &str, source: &str, entry: &str, constants: &[(&str, f64)]) -> wgpu::ComputePipeline {
-    let module = ctx.device.create_shader_module(wgpu::ShaderModuleDescriptor {
-        label: Some(label),
-        source: wgpu::ShaderSource::Wgsl(source.into()),
-    });
+    let module = ctx
+        .device
+        .create_shader_module(wgpu::ShaderModuleDescriptor { label: Some(label), source: wgpu::ShaderSource::Wgsl(source.into()) });
     ctx.device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
         label: Some(label),
         layout: None,
@@ -351,7 +350,13 @@ pub fn inside_mask(config: &ProjectorConfig) -> Result<Vec<u32>, GpuError> {
 
 /// A plain 2-D texture (one mip level, one sample) of `w × h` texels: the
 /// one descriptor the projector and the renderer share.
-pub fn texture_2d(device: &wgpu::Device, label: &str, (w, h): (u32, u32), format: wgpu::TextureFormat, usage: wgpu::TextureUsages) -> wgpu::Texture {
+pub fn texture_2d(
+    device: &wgpu::Device,
+    label: &str,
+    (w, h): (u32, u32),
+    format: wgpu::TextureFormat,
+    usage: wgpu::TextureUsages,
+) -> wgpu::Texture {
     device.create_texture(&wgpu::TextureDescriptor {
         label: Some(label),
         size: wgpu::Extent3d { width: w, height: h, depth_or_array_layers: 1 },
@@ -380,7 +385,10 @@ impl GpuProjector {
             return Err(GpuError::TooLarge(format!("{} frame slots: 1 ..= {MAX_SLOTS} are supported", config.slots)));
         }
         if config.width * config.height * 16 > limits_storage(ctx) {
-            return Err(GpuError::TooLarge(format!("a {}x{} frame's sample table exceeds the storage-buffer limit", config.width, config.height)));
+            return Err(GpuError::TooLarge(format!(
+                "a {}x{} frame's sample table exceeds the storage-buffer limit",
+                config.width, config.height
+            )));
         }
         let mapping = MappingUniform::new(&config.spec, config.width, config.height, &config.frame)?;
         let frame_format = config.upload.texture_format(&ctx.caps)?;
@@ -464,8 +472,7 @@ impl GpuProjector {
             usage: storage,
             mapped_at_creation: false,
         });
-        let project_pipeline =
-            pipeline(ctx, "sh project", &project_module(), "project_partial", &[("ORDER", config.order as f64)]);
+        let project_pipeline = pipeline(ctx, "sh project", &project_module(), "project_partial", &[("ORDER", config.order as f64)]);
         let rparams = ReduceParams { num_groups: num_groups as u32, _pad: [0; 3] };
         let rparams_buf = buffer_init(ctx, "reduce params", bytemuck::bytes_of(&rparams), u);
         let reduce_pipeline = pipeline(ctx, "sh reduce", REDUCE_WGSL, "reduce_partials", &[]);
@@ -643,7 +650,8 @@ impl GpuProjector {
             wait_mapped(ctx, m, "frame upload")?;
         }
         {
-            let mut view = s.upload.slice(..).get_mapped_range_mut().map_err(|e| ctx.health().device_error(format!("upload buffer: {e}")))?;
+            let mut view =
+                s.upload.slice(..).get_mapped_range_mut().map_err(|e| ctx.health().device_error(format!("upload buffer: {e}")))?;
             let mut rest = view.slice(..);
             let mut rows = Vec::with_capacity(h);
             for _ in 0..h {
@@ -674,7 +682,12 @@ impl GpuProjector {
                 buffer: &s.upload,
                 layout: wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(padded as u32), rows_per_image: Some(h as u32) },
             },
-            wgpu::TexelCopyTextureInfo { texture: &s.texture, mip_level: 0, origin: wgpu::Origin3d::ZERO, aspect: wgpu::TextureAspect::All },
+            wgpu::TexelCopyTextureInfo {
+                texture: &s.texture,
+                mip_level: 0,
+                origin: wgpu::Origin3d::ZERO,
+                aspect: wgpu::TextureAspect::All,
+            },
             wgpu::Extent3d { width: w as u32, height: h as u32, depth_or_array_layers: 1 },
         );
         let submission = ctx.queue.submit([enc.finish()]);

@@ -80,13 +80,21 @@ impl PassTimer {
     /// submission's passes go untimed).
     pub fn compute_writes(&mut self, k: usize) -> Option<wgpu::ComputePassTimestampWrites<'_>> {
         let (b, e) = self.mark(k)?;
-        Some(wgpu::ComputePassTimestampWrites { query_set: &self.query_set, beginning_of_pass_write_index: Some(b), end_of_pass_write_index: Some(e) })
+        Some(wgpu::ComputePassTimestampWrites {
+            query_set: &self.query_set,
+            beginning_of_pass_write_index: Some(b),
+            end_of_pass_write_index: Some(e),
+        })
     }
 
     /// The timestamp writes of a render pass timed as pass `k`.
     pub fn render_writes(&mut self, k: usize) -> Option<wgpu::RenderPassTimestampWrites<'_>> {
         let (b, e) = self.mark(k)?;
-        Some(wgpu::RenderPassTimestampWrites { query_set: &self.query_set, beginning_of_pass_write_index: Some(b), end_of_pass_write_index: Some(e) })
+        Some(wgpu::RenderPassTimestampWrites {
+            query_set: &self.query_set,
+            beginning_of_pass_write_index: Some(b),
+            end_of_pass_write_index: Some(e),
+        })
     }
 
     fn mark(&mut self, k: usize) -> Option<(u32, u32)> {

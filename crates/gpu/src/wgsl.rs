@@ -84,9 +84,6 @@ pub fn all_modules() -> Vec<(&'static str, String)> {
         ("project.wgsl (with the SH constants)", project_module()),
         ("reduce.wgsl", REDUCE_WGSL.to_string()),
         ("downsample.wgsl", DOWNSAMPLE_WGSL.to_string()),
-        (
-            "downsample.wgsl (rgba16float output)",
-            downsample_module(wgpu::TextureFormat::Rgba16Float).expect("a supported format"),
-        ),
+        ("downsample.wgsl (rgba16float output)", downsample_module(wgpu::TextureFormat::Rgba16Float).expect("a supported format")),
     ]
 }

@@ -135,8 +135,10 @@ fn adapter_facts_and_formats() {
             (ctx.caps.require_sampled(true).unwrap(), wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST),
         ];
         for (format, usage) in usages {
-            ctx.scoped("a texture in a chosen format", || Ok::<_, GpuError>(probelight_gpu::texture_2d(&ctx.device, "t", (4, 4), format, usage)))
-                .unwrap();
+            ctx.scoped("a texture in a chosen format", || {
+                Ok::<_, GpuError>(probelight_gpu::texture_2d(&ctx.device, "t", (4, 4), format, usage))
+            })
+            .unwrap();
         }
     }
 }

@@ -103,7 +103,13 @@ fn cases() -> Vec<Case> {
             seams: [0.0, 1e-4, 48.0, 96.0 - 1e-3, 96.0].iter().flat_map(|&u| [0.0, 0.01, 24.0, 47.99, 48.0].map(|v| (u, v))).collect(),
         },
         Case { name: "equirect tilted", spec: MappingSpec::new(MappingKind::Equirect), size: (64, 32), frame: tilted(), seams: vec![] },
-        Case { name: "equirect openexr", spec: MappingSpec::new(MappingKind::Equirect), size: (64, 32), frame: Frame::OpenExr, seams: vec![] },
+        Case {
+            name: "equirect openexr",
+            spec: MappingSpec::new(MappingKind::Equirect),
+            size: (64, 32),
+            frame: Frame::OpenExr,
+            seams: vec![],
+        },
         Case {
             name: "mirror-ball",
             spec: MappingSpec::new(MappingKind::MirrorBall),
@@ -132,9 +138,27 @@ fn cases() -> Vec<Case> {
             frame: tilted(),
             seams: rim(ball),
         },
-        Case { name: "cube-cross h", spec: MappingSpec::new(MappingKind::CubeCross), size: (64, 48), frame: Frame::Default, seams: grid_lines(64, 48, 16) },
-        Case { name: "cube-cross v tilted", spec: MappingSpec::new(MappingKind::CubeCross), size: (48, 64), frame: tilted(), seams: grid_lines(48, 64, 16) },
-        Case { name: "cube-strip", spec: MappingSpec::new(MappingKind::CubeStrip), size: (16, 96), frame: Frame::Default, seams: grid_lines(16, 96, 16) },
+        Case {
+            name: "cube-cross h",
+            spec: MappingSpec::new(MappingKind::CubeCross),
+            size: (64, 48),
+            frame: Frame::Default,
+            seams: grid_lines(64, 48, 16),
+        },
+        Case {
+            name: "cube-cross v tilted",
+            spec: MappingSpec::new(MappingKind::CubeCross),
+            size: (48, 64),
+            frame: tilted(),
+            seams: grid_lines(48, 64, 16),
+        },
+        Case {
+            name: "cube-strip",
+            spec: MappingSpec::new(MappingKind::CubeStrip),
+            size: (16, 96),
+            frame: Frame::Default,
+            seams: grid_lines(16, 96, 16),
+        },
     ]
 }
 
@@ -146,13 +170,30 @@ fn directions(frame: &Frame) -> Vec<[f64; 3]> {
     let s = std::f64::consts::FRAC_1_SQRT_2;
     let t = 1.0 / 3f64.sqrt();
     let mut probe = vec![
-        [1.0, 0.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0], [0.0, 0.0, -1.0],
-        [s, s, 0.0], [s, -s, 0.0], [0.0, s, s], [0.0, -s, -s], [s, 0.0, s], [-s, 0.0, s],
-        [t, t, t], [-t, t, -t], [t, -t, -t],
+        [1.0, 0.0, 0.0],
+        [-1.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0],
+        [0.0, -1.0, 0.0],
+        [0.0, 0.0, 1.0],
+        [0.0, 0.0, -1.0],
+        [s, s, 0.0],
+        [s, -s, 0.0],
+        [0.0, s, s],
+        [0.0, -s, -s],
+        [s, 0.0, s],
+        [-s, 0.0, s],
+        [t, t, t],
+        [-t, t, -t],
+        [t, -t, -t],
         // just off the lat-long seam (+Z) on both sides, and near the poles
-        [1e-6, 0.0, 1.0], [-1e-6, 0.0, 1.0], [0.0, 1.0, 1e-4], [1e-4, -1.0, 0.0],
+        [1e-6, 0.0, 1.0],
+        [-1e-6, 0.0, 1.0],
+        [0.0, 1.0, 1e-4],
+        [1e-4, -1.0, 0.0],
         // near the ball's rim direction (-Z) and the angular map's (+Z)
-        [1e-3, 0.0, -1.0], [0.0, -1e-3, -1.0], [1e-3, 1e-3, 1.0],
+        [1e-3, 0.0, -1.0],
+        [0.0, -1e-3, -1.0],
+        [1e-3, 1e-3, 1.0],
     ];
     for p in &mut probe {
         let n = (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();

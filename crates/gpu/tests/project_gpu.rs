@@ -79,13 +79,7 @@ fn check(ctx: &GpuContext, name: &str, config: ProjectorConfig, image: &HdrImage
     let cpu = reference(&config, &as_uploaded(&p, image));
     let e = max_rel_err(sh.coeffs(), &cpu);
     let tol = tolerance(&p, config.order);
-    assert!(
-        e <= tol,
-        "{} {name} order {} K={}: max |gpu - cpu| = {e:e} of L00 > {tol:e}",
-        ctx.describe(),
-        config.order,
-        config.downsample
-    );
+    assert!(e <= tol, "{} {name} order {} K={}: max |gpu - cpu| = {e:e} of L00 > {tol:e}", ctx.describe(), config.order, config.downsample);
     e
 }
 

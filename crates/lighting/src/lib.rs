@@ -60,9 +60,7 @@ use probelight_gpu::{GpuContext, GpuProjector, ProjectorConfig, UploadFormat};
 use probelight_probe::downsample::{downsample, output_size};
 use probelight_probe::mapping::{Frame, MappingSpec};
 use probelight_probe::HdrImage;
-use probelight_project::stage::{
-    resampled_mapping, DownsampleMode, ProjectionConfig, ProjectionStage,
-};
+use probelight_project::stage::{resampled_mapping, DownsampleMode, ProjectionConfig, ProjectionStage};
 use probelight_sh::{RadianceSh, Window};
 use probelight_temporal::{ChangeDetector, FilterSpec, TemporalFilter};
 
@@ -91,9 +89,7 @@ pub enum LightingError {
     #[error("GPU projection needs a GPU adapter, and none is open: project on the CPU instead")]
     NoGpu,
     /// The mapping cannot be guessed from the frame size.
-    #[error(
-        "cannot guess the mapping of a {0}x{1} probe from its aspect: give the mapping explicitly"
-    )]
+    #[error("cannot guess the mapping of a {0}x{1} probe from its aspect: give the mapping explicitly")]
     UnknownMapping(usize, usize),
     /// A frame whose size differs from the one the stage was built for.
     #[error("the frame is {}x{}, but the sequence started with {}x{} frames: all frames must share one size", got.0, got.1, expected.0, expected.1)]
@@ -187,11 +183,7 @@ pub struct GpuOptions {
 
 impl Default for GpuOptions {
     fn default() -> Self {
-        GpuOptions {
-            upload: UploadFormat::F32,
-            slots: 1,
-            timing: false,
-        }
+        GpuOptions { upload: UploadFormat::F32, slots: 1, timing: false }
     }
 }
 
@@ -247,9 +239,7 @@ impl LightingConfig {
         self.downsample_mode.check_factor(self.downsample)?;
         if let Some(th) = self.skip_threshold {
             if !(th.is_finite() && th >= 0.0) {
-                return Err(LightingError::BadSetting(format!(
-                    "the skip threshold {th} must be a finite number >= 0"
-                )));
+                return Err(LightingError::BadSetting(format!("the skip threshold {th} must be a finite number >= 0")));
             }
         }
         Ok(())
@@ -257,16 +247,12 @@ impl LightingConfig {
 
     /// The mapping of `width × height` frames: the configured one, or the
     /// one their aspect suggests.
-    pub fn resolve_mapping(
-        &self,
-        width: usize,
-        height: usize,
-    ) -> Result<MappingSpec, LightingError> {
+    pub fn resolve_mapping(&self, width: usize, height: usize) -> Result<MappingSpec, LightingError> {
         match self.mapping {
             Some(m) => Ok(m),
-            None => probelight_probe::mapping::guess(width, height)
-                .map(MappingSpec::new)
-                .ok_or(LightingError::UnknownMapping(width, height)),
+            None => {
+                probelight_probe::mapping::guess(width, height).map(MappingSpec::new).ok_or(LightingError::UnknownMapping(width, height))
+            }
         }
     }
 }
@@ -342,10 +328,7 @@ pub struct Rebuilt {
 
 enum Projection {
     Cpu(Box<ProjectionStage>),
-    Gpu {
-        ctx: Arc<GpuContext>,
-        projector: Box<GpuProjector>,
-    },
+    Gpu { ctx: Arc<GpuContext>, projector: Box<GpuProjector> },
 }
 
 /// The change detector and how its thumbnail is made.
@@ -371,11 +354,7 @@ pub struct LightingStage {
 
 impl std::fmt::Debug for LightingStage {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("LightingStage")
-            .field("config", &self.config)
-            .field("size", &self.size)
-            .field("backend", &self.backend())
-            .finish()
+        f.debug_struct("LightingStage").field("config", &self.config).field("size", &self.size).field("backend", &self.backend()).finish()
     }
 }
 
@@ -387,11 +366,7 @@ impl LightingStage {
     /// A stage for `width × height` frames; `gpu` is the open GPU context,
     /// if any (needed by [`Backend::Gpu`]; [`Backend::Auto`] uses it on a
     /// hardware adapter).
-    pub fn new(
-        config: LightingConfig,
-        (width, height): (usize, usize),
-        gpu: Option<Arc<GpuContext>>,
-    ) -> Result<Self, LightingError> {
+    pub fn new(config: LightingConfig, (width, height): (usize, usize), gpu: Option<Arc<GpuContext>>) -> Result<Self, LightingError> {
         config.check()?;
         let spec = config.resolve_mapping(width, height)?;
         // the CPU's rules decide whether the mapping fits the frames
@@ -399,16 +374,7 @@ impl LightingStage {
         let projection = build_projection(&config, spec, (width, height), gpu.as_ref())?;
         let detector = build_detector(&config, spec, (width, height), &projection)?;
         let filter = config.filter.streaming_or_passthrough()?;
-        Ok(LightingStage {
-            config,
-            size: (width, height),
-            spec,
-            gpu,
-            projection,
-            filter,
-            detector,
-            last: None,
-        })
+        Ok(LightingStage { config, size: (width, height), spec, gpu, projection, filter, detector, last: None })
     }
 
     /// The applied configuration.
@@ -469,18 +435,7 @@ impl LightingStage {
     pub fn reconfigure(&mut self, new: LightingConfig) -> Result<Rebuilt, LightingError> {
         new.check()?;
         let old = &self.config;
-        let key = |c: &LightingConfig| {
-            (
-                c.mapping,
-                c.frame,
-                c.order,
-                c.downsample,
-                c.downsample_mode,
-                c.backend,
-                c.gpu.upload,
-                c.gpu.slots,
-            )
-        };
+        let key = |c: &LightingConfig| (c.mapping, c.frame, c.order, c.downsample, c.downsample_mode, c.backend, c.gpu.upload, c.gpu.slots);
         let mut rebuilt = Rebuilt::default();
         if key(&new) != key(old) {
             let spec = new.resolve_mapping(self.size.0, self.size.1)?;
@@ -523,18 +478,10 @@ impl LightingStage {
 
     /// Hands `image` to the projection in frame `slot` (GPU; ignored on the
     /// CPU, which projects at once). Fails on a frame of another size.
-    pub fn submit(
-        &mut self,
-        slot: usize,
-        image: &HdrImage,
-        wait: Wait,
-    ) -> Result<Pending, LightingError> {
+    pub fn submit(&mut self, slot: usize, image: &HdrImage, wait: Wait) -> Result<Pending, LightingError> {
         let got = (image.width, image.height);
         if got != self.size || image.pixels.len() != got.0 * got.1 {
-            return Err(LightingError::FrameSize {
-                expected: self.size,
-                got,
-            });
+            return Err(LightingError::FrameSize { expected: self.size, got });
         }
         let mut t = LightingTimings::default();
         match &mut self.projection {
@@ -567,12 +514,7 @@ impl LightingStage {
                 if !reused {
                     t.project = ms(t2);
                 }
-                Ok(Pending {
-                    slot,
-                    ready: Some(sh),
-                    reused,
-                    timings: t,
-                })
+                Ok(Pending { slot, ready: Some(sh), reused, timings: t })
             }
             Projection::Gpu { ctx, projector } => {
                 let mut reused = false;
@@ -589,12 +531,7 @@ impl LightingStage {
                     projector.upload(ctx, slot, image)?;
                     t.upload = ms(t0);
                     let sh = self.last.clone().expect("checked above");
-                    return Ok(Pending {
-                        slot,
-                        ready: Some(sh),
-                        reused,
-                        timings: t,
-                    });
+                    return Ok(Pending { slot, ready: Some(sh), reused, timings: t });
                 }
                 match wait {
                     Wait::Async => {
@@ -602,12 +539,7 @@ impl LightingStage {
                         projector.upload(ctx, slot, image)?;
                         projector.submit(ctx, slot)?;
                         t.upload = ms(t0);
-                        Ok(Pending {
-                            slot,
-                            ready: None,
-                            reused,
-                            timings: t,
-                        })
+                        Ok(Pending { slot, ready: None, reused, timings: t })
                     }
                     Wait::Stages => {
                         let (sh, st) = projector.project_timed(ctx, slot, image)?;
@@ -615,12 +547,7 @@ impl LightingStage {
                         t.downsample = st.downsample_ms;
                         t.project = st.project_ms + st.readback_ms;
                         self.last = Some(sh.clone());
-                        Ok(Pending {
-                            slot,
-                            ready: Some(sh),
-                            reused,
-                            timings: t,
-                        })
+                        Ok(Pending { slot, ready: Some(sh), reused, timings: t })
                     }
                 }
             }
@@ -641,22 +568,14 @@ impl LightingStage {
                 sh
             }
             (None, Projection::Cpu(_)) => {
-                return Err(LightingError::BadSetting(
-                    "a GPU frame completed after the stage moved to the CPU".into(),
-                ))
+                return Err(LightingError::BadSetting("a GPU frame completed after the stage moved to the CPU".into()))
             }
         };
         let t0 = Instant::now();
         let windowed = self.config.window.apply(&sh);
         let lighting = RadianceSh::from_vec(self.filter.push(t, windowed.coeffs()).to_vec())?;
         timings.filter = ms(t0);
-        Ok(FrameLighting {
-            windowed,
-            lighting,
-            reused: pending.reused,
-            slot: pending.slot,
-            timings,
-        })
+        Ok(FrameLighting { windowed, lighting, reused: pending.reused, slot: pending.slot, timings })
     }
 
     /// Drops a submitted frame (a pipeline skipped it), collecting its GPU
@@ -693,15 +612,8 @@ fn build_projection(
     (width, height): (usize, usize),
     gpu: Option<&Arc<GpuContext>>,
 ) -> Result<Projection, LightingError> {
-    let projection = ProjectionConfig {
-        spec,
-        frame: c.frame,
-        width,
-        height,
-        order: c.order,
-        downsample: c.downsample,
-        mode: c.downsample_mode,
-    };
+    let projection =
+        ProjectionConfig { spec, frame: c.frame, width, height, order: c.order, downsample: c.downsample, mode: c.downsample_mode };
     let (pw, ph) = projection.projected_size();
     if pw < 2 || ph < 1 {
         return Err(LightingError::BadSetting(format!(
@@ -710,9 +622,7 @@ fn build_projection(
         )));
     }
     match c.backend.resolve(gpu.map(|g| g.as_ref()))? {
-        ResolvedBackend::Cpu => Ok(Projection::Cpu(Box::new(ProjectionStage::new(
-            &projection,
-        )?))),
+        ResolvedBackend::Cpu => Ok(Projection::Cpu(Box::new(ProjectionStage::new(&projection)?))),
         ResolvedBackend::Gpu => {
             if c.downsample_mode != DownsampleMode::Area && c.downsample > 1 {
                 return Err(LightingError::BadSetting(
@@ -732,10 +642,7 @@ fn build_projection(
             };
             let mut projector = GpuProjector::new(&ctx, config)?;
             projector.set_timing(&ctx, c.gpu.timing);
-            Ok(Projection::Gpu {
-                ctx,
-                projector: Box::new(projector),
-            })
+            Ok(Projection::Gpu { ctx, projector: Box::new(projector) })
         }
     }
 }

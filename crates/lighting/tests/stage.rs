@@ -5,9 +5,7 @@
 use std::sync::Arc;
 
 use probelight_gpu::UploadFormat;
-use probelight_lighting::{
-    Backend, GpuOptions, LightingConfig, LightingError, LightingStage, ResolvedBackend, Wait,
-};
+use probelight_lighting::{Backend, GpuOptions, LightingConfig, LightingError, LightingStage, ResolvedBackend, Wait};
 use probelight_probe::mapping::{Frame, MappingKind, MappingSpec};
 use probelight_probe::synth::SynthParams;
 use probelight_probe::HdrImage;
@@ -15,37 +13,20 @@ use probelight_project::stage::{ProjectionConfig, ProjectionStage};
 use probelight_sh::{RadianceSh, Window};
 use probelight_temporal::FilterSpec;
 
-fn synth_frames(
-    kind: MappingKind,
-    (w, h): (usize, usize),
-    n: usize,
-) -> (SynthParams, Vec<HdrImage>) {
-    let params = SynthParams {
-        frames: n,
-        supersample: 1,
-        ..SynthParams::default()
-    };
+fn synth_frames(kind: MappingKind, (w, h): (usize, usize), n: usize) -> (SynthParams, Vec<HdrImage>) {
+    let params = SynthParams { frames: n, supersample: 1, ..SynthParams::default() };
     let mapping = MappingSpec::new(kind).build(w, h, &Frame::Default).unwrap();
-    let frames = (0..n)
-        .map(|k| params.render_frame(mapping.as_ref(), k))
-        .collect();
+    let frames = (0..n).map(|k| params.render_frame(mapping.as_ref(), k)).collect();
     (params, frames)
 }
 
 fn max_rel(a: &RadianceSh, b: &RadianceSh) -> f64 {
     let l00 = b.coeffs()[0].iter().cloned().fold(0.0f64, f64::max);
-    a.coeffs()
-        .iter()
-        .zip(b.coeffs())
-        .flat_map(|(x, y)| (0..3).map(move |c| (x[c] - y[c]).abs() / l00))
-        .fold(0.0, f64::max)
+    a.coeffs().iter().zip(b.coeffs()).flat_map(|(x, y)| (0..3).map(move |c| (x[c] - y[c]).abs() / l00)).fold(0.0, f64::max)
 }
 
 fn cpu(config: LightingConfig) -> LightingConfig {
-    LightingConfig {
-        backend: Backend::Cpu,
-        ..config
-    }
+    LightingConfig { backend: Backend::Cpu, ..config }
 }
 
 /// The stage is exactly its parts in order: the CPU projection stage, the
@@ -63,11 +44,9 @@ fn cpu_stage_is_projection_then_window_then_filter() {
     });
     let mut stage = LightingStage::new(config, (64, 64), None).unwrap();
     assert_eq!(stage.backend(), ResolvedBackend::Cpu);
-    let mut projection = ProjectionStage::new(&ProjectionConfig {
-        downsample: 2,
-        ..ProjectionConfig::new(MappingKind::MirrorBall.into(), 64, 64, 3)
-    })
-    .unwrap();
+    let mut projection =
+        ProjectionStage::new(&ProjectionConfig { downsample: 2, ..ProjectionConfig::new(MappingKind::MirrorBall.into(), 64, 64, 3) })
+            .unwrap();
     let mut filter = FilterSpec::Ema { tau: 0.1 }.streaming().unwrap();
     for (k, f) in frames.iter().enumerate() {
         let t = k as f64 / 30.0;
@@ -87,23 +66,11 @@ fn cpu_stage_is_projection_then_window_then_filter() {
 /// is off by ~1e-3 of L00 at order 4.
 #[test]
 fn synthetic_lighting_matches_the_analytic_reference() {
-    let params = SynthParams {
-        frames: 3,
-        supersample: 4,
-        ..SynthParams::default()
-    };
-    let mapping = MappingSpec::new(MappingKind::Equirect)
-        .build(256, 128, &Frame::Default)
-        .unwrap();
-    let frames: Vec<HdrImage> = (0..3)
-        .map(|k| params.render_frame(mapping.as_ref(), k))
-        .collect();
+    let params = SynthParams { frames: 3, supersample: 4, ..SynthParams::default() };
+    let mapping = MappingSpec::new(MappingKind::Equirect).build(256, 128, &Frame::Default).unwrap();
+    let frames: Vec<HdrImage> = (0..3).map(|k| params.render_frame(mapping.as_ref(), k)).collect();
     let mut stage = LightingStage::new(cpu(LightingConfig::default()), (256, 128), None).unwrap();
-    assert_eq!(
-        stage.mapping().kind,
-        MappingKind::Equirect,
-        "guessed from the 2:1 aspect"
-    );
+    assert_eq!(stage.mapping().kind, MappingKind::Equirect, "guessed from the 2:1 aspect");
     for (k, f) in frames.iter().enumerate() {
         let got = stage.process(f, params.frame_time(k)).unwrap();
         let reference = params.reference_coefficients(4, params.frame_time(k));
@@ -116,10 +83,7 @@ fn synthetic_lighting_matches_the_analytic_reference() {
 #[test]
 fn offline_filters_pass_through() {
     let (_, frames) = synth_frames(MappingKind::Equirect, (64, 32), 2);
-    let config = cpu(LightingConfig {
-        filter: FilterSpec::Gaussian { sigma: 0.1 },
-        ..LightingConfig::default()
-    });
+    let config = cpu(LightingConfig { filter: FilterSpec::Gaussian { sigma: 0.1 }, ..LightingConfig::default() });
     let mut stage = LightingStage::new(config, (64, 32), None).unwrap();
     for f in &frames {
         let out = stage.process(f, 0.0).unwrap();
@@ -132,10 +96,7 @@ fn offline_filters_pass_through() {
 #[test]
 fn change_detector_reuses_unchanged_frames() {
     let (_, frames) = synth_frames(MappingKind::Equirect, (128, 64), 60);
-    let config = cpu(LightingConfig {
-        skip_threshold: Some(1e-3),
-        ..LightingConfig::default()
-    });
+    let config = cpu(LightingConfig { skip_threshold: Some(1e-3), ..LightingConfig::default() });
     let mut stage = LightingStage::new(config, (128, 64), None).unwrap();
     let a = stage.process(&frames[0], 0.0).unwrap();
     assert!(!a.reused, "the first frame is projected");
@@ -153,29 +114,11 @@ fn reconfigure_rebuilds_only_what_depends_on_the_change() {
     let (_, frames) = synth_frames(MappingKind::Equirect, (64, 32), 1);
     let base = cpu(LightingConfig::default());
     let mut stage = LightingStage::new(base.clone(), (64, 32), None).unwrap();
-    let r = stage
-        .reconfigure(LightingConfig {
-            window: Window::Lanczos,
-            ..base.clone()
-        })
-        .unwrap();
+    let r = stage.reconfigure(LightingConfig { window: Window::Lanczos, ..base.clone() }).unwrap();
     assert!(!r.projector && !r.filter);
-    let r = stage
-        .reconfigure(LightingConfig {
-            window: Window::Lanczos,
-            filter: FilterSpec::Linear,
-            ..base.clone()
-        })
-        .unwrap();
+    let r = stage.reconfigure(LightingConfig { window: Window::Lanczos, filter: FilterSpec::Linear, ..base.clone() }).unwrap();
     assert!(!r.projector && r.filter);
-    let r = stage
-        .reconfigure(LightingConfig {
-            order: 3,
-            filter: FilterSpec::Linear,
-            window: Window::Lanczos,
-            ..base
-        })
-        .unwrap();
+    let r = stage.reconfigure(LightingConfig { order: 3, filter: FilterSpec::Linear, window: Window::Lanczos, ..base }).unwrap();
     assert!(r.projector && !r.filter);
     assert_eq!(stage.process(&frames[0], 0.0).unwrap().lighting.order(), 3);
 }
@@ -183,44 +126,17 @@ fn reconfigure_rebuilds_only_what_depends_on_the_change() {
 #[test]
 fn bad_settings_and_frames_are_errors() {
     let ok = cpu(LightingConfig::default());
-    let e = LightingStage::new(
-        LightingConfig {
-            order: 0,
-            ..ok.clone()
-        },
-        (64, 32),
-        None,
-    )
-    .unwrap_err();
+    let e = LightingStage::new(LightingConfig { order: 0, ..ok.clone() }, (64, 32), None).unwrap_err();
     assert!(e.to_string().contains("order"), "{e}");
-    let e = LightingStage::new(
-        LightingConfig {
-            skip_threshold: Some(f64::NAN),
-            ..ok.clone()
-        },
-        (64, 32),
-        None,
-    )
-    .unwrap_err();
+    let e = LightingStage::new(LightingConfig { skip_threshold: Some(f64::NAN), ..ok.clone() }, (64, 32), None).unwrap_err();
     assert!(e.to_string().contains("skip threshold"), "{e}");
     let e = LightingStage::new(ok.clone(), (100, 37), None).unwrap_err();
     assert!(matches!(e, LightingError::UnknownMapping(100, 37)), "{e}");
-    let e = LightingStage::new(
-        LightingConfig {
-            backend: Backend::Gpu,
-            ..ok.clone()
-        },
-        (64, 32),
-        None,
-    )
-    .unwrap_err();
+    let e = LightingStage::new(LightingConfig { backend: Backend::Gpu, ..ok.clone() }, (64, 32), None).unwrap_err();
     assert!(matches!(e, LightingError::NoGpu), "{e}");
     let mut stage = LightingStage::new(ok, (64, 32), None).unwrap();
     let e = stage.process(&HdrImage::new(32, 16), 0.0).unwrap_err();
-    assert!(
-        e.to_string().contains("32x16") && e.to_string().contains("64x32"),
-        "{e}"
-    );
+    assert!(e.to_string().contains("32x16") && e.to_string().contains("64x32"), "{e}");
 }
 
 /// `Auto` never picks the GPU without a context.
@@ -250,33 +166,17 @@ fn gpu_stage_matches_cpu_stage() {
             downsample: 2,
             window: Window::Hanning,
             filter: FilterSpec::Ema { tau: 0.05 },
-            gpu: GpuOptions {
-                upload,
-                slots: 2,
-                timing: false,
-            },
+            gpu: GpuOptions { upload, slots: 2, timing: false },
             ..LightingConfig::default()
         };
         let mut c = LightingStage::new(cpu(base.clone()), (96, 96), None).unwrap();
-        let mut g = LightingStage::new(
-            LightingConfig {
-                backend: Backend::Gpu,
-                ..base.clone()
-            },
-            (96, 96),
-            Some(Arc::clone(&ctx)),
-        )
-        .unwrap();
+        let mut g = LightingStage::new(LightingConfig { backend: Backend::Gpu, ..base.clone() }, (96, 96), Some(Arc::clone(&ctx))).unwrap();
         assert_eq!(g.backend(), ResolvedBackend::Gpu);
         // two frames in flight at once, completed in order
         let mut pending = Some(g.submit(0, &frames[0], Wait::Async).unwrap());
         for (k, f) in frames.iter().enumerate() {
-            let next = frames
-                .get(k + 1)
-                .map(|n| g.submit((k + 1) % 2, n, Wait::Async).unwrap());
-            let got = g
-                .complete(pending.take().unwrap(), k as f64 / 30.0)
-                .unwrap();
+            let next = frames.get(k + 1).map(|n| g.submit((k + 1) % 2, n, Wait::Async).unwrap());
+            let got = g.complete(pending.take().unwrap(), k as f64 / 30.0).unwrap();
             assert_eq!(got.slot, k % 2);
             let want = c.process(f, k as f64 / 30.0).unwrap();
             let e = max_rel(&got.lighting, &want.lighting);
@@ -284,19 +184,10 @@ fn gpu_stage_matches_cpu_stage() {
             pending = next;
         }
         // serial, timed submission gives the same as asynchronous
-        let mut s = LightingStage::new(
-            LightingConfig {
-                backend: Backend::Gpu,
-                ..base
-            },
-            (96, 96),
-            Some(Arc::clone(&ctx)),
-        )
-        .unwrap();
+        let mut s = LightingStage::new(LightingConfig { backend: Backend::Gpu, ..base }, (96, 96), Some(Arc::clone(&ctx))).unwrap();
         let p = s.submit(0, &frames[0], Wait::Stages).unwrap();
         let a = s.complete(p, 0.0).unwrap();
-        let mut s2 =
-            LightingStage::new(g.config().clone(), (96, 96), Some(Arc::clone(&ctx))).unwrap();
+        let mut s2 = LightingStage::new(g.config().clone(), (96, 96), Some(Arc::clone(&ctx))).unwrap();
         let b = s2.process(&frames[0], 0.0).unwrap();
         assert_eq!(a.lighting.coeffs(), b.lighting.coeffs());
     }
@@ -310,22 +201,12 @@ fn gpu_change_detector_reuses_unchanged_frames() {
         return;
     };
     let (_, frames) = synth_frames(MappingKind::Equirect, (128, 64), 60);
-    let config = LightingConfig {
-        backend: Backend::Gpu,
-        skip_threshold: Some(1e-3),
-        ..LightingConfig::default()
-    };
+    let config = LightingConfig { backend: Backend::Gpu, skip_threshold: Some(1e-3), ..LightingConfig::default() };
     let mut stage = LightingStage::new(config, (128, 64), Some(Arc::new(ctx))).unwrap();
     let a = stage.process(&frames[0], 0.0).unwrap();
     let b = stage.process(&frames[0], 0.1).unwrap();
     let c = stage.process(&frames[59], 0.2).unwrap();
-    assert!(
-        !a.reused && b.reused && !c.reused,
-        "{} {} {}",
-        a.reused,
-        b.reused,
-        c.reused
-    );
+    assert!(!a.reused && b.reused && !c.reused, "{} {} {}", a.reused, b.reused, c.reused);
     assert_eq!(a.lighting.coeffs(), b.lighting.coeffs());
 }
 
@@ -336,12 +217,7 @@ fn auto_on_a_software_adapter_projects_on_the_cpu() {
         return;
     };
     let software = probelight_lighting::is_software(&ctx);
-    let stage =
-        LightingStage::new(LightingConfig::default(), (64, 32), Some(Arc::new(ctx))).unwrap();
-    let want = if software {
-        ResolvedBackend::Cpu
-    } else {
-        ResolvedBackend::Gpu
-    };
+    let stage = LightingStage::new(LightingConfig::default(), (64, 32), Some(Arc::new(ctx))).unwrap();
+    let want = if software { ResolvedBackend::Cpu } else { ResolvedBackend::Gpu };
     assert_eq!(stage.backend(), want);
 }

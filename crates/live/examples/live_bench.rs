@@ -40,11 +40,14 @@ use std::path::PathBuf;
 use std::sync::Arc;
 
 use probelight_live::lighting::GpuOptions;
-use probelight_live::{Backend as ProjectionBackend, LightingConfig, LivePipeline, LiveSettings, LiveSource, Pacing, PipelineParts, RenderSize, Scheduling, SourceSpec, StageTimings, UploadFormat};
-use probelight_probe::HdrImage;
+use probelight_live::{
+    Backend as ProjectionBackend, LightingConfig, LivePipeline, LiveSettings, LiveSource, Pacing, PipelineParts, RenderSize, Scheduling,
+    SourceSpec, StageTimings, UploadFormat,
+};
 use probelight_probe::io::exr::{ExrWriteOptions, WriteCompression, WriteSample};
 use probelight_probe::mapping::{BallCircle, Frame, MappingKind, MappingSpec};
 use probelight_probe::synth::SynthParams;
+use probelight_probe::HdrImage;
 use probelight_render::CameraSpec;
 use probelight_transfer::{Backend, BakeOptions, GroundPlane, Mesh, Progress, PrtScene, Scene};
 
@@ -138,7 +141,8 @@ fn bunny_scene(a: &Args) -> Result<PrtScene> {
     }
     let mesh_path = match &a.mesh {
         Some(m) => m.clone(),
-        None => probelight_testkit::data_file("meshes/stanford_bunny/bun_zipper.ply").ok_or("no --prt or --mesh, and the shared bunny is absent")?,
+        None => probelight_testkit::data_file("meshes/stanford_bunny/bun_zipper.ply")
+            .ok_or("no --prt or --mesh, and the shared bunny is absent")?,
     };
     let cache = std::env::temp_dir().join("probelight-live-bench-bunny-shadowed-o4.prt");
     if a.mesh.is_none() {
@@ -231,7 +235,14 @@ fn main() -> Result<()> {
             };
             let settings = LiveSettings { lighting, scheduling, ..LiveSettings::default() };
             let size = RenderSize { width: a.size.0, height: a.size.1, supersample: 1 };
-            let parts = PipelineParts { gpu: Some(Arc::clone(&ctx)), scenes: vec![scene.clone()], source, settings, pacing: Pacing::EveryFrame, size };
+            let parts = PipelineParts {
+                gpu: Some(Arc::clone(&ctx)),
+                scenes: vec![scene.clone()],
+                source,
+                settings,
+                pacing: Pacing::EveryFrame,
+                size,
+            };
             let mut p = LivePipeline::new(parts)?;
             p.pacer_mut().set_looping(distinct < n);
             let camera = p.camera(&CameraSpec::default());

@@ -29,19 +29,19 @@ pub mod pacer;
 pub mod pipeline;
 
 pub use pacer::{Pacer, Pacing, Tick};
+pub use pipeline::{LivePipeline, LiveSettings, PipelineParts, Rebuilds, RenderSize, Scheduling, StageTimings, StepOutcome};
 /// The GPU crate the pipeline runs on (re-exported so front ends need one dependency).
 pub use probelight_gpu as gpu;
-/// The probe crate (re-exported: frame sources, mappings, errors).
-pub use probelight_probe as probe;
-/// The renderer crate (re-exported: cameras, backdrops, tone curves).
-pub use probelight_render as render;
-pub use pipeline::{LivePipeline, LiveSettings, PipelineParts, Rebuilds, RenderSize, Scheduling, StageTimings, StepOutcome};
+pub use probelight_gpu::UploadFormat;
 /// The lighting stage the pipeline runs (re-exported: its configuration is part of [`LiveSettings`]).
 pub use probelight_lighting as lighting;
 pub use probelight_lighting::{Backend, LightingConfig};
-pub use probelight_gpu::UploadFormat;
+/// The probe crate (re-exported: frame sources, mappings, errors).
+pub use probelight_probe as probe;
 /// The frame source (the probe crate's; `LiveSource` is its former name here).
 pub use probelight_probe::source::{FrameSource, FrameSource as LiveSource, SourceFrame, SourceSpec};
+/// The renderer crate (re-exported: cameras, backdrops, tone curves).
+pub use probelight_render as render;
 
 use std::path::PathBuf;
 

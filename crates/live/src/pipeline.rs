@@ -69,8 +69,8 @@ use probelight_sh::RadianceSh;
 use probelight_transfer::PrtScene;
 
 use crate::pacer::{Pacer, Pacing, Tick};
-use crate::{LiveSource, SourceFrame};
 use crate::LiveError;
+use crate::{LiveSource, SourceFrame};
 
 /// The settings a user changes while the pipeline runs.
 #[derive(Debug, Clone, PartialEq)]
@@ -578,7 +578,14 @@ impl LivePipeline {
         } else if self.relight {
             if let Some(c) = self.current.take() {
                 let slot = c.slot.min(self.stage.slots() - 1);
-                let frame = SourceFrame { index: c.index, name: String::new(), image: c.image, stats: Default::default(), decode_ms: 0.0, wait_ms: 0.0 };
+                let frame = SourceFrame {
+                    index: c.index,
+                    name: String::new(),
+                    image: c.image,
+                    stats: Default::default(),
+                    decode_ms: 0.0,
+                    wait_ms: 0.0,
+                };
                 let f = self.start(frame, slot)?;
                 self.finish(f)?;
                 lit = true;
@@ -755,8 +762,13 @@ fn check(s: &LiveSettings, scenes: usize) -> Result<(), LiveError> {
 }
 
 fn build_draw(ctx: Option<&GpuContext>, scene: &PrtScene, s: &LiveSettings, size: RenderSize) -> Result<Draw, LiveError> {
-    let settings =
-        RenderSettings { width: size.width, height: size.height, supersample: size.supersample, specular: s.specular, backdrop: s.backdrop };
+    let settings = RenderSettings {
+        width: size.width,
+        height: size.height,
+        supersample: size.supersample,
+        specular: s.specular,
+        backdrop: s.backdrop,
+    };
     Ok(match ctx {
         Some(ctx) => {
             let mut r = Renderer::new(ctx, scene, settings)?;

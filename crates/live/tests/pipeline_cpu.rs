@@ -92,6 +92,7 @@ fn cpu_and_gpu_renderers_draw_the_same_frame() {
     }
     let (c, g) = (&images[0], &images[1]);
     let mean = c.pixels.iter().map(|p| (p[0] + p[1] + p[2]) as f64).sum::<f64>() / (3 * c.pixels.len()) as f64;
-    let diff = c.pixels.iter().zip(&g.pixels).map(|(a, b)| (0..3).map(|k| (a[k] - b[k]).abs() as f64).sum::<f64>()).sum::<f64>() / (3 * c.pixels.len()) as f64;
+    let diff = c.pixels.iter().zip(&g.pixels).map(|(a, b)| (0..3).map(|k| (a[k] - b[k]).abs() as f64).sum::<f64>()).sum::<f64>()
+        / (3 * c.pixels.len()) as f64;
     assert!(diff < 0.01 * mean, "mean |CPU - GPU| = {diff}, mean radiance {mean}");
 }

@@ -10,8 +10,8 @@ use probelight_gpu::test_context;
 use probelight_live::headless::{coverage, render_sequence, OutputSpec, Plates};
 use probelight_live::lighting::GpuOptions;
 use probelight_live::{
-    Backend, LightingConfig, LivePipeline, LiveSettings, LiveSource, Pacing, PipelineParts, Rebuilds as LiveRebuilds, RenderSize, Scheduling,
-    SourceSpec, UploadFormat,
+    Backend, LightingConfig, LivePipeline, LiveSettings, LiveSource, Pacing, PipelineParts, Rebuilds as LiveRebuilds, RenderSize,
+    Scheduling, SourceSpec, UploadFormat,
 };
 use probelight_probe::mapping::{MappingKind, MappingSpec};
 use probelight_probe::synth::SynthParams;
@@ -39,7 +39,14 @@ fn size(width: u32, height: u32) -> RenderSize {
 }
 
 fn pipeline(ctx: &Arc<probelight_gpu::GpuContext>, scenes: Vec<PrtScene>, settings: LiveSettings, frames: usize) -> LivePipeline {
-    let parts = PipelineParts { gpu: Some(Arc::clone(ctx)), scenes, source: synth_source(frames), settings, pacing: Pacing::EveryFrame, size: size(160, 90) };
+    let parts = PipelineParts {
+        gpu: Some(Arc::clone(ctx)),
+        scenes,
+        source: synth_source(frames),
+        settings,
+        pacing: Pacing::EveryFrame,
+        size: size(160, 90),
+    };
     LivePipeline::new(parts).unwrap()
 }
 
@@ -156,7 +163,11 @@ fn settings_changes_rebuild_only_what_depends_on_them() {
     s.specular = 0.5;
     s.backdrop = Backdrop::Transparent;
     p.set_settings(s.clone()).unwrap();
-    assert_eq!(p.rebuilds(), LiveRebuilds { filter: base.filter + 1, projector: base.projector + 1, ..base }, "k_s and the backdrop rebuild nothing");
+    assert_eq!(
+        p.rebuilds(),
+        LiveRebuilds { filter: base.filter + 1, projector: base.projector + 1, ..base },
+        "k_s and the backdrop rebuild nothing"
+    );
     let step = p.step(p.now(), &cam).unwrap();
     assert!(!step.lit && step.rendered, "redrawn, not re-lit");
 
@@ -175,7 +186,10 @@ fn settings_changes_rebuild_only_what_depends_on_them() {
         LiveSettings { lighting: LightingConfig { downsample: 0, ..before.lighting.clone() }, ..before.clone() },
         LiveSettings { transfer: 2, ..before.clone() },
         LiveSettings { specular: -1.0, ..before.clone() },
-        LiveSettings { lighting: LightingConfig { filter: FilterSpec::Gaussian { sigma: 1.0 }, ..before.lighting.clone() }, ..before.clone() },
+        LiveSettings {
+            lighting: LightingConfig { filter: FilterSpec::Gaussian { sigma: 1.0 }, ..before.lighting.clone() },
+            ..before.clone()
+        },
     ] {
         assert!(p.set_settings(bad).is_err());
         assert_eq!(p.settings(), &before);
@@ -266,7 +280,14 @@ fn wrong_size_frame_mid_sequence_names_the_file() {
     for scheduling in [Scheduling::Serial, Scheduling::Overlapped] {
         let source = LiveSource::open(SourceSpec::Files { paths: paths.clone(), fps: 30.0 }).unwrap();
         let settings = LiveSettings { scheduling, ..on_gpu(|l| l.mapping = Some(MappingSpec::new(MappingKind::Equirect))) };
-        let parts = PipelineParts { gpu: Some(Arc::clone(&ctx)), scenes: vec![scene.clone()], source, settings, pacing: Pacing::EveryFrame, size: size(32, 24) };
+        let parts = PipelineParts {
+            gpu: Some(Arc::clone(&ctx)),
+            scenes: vec![scene.clone()],
+            source,
+            settings,
+            pacing: Pacing::EveryFrame,
+            size: size(32, 24),
+        };
         let mut p = LivePipeline::new(parts).unwrap();
         let cam = p.camera(&CameraSpec::default());
         p.step(p.now(), &cam).unwrap();
@@ -323,7 +344,14 @@ fn real_time_overlap_drops_skipped_frames_and_lights_the_due_one() {
     let Some((ctx, scene)) = gpu_and_scene(TransferKind::Unshadowed) else { return };
     let make = |scheduling| {
         let settings = LiveSettings { scheduling, ..on_gpu(|_| {}) };
-        let parts = PipelineParts { gpu: Some(Arc::clone(&ctx)), scenes: vec![scene.clone()], source: synth_source(8), settings, pacing: Pacing::RealTime, size: size(64, 36) };
+        let parts = PipelineParts {
+            gpu: Some(Arc::clone(&ctx)),
+            scenes: vec![scene.clone()],
+            source: synth_source(8),
+            settings,
+            pacing: Pacing::RealTime,
+            size: size(64, 36),
+        };
         LivePipeline::new(parts).unwrap()
     };
     let mut serial = make(Scheduling::Serial);

@@ -48,40 +48,22 @@ pub fn resolve(input: &str) -> Result<Input, ProbeError> {
     let description = input.to_string();
     if input.contains('%') {
         let (paths, skipped) = FramePattern::parse(input)?.resolve()?;
-        return Ok(Input::Files {
-            paths,
-            skipped,
-            description,
-        });
+        return Ok(Input::Files { paths, skipped, description });
     }
     let path = Path::new(input);
-    let paths = if path.is_dir() {
-        list_directory(path)?
-    } else {
-        check_files(vec![path.to_path_buf()])?
-    };
-    Ok(Input::Files {
-        paths,
-        skipped: 0,
-        description,
-    })
+    let paths = if path.is_dir() { list_directory(path)? } else { check_files(vec![path.to_path_buf()])? };
+    Ok(Input::Files { paths, skipped: 0, description })
 }
 
 /// Checks that every path is an existing regular file (and that there is
 /// at least one); returns them unchanged.
 pub fn check_files(paths: Vec<PathBuf>) -> Result<Vec<PathBuf>, ProbeError> {
     if paths.is_empty() {
-        return Err(ProbeError::EmptySequence {
-            what: "file list".into(),
-            why: "no files given".into(),
-        });
+        return Err(ProbeError::EmptySequence { what: "file list".into(), why: "no files given".into() });
     }
     if let Some(p) = paths.iter().find(|p| !p.is_file()) {
         return Err(match std::fs::metadata(p) {
-            Ok(_) => ProbeError::Io {
-                path: p.clone(),
-                source: std::io::Error::other("not a regular file"),
-            },
+            Ok(_) => ProbeError::Io { path: p.clone(), source: std::io::Error::other("not a regular file") },
             Err(e) => ProbeError::io(p, e),
         });
     }
@@ -96,8 +78,7 @@ pub fn list_directory(dir: impl AsRef<Path>) -> Result<Vec<PathBuf>, ProbeError>
         let entry = entry.map_err(|e| ProbeError::io(dir, e))?;
         let name = entry.file_name().to_string_lossy().into_owned();
         let path = entry.path();
-        if !name.starts_with('.') && ImageFormat::from_extension(&path).is_some() && path.is_file()
-        {
+        if !name.starts_with('.') && ImageFormat::from_extension(&path).is_some() && path.is_file() {
             names.push(name);
         }
     }
@@ -125,20 +106,13 @@ pub struct FramePattern {
 impl FramePattern {
     /// Parses a pattern with exactly one `%d` / `%0Nd` / `%Nd` conversion.
     pub fn parse(pattern: &str) -> Result<Self, ProbeError> {
-        let err = |reason: &str| ProbeError::Pattern {
-            pattern: pattern.into(),
-            reason: reason.into(),
-        };
+        let err = |reason: &str| ProbeError::Pattern { pattern: pattern.into(), reason: reason.into() };
         let mut prefix = String::new();
         let mut suffix = String::new();
         let mut conv: Option<(usize, bool)> = None;
         let mut chars = pattern.chars().peekable();
         while let Some(c) = chars.next() {
-            let out = if conv.is_some() {
-                &mut suffix
-            } else {
-                &mut prefix
-            };
+            let out = if conv.is_some() { &mut suffix } else { &mut prefix };
             if c != '%' {
                 out.push(c);
                 continue;
@@ -160,11 +134,7 @@ impl FramePattern {
                 return Err(err("only %d, %0Nd and %Nd conversions are supported"));
             }
             let zero_pad = spec.starts_with('0');
-            let width = if spec.is_empty() {
-                0
-            } else {
-                spec.parse().map_err(|_| err("bad field width"))?
-            };
+            let width = if spec.is_empty() { 0 } else { spec.parse().map_err(|_| err("bad field width"))? };
             if width > 32 {
                 return Err(err("field width above 32"));
             }
@@ -174,34 +144,20 @@ impl FramePattern {
             return Err(err("no %d conversion for the frame number"));
         };
         if suffix.contains('/') || suffix.contains(std::path::MAIN_SEPARATOR) {
-            return Err(err(
-                "the frame number must be in the file name, not in a directory",
-            ));
+            return Err(err("the frame number must be in the file name, not in a directory"));
         }
-        Ok(FramePattern {
-            pattern: pattern.into(),
-            prefix,
-            width,
-            zero_pad,
-            suffix,
-        })
+        Ok(FramePattern { pattern: pattern.into(), prefix, width, zero_pad, suffix })
     }
 
     /// The path of frame `index`.
     pub fn format(&self, index: u64) -> String {
-        let n = if self.zero_pad {
-            format!("{index:0w$}", w = self.width)
-        } else {
-            format!("{index:w$}", w = self.width)
-        };
+        let n = if self.zero_pad { format!("{index:0w$}", w = self.width) } else { format!("{index:w$}", w = self.width) };
         format!("{}{n}{}", self.prefix, self.suffix)
     }
 
     /// The frame index of a path the pattern produces exactly, if any.
     pub fn index_of(&self, path: &str) -> Option<u64> {
-        let mid = path
-            .strip_prefix(&self.prefix)?
-            .strip_suffix(&self.suffix)?;
+        let mid = path.strip_prefix(&self.prefix)?.strip_suffix(&self.suffix)?;
         let digits = mid.trim_start_matches(' ');
         if digits.is_empty() || !digits.bytes().all(|b| b.is_ascii_digit()) || digits.len() > 19 {
             return None;
@@ -217,24 +173,13 @@ impl FramePattern {
             Some(i) => (&self.prefix[..=i], &self.prefix[i + 1..]),
             None => ("", self.prefix.as_str()),
         };
-        let list_dir = if dir.is_empty() {
-            Path::new(".")
-        } else {
-            Path::new(dir)
-        };
-        let file_pattern = FramePattern {
-            prefix: file_prefix.into(),
-            ..self.clone()
-        };
+        let list_dir = if dir.is_empty() { Path::new(".") } else { Path::new(dir) };
+        let file_pattern = FramePattern { prefix: file_prefix.into(), ..self.clone() };
         let mut indices = Vec::new();
         let entries = std::fs::read_dir(list_dir).map_err(|e| ProbeError::io(list_dir, e))?;
         for entry in entries {
             let entry = entry.map_err(|e| ProbeError::io(list_dir, e))?;
-            if let Some(i) = entry
-                .file_name()
-                .to_str()
-                .and_then(|n| file_pattern.index_of(n))
-            {
+            if let Some(i) = entry.file_name().to_str().and_then(|n| file_pattern.index_of(n)) {
                 if entry.path().is_file() {
                     indices.push(i);
                 }
@@ -247,15 +192,8 @@ impl FramePattern {
                 why: format!("no file in {} matches", list_dir.display()),
             });
         };
-        let run = indices
-            .iter()
-            .enumerate()
-            .take_while(|&(k, &i)| i == first + k as u64)
-            .count();
-        let paths = indices[..run]
-            .iter()
-            .map(|&i| PathBuf::from(self.format(i)))
-            .collect();
+        let run = indices.iter().enumerate().take_while(|&(k, &i)| i == first + k as u64).count();
+        let paths = indices[..run].iter().map(|&i| PathBuf::from(self.format(i))).collect();
         Ok((paths, indices.len() - run))
     }
 }

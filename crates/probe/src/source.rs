@@ -159,13 +159,7 @@ impl SourceSpec {
     /// The synthetic sequence as a lat-long of `width × height` in the
     /// default probe frame.
     pub fn synthetic_latlong(params: SynthParams, width: usize, height: usize) -> Self {
-        SourceSpec::Synthetic {
-            params,
-            width,
-            height,
-            mapping: MappingSpec::new(MappingKind::Equirect),
-            frame: Frame::Default,
-        }
+        SourceSpec::Synthetic { params, width, height, mapping: MappingSpec::new(MappingKind::Equirect), frame: Frame::Default }
     }
 }
 
@@ -176,28 +170,13 @@ impl std::fmt::Debug for SourceSpec {
             SourceSpec::Files { paths, fps } => {
                 write!(f, "Files({} files @ {fps} fps)", paths.len())
             }
-            SourceSpec::Synthetic {
-                params,
-                width,
-                height,
-                mapping,
-                ..
-            } => {
-                write!(
-                    f,
-                    "Synthetic({width}x{height} {}, {} frames)",
-                    mapping.kind, params.frames
-                )
+            SourceSpec::Synthetic { params, width, height, mapping, .. } => {
+                write!(f, "Synthetic({width}x{height} {}, {} frames)", mapping.kind, params.frames)
             }
             SourceSpec::Memory { frames, name, .. } => {
                 write!(f, "Memory({name}, {} frames)", frames.len())
             }
-            SourceSpec::Stream {
-                name,
-                width,
-                height,
-                ..
-            } => write!(f, "Stream({name}, {width}x{height})"),
+            SourceSpec::Stream { name, width, height, .. } => write!(f, "Stream({name}, {width}x{height})"),
         }
     }
 }
@@ -226,11 +205,7 @@ trait Loader: Send + 'static {
     /// its name and sanitise counts. A sequential loader is asked for
     /// `0, 1, 2, …` in order and answers `None` past its end; a seekable one
     /// is asked only for indices below its length.
-    fn load(
-        &mut self,
-        index: usize,
-        into: &mut HdrImage,
-    ) -> Option<Result<(String, SanitizeStats), ProbeError>>;
+    fn load(&mut self, index: usize, into: &mut HdrImage) -> Option<Result<(String, SanitizeStats), ProbeError>>;
 }
 
 struct FilesLoader {
@@ -239,17 +214,9 @@ struct FilesLoader {
 }
 
 impl Loader for FilesLoader {
-    fn load(
-        &mut self,
-        index: usize,
-        into: &mut HdrImage,
-    ) -> Option<Result<(String, SanitizeStats), ProbeError>> {
+    fn load(&mut self, index: usize, into: &mut HdrImage) -> Option<Result<(String, SanitizeStats), ProbeError>> {
         let path = self.paths.get(index)?;
-        Some(
-            self.reader
-                .read_sanitized_into(path, into)
-                .map(|s| (path.display().to_string(), s)),
-        )
+        Some(self.reader.read_sanitized_into(path, into).map(|s| (path.display().to_string(), s)))
     }
 }
 
@@ -259,17 +226,10 @@ struct SynthLoader {
 }
 
 impl Loader for SynthLoader {
-    fn load(
-        &mut self,
-        index: usize,
-        into: &mut HdrImage,
-    ) -> Option<Result<(String, SanitizeStats), ProbeError>> {
+    fn load(&mut self, index: usize, into: &mut HdrImage) -> Option<Result<(String, SanitizeStats), ProbeError>> {
         // rendered radiance is finite and non-negative: nothing to sanitise
         *into = self.params.render_frame(self.mapping.as_ref(), index);
-        Some(Ok((
-            format!("synthetic #{index}"),
-            SanitizeStats::default(),
-        )))
+        Some(Ok((format!("synthetic #{index}"), SanitizeStats::default())))
     }
 }
 
@@ -289,21 +249,13 @@ struct ChainLoader {
 }
 
 impl Loader for ChainLoader {
-    fn load(
-        &mut self,
-        _index: usize,
-        into: &mut HdrImage,
-    ) -> Option<Result<(String, SanitizeStats), ProbeError>> {
+    fn load(&mut self, _index: usize, into: &mut HdrImage) -> Option<Result<(String, SanitizeStats), ProbeError>> {
         loop {
             match self.parts.front_mut()? {
                 Part::Files(paths) => {
                     if let Some(path) = paths.get(self.pos) {
                         self.pos += 1;
-                        return Some(
-                            self.reader
-                                .read_sanitized_into(path, into)
-                                .map(|s| (path.display().to_string(), s)),
-                        );
+                        return Some(self.reader.read_sanitized_into(path, into).map(|s| (path.display().to_string(), s)));
                     }
                 }
                 Part::Raw(r) => {
@@ -373,13 +325,7 @@ impl Access {
             Access::Seekable { len } => (depth.min(len.saturating_sub(want)), usize::MAX),
             Access::Sequential => (depth, usize::MAX),
         };
-        (0..n).map(move |k| {
-            if len == usize::MAX {
-                want + k
-            } else {
-                (want + k) % len
-            }
-        })
+        (0..n).map(move |k| if len == usize::MAX { want + k } else { (want + k) % len })
     }
 
     fn in_window(self, index: usize, want: usize, depth: usize, looping: bool) -> bool {
@@ -398,12 +344,7 @@ struct AheadDecoder {
 /// Moves the frames outside the window to the spares.
 fn trim(s: &mut Shared, access: Access, depth: usize) {
     let (want, looping) = (s.want, s.looping);
-    let stale: Vec<usize> = s
-        .done
-        .keys()
-        .copied()
-        .filter(|&k| !access.in_window(k, want, depth, looping))
-        .collect();
+    let stale: Vec<usize> = s.done.keys().copied().filter(|&k| !access.in_window(k, want, depth, looping)).collect();
     for k in stale {
         if let Some(Ok(d)) = s.done.remove(&k) {
             s.spare(d.image);
@@ -427,13 +368,9 @@ impl AheadDecoder {
                                 return;
                             }
                             let next = match access {
-                                Access::Seekable { .. } => access
-                                    .window(s.want, depth, s.looping)
-                                    .find(|i| !s.done.contains_key(i)),
+                                Access::Seekable { .. } => access.window(s.want, depth, s.looping).find(|i| !s.done.contains_key(i)),
                                 // read on while the window is not full (frames behind `want` are read past)
-                                Access::Sequential => {
-                                    (s.end.is_none() && s.pos < s.want + depth).then_some(s.pos)
-                                }
+                                Access::Sequential => (s.end.is_none() && s.pos < s.want + depth).then_some(s.pos),
                             };
                             if let Some(i) = next {
                                 let image = s.spares.pop().unwrap_or_else(|| HdrImage::new(0, 0));
@@ -455,12 +392,7 @@ impl AheadDecoder {
                                     s.end = Some(index + 1); // a stream stops after its first error
                                 }
                             }
-                            let slot = r.map(|(name, stats)| Decoded {
-                                name,
-                                image,
-                                stats,
-                                decode_ms,
-                            });
+                            let slot = r.map(|(name, stats)| Decoded { name, image, stats, decode_ms });
                             trim(&mut s, access, depth);
                             if access.in_window(index, s.want, depth, s.looping) {
                                 s.done.insert(index, slot);
@@ -473,23 +405,12 @@ impl AheadDecoder {
                 }
             })
             .expect("spawning the decode thread");
-        AheadDecoder {
-            access,
-            depth,
-            shared,
-            handle: Some(handle),
-        }
+        AheadDecoder { access, depth, shared, handle: Some(handle) }
     }
 
     /// Frame `index` (for a sequential source: the first frame at or after
     /// it), waiting for it if `block`, else `None` when it is not decoded yet.
-    fn get(
-        &self,
-        index: usize,
-        looping: bool,
-        block: bool,
-        what: &str,
-    ) -> Option<Result<(usize, Decoded), ProbeError>> {
+    fn get(&self, index: usize, looping: bool, block: bool, what: &str) -> Option<Result<(usize, Decoded), ProbeError>> {
         let (lock, cv) = &*self.shared;
         let mut s = lock.lock().expect("decode state");
         let sequential = matches!(self.access, Access::Sequential);
@@ -501,19 +422,13 @@ impl AheadDecoder {
             cv.notify_all();
         }
         let (got, slot) = loop {
-            let key = if sequential {
-                s.done.range(index..).next().map(|(&k, _)| k)
-            } else {
-                s.done.contains_key(&index).then_some(index)
-            };
+            let key = if sequential { s.done.range(index..).next().map(|(&k, _)| k) } else { s.done.contains_key(&index).then_some(index) };
             if let Some(k) = key {
                 break (k, s.done.remove(&k).expect("present"));
             }
             if sequential && s.end.is_some() {
                 // nothing at or after `index` is decoded, and nothing more will be
-                return Some(Err(ProbeError::EndOfStream {
-                    stream: what.to_string(),
-                }));
+                return Some(Err(ProbeError::EndOfStream { stream: what.to_string() }));
             }
             if !block {
                 return None;
@@ -562,10 +477,7 @@ fn ms_since(t0: Instant) -> f64 {
 
 enum Inner {
     Decoder(AheadDecoder),
-    Memory {
-        frames: Vec<Arc<HdrImage>>,
-        name: String,
-    },
+    Memory { frames: Vec<Arc<HdrImage>>, name: String },
 }
 
 /// An opened frame source (see the [module docs](self)).
@@ -587,11 +499,7 @@ pub struct FrameSource {
 
 impl std::fmt::Debug for FrameSource {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(
-            f,
-            "FrameSource({}, {:?} frames of {:?})",
-            self.description, self.len, self.size
-        )
+        write!(f, "FrameSource({}, {:?} frames of {:?})", self.description, self.len, self.size)
     }
 }
 
@@ -599,28 +507,19 @@ impl FrameSource {
     /// Opens `spec`: resolves the inputs, starts the decode thread and reads
     /// the first frame (for the size). Errors name the file or stream.
     pub fn open(spec: SourceSpec) -> Result<Self, ProbeError> {
-        let ahead = |loader: Box<dyn Loader>, access| {
-            Inner::Decoder(AheadDecoder::new(loader, access, DECODE_AHEAD))
-        };
+        let ahead = |loader: Box<dyn Loader>, access| Inner::Decoder(AheadDecoder::new(loader, access, DECODE_AHEAD));
         let mut skipped = Vec::new();
         let (inner, len, fps, mapping, frame, description) = match spec {
             SourceSpec::Inputs { inputs, raw, fps } => {
                 check_fps(&inputs.join(" "), fps)?;
                 if inputs.is_empty() {
-                    return Err(ProbeError::EmptySequence {
-                        what: "inputs".into(),
-                        why: "no inputs given".into(),
-                    });
+                    return Err(ProbeError::EmptySequence { what: "inputs".into(), why: "no inputs given".into() });
                 }
                 let mut parts = VecDeque::new();
                 let mut stdin = false;
                 for input in &inputs {
                     match sequence::resolve(input)? {
-                        Input::Files {
-                            paths,
-                            skipped: k,
-                            description,
-                        } => {
+                        Input::Files { paths, skipped: k, description } => {
                             if k > 0 {
                                 skipped.push((description, k));
                             }
@@ -631,178 +530,70 @@ impl FrameSource {
                         }
                         Input::Stdin => {
                             let Some((w, h, format)) = raw else {
-                                return Err(ProbeError::RawFormat {
-                                    reason: "reading frames from stdin (-) needs the frame size"
-                                        .into(),
-                                });
+                                return Err(ProbeError::RawFormat { reason: "reading frames from stdin (-) needs the frame size".into() });
                             };
                             if stdin {
-                                return Err(ProbeError::Source {
-                                    what: "stdin".into(),
-                                    reason: "`-` given twice".into(),
-                                });
+                                return Err(ProbeError::Source { what: "stdin".into(), reason: "`-` given twice".into() });
                             }
                             stdin = true;
-                            let reader = RawReader::new(
-                                Box::new(std::io::stdin()) as Box<dyn Read + Send>,
-                                "stdin",
-                                w,
-                                h,
-                                format,
-                            )?;
+                            let reader = RawReader::new(Box::new(std::io::stdin()) as Box<dyn Read + Send>, "stdin", w, h, format)?;
                             parts.push_back(Part::Raw(reader));
                         }
                     }
                 }
-                let description = if inputs.len() == 1 {
-                    inputs[0].clone()
-                } else {
-                    inputs.join(" ")
-                };
+                let description = if inputs.len() == 1 { inputs[0].clone() } else { inputs.join(" ") };
                 if parts.len() == 1 && matches!(parts[0], Part::Files(_)) {
-                    let Some(Part::Files(paths)) = parts.pop_front() else {
-                        unreachable!("checked")
-                    };
+                    let Some(Part::Files(paths)) = parts.pop_front() else { unreachable!("checked") };
                     let n = paths.len();
-                    let loader = FilesLoader {
-                        paths,
-                        reader: ImageReader::new(),
-                    };
-                    (
-                        ahead(Box::new(loader), Access::Seekable { len: n }),
-                        Some(n),
-                        fps,
-                        None,
-                        Frame::Default,
-                        description,
-                    )
+                    let loader = FilesLoader { paths, reader: ImageReader::new() };
+                    (ahead(Box::new(loader), Access::Seekable { len: n }), Some(n), fps, None, Frame::Default, description)
                 } else {
-                    let loader = ChainLoader {
-                        parts,
-                        pos: 0,
-                        reader: ImageReader::new(),
-                    };
-                    (
-                        ahead(Box::new(loader), Access::Sequential),
-                        None,
-                        fps,
-                        None,
-                        Frame::Default,
-                        description,
-                    )
+                    let loader = ChainLoader { parts, pos: 0, reader: ImageReader::new() };
+                    (ahead(Box::new(loader), Access::Sequential), None, fps, None, Frame::Default, description)
                 }
             }
             SourceSpec::Files { paths, fps } => {
                 let paths = sequence::check_files(paths)?;
-                let description = if paths.len() == 1 {
-                    paths[0].display().to_string()
-                } else {
-                    format!("{} files", paths.len())
-                };
+                let description = if paths.len() == 1 { paths[0].display().to_string() } else { format!("{} files", paths.len()) };
                 check_fps(&description, fps)?;
                 let n = paths.len();
-                let loader = FilesLoader {
-                    paths,
-                    reader: ImageReader::new(),
-                };
-                (
-                    ahead(Box::new(loader), Access::Seekable { len: n }),
-                    Some(n),
-                    fps,
-                    None,
-                    Frame::Default,
-                    description,
-                )
+                let loader = FilesLoader { paths, reader: ImageReader::new() };
+                (ahead(Box::new(loader), Access::Seekable { len: n }), Some(n), fps, None, Frame::Default, description)
             }
-            SourceSpec::Synthetic {
-                params,
-                width,
-                height,
-                mapping,
-                frame,
-            } => {
-                let description = format!(
-                    "synthetic probe sequence ({width}x{height} {}, {} frames)",
-                    mapping.kind, params.frames
-                );
+            SourceSpec::Synthetic { params, width, height, mapping, frame } => {
+                let description = format!("synthetic probe sequence ({width}x{height} {}, {} frames)", mapping.kind, params.frames);
                 check_fps(&description, params.fps)?;
                 if params.frames == 0 {
-                    return Err(ProbeError::Source {
-                        what: description,
-                        reason: "the synthetic sequence needs at least one frame".into(),
-                    });
+                    return Err(ProbeError::Source { what: description, reason: "the synthetic sequence needs at least one frame".into() });
                 }
                 let built = mapping.build(width, height, &frame)?;
                 let n = params.frames;
                 let fps = params.fps;
-                let loader = SynthLoader {
-                    params,
-                    mapping: built,
-                };
-                (
-                    ahead(Box::new(loader), Access::Seekable { len: n }),
-                    Some(n),
-                    fps,
-                    Some(mapping),
-                    frame,
-                    description,
-                )
+                let loader = SynthLoader { params, mapping: built };
+                (ahead(Box::new(loader), Access::Seekable { len: n }), Some(n), fps, Some(mapping), frame, description)
             }
             SourceSpec::Memory { frames, fps, name } => {
                 check_fps(&name, fps)?;
                 let Some(first) = frames.first() else {
-                    return Err(ProbeError::Source {
-                        what: name,
-                        reason: "a memory source needs at least one frame".into(),
-                    });
+                    return Err(ProbeError::Source { what: name, reason: "a memory source needs at least one frame".into() });
                 };
                 let size = (first.width, first.height);
-                if let Some((k, f)) = frames
-                    .iter()
-                    .enumerate()
-                    .find(|(_, f)| (f.width, f.height) != size || f.pixels.len() != size.0 * size.1)
+                if let Some((k, f)) =
+                    frames.iter().enumerate().find(|(_, f)| (f.width, f.height) != size || f.pixels.len() != size.0 * size.1)
                 {
-                    let reason = format!(
-                        "frame {k} is {}x{} but frame 0 is {}x{}",
-                        f.width, f.height, size.0, size.1
-                    );
+                    let reason = format!("frame {k} is {}x{} but frame 0 is {}x{}", f.width, f.height, size.0, size.1);
                     return Err(ProbeError::Source { what: name, reason });
                 }
                 let n = frames.len();
                 let description = format!("{n} frames of {}x{} in memory ({name})", size.0, size.1);
-                (
-                    Inner::Memory { frames, name },
-                    Some(n),
-                    fps,
-                    None,
-                    Frame::Default,
-                    description,
-                )
+                (Inner::Memory { frames, name }, Some(n), fps, None, Frame::Default, description)
             }
-            SourceSpec::Stream {
-                reader,
-                name,
-                width,
-                height,
-                format,
-                fps,
-            } => {
+            SourceSpec::Stream { reader, name, width, height, format, fps } => {
                 check_fps(&name, fps)?;
                 let description = format!("raw {width}x{height} {format} stream from {name}");
                 let reader = RawReader::new(reader, name, width, height, format)?;
-                let loader = ChainLoader {
-                    parts: VecDeque::from([Part::Raw(reader)]),
-                    pos: 0,
-                    reader: ImageReader::new(),
-                };
-                (
-                    ahead(Box::new(loader), Access::Sequential),
-                    None,
-                    fps,
-                    None,
-                    Frame::Default,
-                    description,
-                )
+                let loader = ChainLoader { parts: VecDeque::from([Part::Raw(reader)]), pos: 0, reader: ImageReader::new() };
+                (ahead(Box::new(loader), Access::Sequential), None, fps, None, Frame::Default, description)
             }
         };
         let mut s = FrameSource {
@@ -820,10 +611,7 @@ impl FrameSource {
         };
         let first = match s.fetch_unchecked(0, false, true).expect("blocking fetch") {
             Err(ProbeError::EndOfStream { .. }) => {
-                return Err(ProbeError::EmptySequence {
-                    what: s.description,
-                    why: "the stream ended before the first frame".into(),
-                })
+                return Err(ProbeError::EmptySequence { what: s.description, why: "the stream ended before the first frame".into() })
             }
             r => r?,
         };
@@ -889,19 +677,13 @@ impl FrameSource {
     /// ahead across the end (frame 0 after the last). A frame whose size
     /// differs from the first frame's is [`ProbeError::FrameSize`].
     pub fn fetch(&mut self, index: usize, looping: bool) -> Result<SourceFrame, ProbeError> {
-        let f = self
-            .fetch_unchecked(index, looping, true)
-            .expect("blocking fetch")?;
+        let f = self.fetch_unchecked(index, looping, true).expect("blocking fetch")?;
         self.checked(f)
     }
 
     /// Frame `index` if it can be had without waiting: decoded ahead
     /// already (or in memory). `None` when it is not ready yet.
-    pub fn try_fetch(
-        &mut self,
-        index: usize,
-        looping: bool,
-    ) -> Option<Result<SourceFrame, ProbeError>> {
+    pub fn try_fetch(&mut self, index: usize, looping: bool) -> Option<Result<SourceFrame, ProbeError>> {
         let f = self.fetch_unchecked(index, looping, false)?;
         Some(f.and_then(|f| self.checked(f)))
     }
@@ -969,12 +751,7 @@ impl FrameSource {
         }
     }
 
-    fn fetch_unchecked(
-        &mut self,
-        index: usize,
-        looping: bool,
-        block: bool,
-    ) -> Option<Result<SourceFrame, ProbeError>> {
+    fn fetch_unchecked(&mut self, index: usize, looping: bool, block: bool) -> Option<Result<SourceFrame, ProbeError>> {
         let t0 = Instant::now();
         if let Some(f) = self.first.take() {
             if f.index == index || (!self.seekable() && f.index >= index) {
@@ -985,11 +762,7 @@ impl FrameSource {
             self.recycle(f);
         }
         if let Some(n) = self.len.filter(|&n| index >= n) {
-            return Some(Err(ProbeError::NoFrame {
-                what: self.description.clone(),
-                index,
-                len: n,
-            }));
+            return Some(Err(ProbeError::NoFrame { what: self.description.clone(), index, len: n }));
         }
         self.reclaim();
         let r = match &self.inner {
@@ -1011,14 +784,7 @@ impl FrameSource {
                         self.lent.pop_front();
                     }
                     self.lent.push_back(Arc::clone(&image));
-                    Ok(SourceFrame {
-                        index: got,
-                        name: dec.name,
-                        image,
-                        stats: dec.stats,
-                        decode_ms: dec.decode_ms,
-                        wait_ms: ms_since(t0),
-                    })
+                    Ok(SourceFrame { index: got, name: dec.name, image, stats: dec.stats, decode_ms: dec.decode_ms, wait_ms: ms_since(t0) })
                 }
                 Err(e) => Err(e),
             },
@@ -1034,10 +800,7 @@ fn check_fps(what: &str, fps: f64) -> Result<(), ProbeError> {
     if fps.is_finite() && fps > 0.0 {
         Ok(())
     } else {
-        Err(ProbeError::Source {
-            what: what.to_string(),
-            reason: format!("frame rate {fps} must be a number > 0"),
-        })
+        Err(ProbeError::Source { what: what.to_string(), reason: format!("frame rate {fps} must be a number > 0") })
     }
 }
 
@@ -1050,15 +813,7 @@ mod tests {
         let a = Access::Seekable { len: 5 };
         assert_eq!(a.window(3, 3, false).collect::<Vec<_>>(), [3, 4]);
         assert_eq!(a.window(3, 3, true).collect::<Vec<_>>(), [3, 4, 0]);
-        assert_eq!(
-            Access::Seekable { len: 2 }
-                .window(0, 8, true)
-                .collect::<Vec<_>>(),
-            [0, 1]
-        );
-        assert_eq!(
-            Access::Sequential.window(7, 3, true).collect::<Vec<_>>(),
-            [7, 8, 9]
-        );
+        assert_eq!(Access::Seekable { len: 2 }.window(0, 8, true).collect::<Vec<_>>(), [0, 1]);
+        assert_eq!(Access::Sequential.window(7, 3, true).collect::<Vec<_>>(), [7, 8, 9]);
     }
 }

@@ -50,11 +50,8 @@ fn round_trip_all_write_options() {
 fn fast_path_matches_exr_crate() {
     let dir = tempfile::tempdir().unwrap();
     let sizes = [(1, 1), (7, 3), (33, 17), (129, 40), (2, 70)];
-    let stores = [
-        [Store::Half, Store::Half, Store::Half],
-        [Store::Float, Store::Float, Store::Float],
-        [Store::Half, Store::Float, Store::Half],
-    ];
+    let stores =
+        [[Store::Half, Store::Half, Store::Half], [Store::Float, Store::Float, Store::Float], [Store::Half, Store::Float, Store::Half]];
     for (k, &(w, h)) in sizes.iter().enumerate() {
         let mut img = image(w, h, k as u64);
         img.pixels[0] = [f32::NAN, f32::INFINITY, f32::NEG_INFINITY];
@@ -149,7 +146,12 @@ fn channel_sets() {
     let p = |n: &str| dir.path().join(n);
     let enc = scanlines(Compression::ZIP16);
     // RGBA: alpha ignored.
-    write_channels(&p("rgba.exr"), &img, &[("R", 0, Store::Float), ("G", 1, Store::Float), ("B", 2, Store::Float), ("A", 3, Store::Float)], enc);
+    write_channels(
+        &p("rgba.exr"),
+        &img,
+        &[("R", 0, Store::Float), ("G", 1, Store::Float), ("B", 2, Store::Float), ("A", 3, Store::Float)],
+        enc,
+    );
     assert_same(&read_image(p("rgba.exr")).unwrap(), &img, "RGBA");
     // Channels given in B, G, R order (files store them sorted anyway).
     write_channels(&p("bgr.exr"), &img, &[("B", 2, Store::Float), ("G", 1, Store::Float), ("R", 0, Store::Float)], enc);
@@ -159,7 +161,8 @@ fn channel_sets() {
     let grey = read_image(p("y.exr")).unwrap();
     assert!(grey.pixels.iter().zip(&img.pixels).all(|(g, q)| *g == [q[1]; 3]));
     // The exr-crate path agrees on grey (tiled forces it).
-    let tiled = Encoding { compression: Compression::ZIP16, blocks: Blocks::Tiles(exr::prelude::Vec2(4, 4)), line_order: LineOrder::Increasing };
+    let tiled =
+        Encoding { compression: Compression::ZIP16, blocks: Blocks::Tiles(exr::prelude::Vec2(4, 4)), line_order: LineOrder::Increasing };
     write_channels(&p("y-tiled.exr"), &img, &[("Y", 1, Store::Half)], tiled);
     let grey_t = read_image(p("y-tiled.exr")).unwrap();
     assert!(grey_t.pixels.iter().zip(&img.pixels).all(|(g, q)| *g == [half::f16::from_f32(q[1]).to_f32(); 3]));

@@ -83,11 +83,8 @@ fn check(path: &std::path::Path, what: &str, expect_fast: bool) -> SanitizeStats
 #[test]
 fn fused_equals_decode_then_sanitize() {
     let dir = tempfile::tempdir().unwrap();
-    let stores = [
-        [Store::Half, Store::Half, Store::Half],
-        [Store::Float, Store::Float, Store::Float],
-        [Store::Half, Store::Float, Store::Half],
-    ];
+    let stores =
+        [[Store::Half, Store::Half, Store::Half], [Store::Float, Store::Float, Store::Float], [Store::Half, Store::Float, Store::Half]];
     // widths across a 1024-sample block, a partial 16-line ZIP block
     for (k, &(w, h)) in [(1usize, 1usize), (37, 21), (400, 19)].iter().enumerate() {
         let img = dirty_image(w, h, k as u64 + 1);

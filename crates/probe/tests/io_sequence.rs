@@ -29,41 +29,17 @@ fn all(src: &mut FrameSource) -> Vec<Result<SourceFrame, ProbeError>> {
 }
 
 fn inputs(list: &[&str]) -> Result<FrameSource, ProbeError> {
-    FrameSource::open(SourceSpec::Inputs {
-        inputs: list.iter().map(|s| s.to_string()).collect(),
-        raw: None,
-        fps: 30.0,
-    })
+    FrameSource::open(SourceSpec::Inputs { inputs: list.iter().map(|s| s.to_string()).collect(), raw: None, fps: 30.0 })
 }
 
-fn stream(
-    bytes: Vec<u8>,
-    w: usize,
-    h: usize,
-    format: RawFormat,
-) -> Result<FrameSource, ProbeError> {
+fn stream(bytes: Vec<u8>, w: usize, h: usize, format: RawFormat) -> Result<FrameSource, ProbeError> {
     let reader = Box::new(Cursor::new(bytes));
-    FrameSource::open(SourceSpec::Stream {
-        reader,
-        name: "stdin".into(),
-        width: w,
-        height: h,
-        format,
-        fps: 30.0,
-    })
+    FrameSource::open(SourceSpec::Stream { reader, name: "stdin".into(), width: w, height: h, format, fps: 30.0 })
 }
 
 fn file_names(input: &str) -> (Vec<String>, usize) {
-    let Input::Files { paths, skipped, .. } = resolve(input).unwrap() else {
-        panic!("{input} is not files")
-    };
-    (
-        paths
-            .iter()
-            .map(|p| p.file_name().unwrap().to_string_lossy().into_owned())
-            .collect(),
-        skipped,
-    )
+    let Input::Files { paths, skipped, .. } = resolve(input).unwrap() else { panic!("{input} is not files") };
+    (paths.iter().map(|p| p.file_name().unwrap().to_string_lossy().into_owned()).collect(), skipped)
 }
 
 fn positive(w: usize, h: usize, seed: u64) -> HdrImage {
@@ -80,16 +56,10 @@ fn positive(w: usize, h: usize, seed: u64) -> HdrImage {
 fn raw_format_names() {
     assert_eq!("rgbf32le".parse::<RawFormat>().unwrap(), RawFormat::Rgb32f);
     assert_eq!("RGB".parse::<RawFormat>().unwrap(), RawFormat::Rgb32f);
-    assert_eq!(
-        "gbrpf32le".parse::<RawFormat>().unwrap(),
-        RawFormat::Gbrpf32le
-    );
+    assert_eq!("gbrpf32le".parse::<RawFormat>().unwrap(), RawFormat::Gbrpf32le);
     assert_eq!(RawFormat::default(), RawFormat::Rgb32f);
     let err = "yuv420p".parse::<RawFormat>().unwrap_err();
-    assert!(
-        err.to_string().contains("yuv420p") && err.to_string().contains("gbrpf32le"),
-        "{err}"
-    );
+    assert!(err.to_string().contains("yuv420p") && err.to_string().contains("gbrpf32le"), "{err}");
 }
 
 /// Planar layout written by hand: G plane, then B, then R.
@@ -100,23 +70,13 @@ fn raw_planar_layout_by_hand() {
         // G: 2, 20; B: 3, 30; R: 1, 10
         bytes.extend(v.to_le_bytes());
     }
-    let mut r = RawReader::new(
-        Cursor::new(bytes.clone()),
-        "hand",
-        2,
-        1,
-        RawFormat::Gbrpf32le,
-    )
-    .unwrap();
+    let mut r = RawReader::new(Cursor::new(bytes.clone()), "hand", 2, 1, RawFormat::Gbrpf32le).unwrap();
     let img = r.read_frame().unwrap().unwrap();
     assert_eq!(img.pixels, vec![[1.0, 2.0, 3.0], [10.0, 20.0, 30.0]]);
     assert!(r.read_frame().unwrap().is_none());
     // The same bytes read as interleaved RGB.
     let mut r = RawReader::new(Cursor::new(bytes), "hand", 2, 1, RawFormat::Rgb32f).unwrap();
-    assert_eq!(
-        r.read_frame().unwrap().unwrap().pixels,
-        vec![[2.0, 20.0, 3.0], [30.0, 1.0, 10.0]]
-    );
+    assert_eq!(r.read_frame().unwrap().unwrap().pixels, vec![[2.0, 20.0, 3.0], [30.0, 1.0, 10.0]]);
 }
 
 /// A stream whose reads return few bytes at a time (as pipes do).
@@ -138,14 +98,7 @@ fn raw_streams_both_layouts_and_truncation() {
         let frame_bytes = w * h * 12;
         assert_eq!(bytes.len(), 4 * frame_bytes);
         // Whole frames, through a trickling reader, reusing one buffer.
-        let mut r = RawReader::new(
-            Trickle(Cursor::new(bytes.clone()), 0),
-            "stdin",
-            w,
-            h,
-            format,
-        )
-        .unwrap();
+        let mut r = RawReader::new(Trickle(Cursor::new(bytes.clone()), 0), "stdin", w, h, format).unwrap();
         let mut buf = HdrImage::new(w, h);
         for f in &frames {
             assert!(r.read_into(&mut buf).unwrap());
@@ -160,10 +113,7 @@ fn raw_streams_both_layouts_and_truncation() {
             r.read_frame().unwrap().unwrap();
         }
         let err = r.read_frame().unwrap_err();
-        assert_eq!(
-            err.to_string(),
-            format!("frame 3 of stdin is truncated: got 100 of {frame_bytes} bytes")
-        );
+        assert_eq!(err.to_string(), format!("frame 3 of stdin is truncated: got 100 of {frame_bytes} bytes"));
     }
     assert!(RawReader::new(Cursor::new(vec![]), "x", 0, 5, RawFormat::Rgb32f).is_err());
 }
@@ -177,42 +127,21 @@ fn raw_frame_source_names_and_sanitises() {
     for format in [RawFormat::Rgb32f, RawFormat::Gbrpf32le] {
         let bytes: Vec<u8> = [&a, &b].iter().flat_map(|f| encode(f, format)).collect();
         let mut src = stream(bytes, w, h, format).unwrap();
-        assert_eq!(
-            (src.len(), src.seekable(), src.size()),
-            (None, false, (w, h))
-        );
+        assert_eq!((src.len(), src.seekable(), src.size()), (None, false, (w, h)));
         let frames: Vec<_> = all(&mut src).into_iter().map(Result::unwrap).collect();
         assert_eq!(frames.len(), 2);
         assert_eq!(frames[0].name, "stdin#0");
         assert_eq!(frames[1].name, "stdin#1");
         let negatives = a.pixels.iter().flatten().filter(|v| **v < 0.0).count() as u64;
-        assert_eq!(
-            frames[0].stats,
-            SanitizeStats {
-                nan: 1,
-                inf: 1,
-                negative: negatives
-            }
-        );
+        assert_eq!(frames[0].stats, SanitizeStats { nan: 1, inf: 1, negative: negatives });
         assert_eq!(frames[0].image.pixels[0], [0.0, 0.0, 0.0]);
-        assert!(frames[0]
-            .image
-            .pixels
-            .iter()
-            .flatten()
-            .all(|v| v.is_finite() && *v >= 0.0));
+        assert!(frames[0].image.pixels.iter().flatten().all(|v| v.is_finite() && *v >= 0.0));
         assert_eq!(frames[1].stats, SanitizeStats::default());
         assert_same(&frames[1].image, &b, "clean frame unchanged");
-        assert!(matches!(
-            src.fetch(2, false),
-            Err(ProbeError::EndOfStream { .. })
-        ));
+        assert!(matches!(src.fetch(2, false), Err(ProbeError::EndOfStream { .. })));
     }
     // An empty stream is an error, not zero frames.
-    assert!(matches!(
-        stream(vec![], w, h, RawFormat::Rgb32f),
-        Err(ProbeError::EmptySequence { .. })
-    ));
+    assert!(matches!(stream(vec![], w, h, RawFormat::Rgb32f), Err(ProbeError::EmptySequence { .. })));
 }
 
 /// The fused read + sanitise of raw frames equals reading, then sanitising
@@ -229,20 +158,12 @@ fn raw_fused_sanitize_matches_read_then_sanitize() {
     }
     for format in [RawFormat::Rgb32f, RawFormat::Gbrpf32le] {
         let bytes = encode(&a, format);
-        let mut expected = RawReader::new(Cursor::new(bytes.clone()), "s", w, h, format)
-            .unwrap()
-            .read_frame()
-            .unwrap()
-            .unwrap();
+        let mut expected = RawReader::new(Cursor::new(bytes.clone()), "s", w, h, format).unwrap().read_frame().unwrap().unwrap();
         let want = sanitize_reference(&mut expected);
         assert!(want.total() > 10, "the frame has samples to repair");
         let mut r = RawReader::new(Trickle(Cursor::new(bytes), 0), "s", w, h, format).unwrap();
         let mut got = HdrImage::new(1, 1);
-        assert_eq!(
-            r.read_sanitized_into(&mut got).unwrap(),
-            Some(want),
-            "{format}"
-        );
+        assert_eq!(r.read_sanitized_into(&mut got).unwrap(), Some(want), "{format}");
         assert_eq!(got.pixels, expected.pixels, "{format}");
         assert_eq!(r.read_sanitized_into(&mut got).unwrap(), None);
     }
@@ -264,10 +185,7 @@ fn stream_skips_forward_and_ends() {
     assert_eq!(s.fetch(0, false).unwrap().image.pixels[0], [0.0; 3]);
     let f = s.fetch(2, false).unwrap(); // frame 1 skipped
     assert_eq!((f.index, f.image.pixels[1]), (2, [2.0; 3]));
-    assert!(matches!(
-        s.fetch(3, false),
-        Err(ProbeError::EndOfStream { .. })
-    ));
+    assert!(matches!(s.fetch(3, false), Err(ProbeError::EndOfStream { .. })));
     assert!(s.next_frame().is_none());
 }
 
@@ -278,10 +196,7 @@ fn stream_skips_forward_and_ends() {
 fn stream_recycles_its_buffers() {
     let (w, h) = (16, 8);
     let frames: Vec<HdrImage> = (0..24).map(|k| positive(w, h, k)).collect();
-    let bytes: Vec<u8> = frames
-        .iter()
-        .flat_map(|f| encode(f, RawFormat::Rgb32f))
-        .collect();
+    let bytes: Vec<u8> = frames.iter().flat_map(|f| encode(f, RawFormat::Rgb32f)).collect();
     for hand_back in [true, false] {
         let mut src = stream(bytes.clone(), w, h, RawFormat::Rgb32f).unwrap();
         let mut addresses = std::collections::HashSet::new();
@@ -312,38 +227,16 @@ fn stream_recycles_its_buffers() {
 
 #[test]
 fn natural_order() {
-    let mut names = vec![
-        "frame10.exr",
-        "frame2.exr",
-        "frame1.exr",
-        "frame02.exr",
-        "a.exr",
-        "frame100.exr",
-        "frame9b.exr",
-        "frame9a.exr",
-        "Frame3.exr",
-    ];
+    let mut names =
+        vec!["frame10.exr", "frame2.exr", "frame1.exr", "frame02.exr", "a.exr", "frame100.exr", "frame9b.exr", "frame9a.exr", "Frame3.exr"];
     names.sort_by(|a, b| natural_cmp(a, b));
     assert_eq!(
         names,
-        [
-            "Frame3.exr",
-            "a.exr",
-            "frame1.exr",
-            "frame02.exr",
-            "frame2.exr",
-            "frame9a.exr",
-            "frame9b.exr",
-            "frame10.exr",
-            "frame100.exr"
-        ]
+        ["Frame3.exr", "a.exr", "frame1.exr", "frame02.exr", "frame2.exr", "frame9a.exr", "frame9b.exr", "frame10.exr", "frame100.exr"]
     );
     assert_eq!(natural_cmp("x2y10", "x2y9"), std::cmp::Ordering::Greater);
     assert_eq!(natural_cmp("x", "x1"), std::cmp::Ordering::Less);
-    assert_eq!(
-        natural_cmp("99999999999999999999999", "100000000000000000000000"),
-        std::cmp::Ordering::Less
-    );
+    assert_eq!(natural_cmp("99999999999999999999999", "100000000000000000000000"), std::cmp::Ordering::Less);
 }
 
 // ------------------------------------------------------------ patterns ---
@@ -361,15 +254,9 @@ fn pattern_parsing_and_matching() {
     let d = FramePattern::parse("f%d.hdr").unwrap();
     assert_eq!(d.index_of("f10.hdr"), Some(10));
     assert_eq!(d.index_of("f010.hdr"), None);
-    assert_eq!(
-        FramePattern::parse("100%%_%d.pfm").unwrap().format(3),
-        "100%_3.pfm"
-    );
+    assert_eq!(FramePattern::parse("100%%_%d.pfm").unwrap().format(3), "100%_3.pfm");
     for bad in ["frame.exr", "a%d_%d.exr", "a%s.exr", "d%03d/x.exr"] {
-        assert!(
-            matches!(FramePattern::parse(bad), Err(ProbeError::Pattern { .. })),
-            "{bad}"
-        );
+        assert!(matches!(FramePattern::parse(bad), Err(ProbeError::Pattern { .. })), "{bad}");
     }
 }
 
@@ -384,57 +271,22 @@ fn pattern_sequences_lowest_index_to_first_gap() {
     let dir = tempfile::tempdir().unwrap();
     let d = dir.path();
     // 0003..0005, gap at 6, then 7; plus decoys.
-    write_frames(
-        d,
-        &[
-            "f_0003.pfm",
-            "f_0004.pfm",
-            "f_0005.pfm",
-            "f_0007.pfm",
-            "f_03.pfm",
-            "g_0001.pfm",
-        ],
-        3,
-        2,
-    );
+    write_frames(d, &["f_0003.pfm", "f_0004.pfm", "f_0005.pfm", "f_0007.pfm", "f_03.pfm", "g_0001.pfm"], 3, 2);
     let pattern = format!("{}/f_%04d.pfm", d.display());
-    assert_eq!(
-        file_names(&pattern),
-        (
-            vec![
-                "f_0003.pfm".to_string(),
-                "f_0004.pfm".into(),
-                "f_0005.pfm".into()
-            ],
-            1
-        )
-    );
+    assert_eq!(file_names(&pattern), (vec!["f_0003.pfm".to_string(), "f_0004.pfm".into(), "f_0005.pfm".into()], 1));
     let mut src = inputs(&[&pattern]).unwrap();
     assert_eq!(src.len(), Some(3));
     assert_eq!(src.skipped(), [(pattern.clone(), 1)]);
     let frames: Vec<_> = all(&mut src).into_iter().map(Result::unwrap).collect();
-    assert_eq!(
-        frames.iter().map(|f| f.index).collect::<Vec<_>>(),
-        [0, 1, 2]
-    );
+    assert_eq!(frames.iter().map(|f| f.index).collect::<Vec<_>>(), [0, 1, 2]);
     assert!(frames[0].name.ends_with("f_0003.pfm"));
     // %d with natural numbers 1, 2, ..., 10 in numeric order.
     let names: Vec<String> = (1..=10).map(|i| format!("s{i}.pfm")).collect();
-    write_frames(
-        d,
-        &names.iter().map(String::as_str).collect::<Vec<_>>(),
-        2,
-        2,
-    );
+    write_frames(d, &names.iter().map(String::as_str).collect::<Vec<_>>(), 2, 2);
     assert_eq!(file_names(&format!("{}/s%d.pfm", d.display())), (names, 0));
     // Nothing matches.
-    let err = inputs(&[&format!("{}/none_%04d.exr", d.display())])
-        .err()
-        .unwrap();
-    assert!(
-        matches!(err, ProbeError::EmptySequence { .. }) && err.to_string().contains("none_%04d"),
-        "{err}"
-    );
+    let err = inputs(&[&format!("{}/none_%04d.exr", d.display())]).err().unwrap();
+    assert!(matches!(err, ProbeError::EmptySequence { .. }) && err.to_string().contains("none_%04d"), "{err}");
 }
 
 #[test]
@@ -446,18 +298,12 @@ fn directory_sequences_in_natural_order() {
     std::fs::write(d.join(".frame0.exr.tmp.1.0"), "temporary").unwrap();
     std::fs::create_dir(d.join("sub.exr")).unwrap();
     let dir_name = d.display().to_string();
-    assert_eq!(
-        file_names(&dir_name).0,
-        ["frame1.EXR", "frame2.pfm", "frame10.exr"]
-    );
+    assert_eq!(file_names(&dir_name).0, ["frame1.EXR", "frame2.pfm", "frame10.exr"]);
     let mut src = inputs(&[&dir_name]).unwrap();
     assert_eq!(all(&mut src).into_iter().map(Result::unwrap).count(), 3);
     let empty = tempfile::tempdir().unwrap();
     std::fs::write(empty.path().join("readme.md"), "x").unwrap();
-    assert!(matches!(
-        inputs(&[&empty.path().display().to_string()]),
-        Err(ProbeError::EmptySequence { .. })
-    ));
+    assert!(matches!(inputs(&[&empty.path().display().to_string()]), Err(ProbeError::EmptySequence { .. })));
 }
 
 #[test]
@@ -466,18 +312,10 @@ fn list_errors_name_the_file() {
     let d = dir.path();
     write_frames(d, &["a.pfm", "b.pfm"], 4, 2);
     write_image(d.join("c.pfm"), &positive(5, 2, 9)).unwrap();
-    let files = |names: &[&str]| {
-        FrameSource::open(SourceSpec::Files {
-            paths: names.iter().map(|n| d.join(n)).collect(),
-            fps: 30.0,
-        })
-    };
+    let files = |names: &[&str]| FrameSource::open(SourceSpec::Files { paths: names.iter().map(|n| d.join(n)).collect(), fps: 30.0 });
     // Missing file: rejected up front.
     let err = files(&["a.pfm", "missing.exr"]).err().unwrap();
-    assert!(
-        matches!(err, ProbeError::NotFound { .. }) && err.to_string().contains("missing.exr"),
-        "{err}"
-    );
+    assert!(matches!(err, ProbeError::NotFound { .. }) && err.to_string().contains("missing.exr"), "{err}");
     assert!(matches!(files(&[]), Err(ProbeError::EmptySequence { .. })));
     // Size change: the third frame is 5x2.
     let mut src = files(&["a.pfm", "b.pfm", "c.pfm", "a.pfm"]).unwrap();
@@ -486,10 +324,7 @@ fn list_errors_name_the_file() {
     let err = got.into_iter().nth(2).unwrap().unwrap_err();
     let msg = err.to_string();
     assert!(
-        matches!(err, ProbeError::FrameSize { index: 2, .. })
-            && msg.contains("c.pfm")
-            && msg.contains("5x2")
-            && msg.contains("4x2"),
+        matches!(err, ProbeError::FrameSize { index: 2, .. }) && msg.contains("c.pfm") && msg.contains("5x2") && msg.contains("4x2"),
         "{msg}"
     );
     // Random access goes on past a bad frame.
@@ -499,18 +334,8 @@ fn list_errors_name_the_file() {
     let mut src = files(&["a.pfm", "b.pfm"]).unwrap();
     let got = all(&mut src);
     let err = got.into_iter().nth(1).unwrap().unwrap_err();
-    assert!(
-        matches!(err, ProbeError::Truncated { .. }) && err.to_string().contains("b.pfm"),
-        "{err}"
-    );
-    assert!(matches!(
-        src.fetch(2, false),
-        Err(ProbeError::NoFrame {
-            index: 2,
-            len: 2,
-            ..
-        })
-    ));
+    assert!(matches!(err, ProbeError::Truncated { .. }) && err.to_string().contains("b.pfm"), "{err}");
+    assert!(matches!(src.fetch(2, false), Err(ProbeError::NoFrame { index: 2, len: 2, .. })));
 }
 
 #[test]
@@ -531,19 +356,10 @@ fn inputs_dispatch_on_the_argument_and_concatenate() {
     assert_eq!((cat.len(), cat.seekable()), (Some(5), true));
     let names: Vec<String> = all(&mut cat).into_iter().map(|f| f.unwrap().name).collect();
     assert_eq!(
-        names
-            .iter()
-            .map(|n| n.rsplit('/').next().unwrap())
-            .collect::<Vec<_>>(),
+        names.iter().map(|n| n.rsplit('/').next().unwrap()).collect::<Vec<_>>(),
         ["x_1.pfm", "x_1.pfm", "x_2.pfm", "x_1.pfm", "x_2.pfm"]
     );
-    let e = FrameSource::open(SourceSpec::Inputs {
-        inputs: vec![single.clone()],
-        raw: None,
-        fps: 0.0,
-    })
-    .err()
-    .unwrap();
+    let e = FrameSource::open(SourceSpec::Inputs { inputs: vec![single.clone()], raw: None, fps: 0.0 }).err().unwrap();
     assert!(e.to_string().contains("frame rate 0"), "{e}");
 }
 
@@ -555,12 +371,7 @@ fn files_decode_ahead_in_any_order() {
     let dir = tempfile::tempdir().unwrap();
     let d = dir.path();
     let names: Vec<String> = (0..9).map(|i| format!("p{i:02}.pfm")).collect();
-    write_frames(
-        d,
-        &names.iter().map(String::as_str).collect::<Vec<_>>(),
-        6,
-        3,
-    );
+    write_frames(d, &names.iter().map(String::as_str).collect::<Vec<_>>(), 6, 3);
     let pattern = format!("{}/p%02d.pfm", d.display());
     let direct: Vec<HdrImage> = (0..9).map(|k| positive(6, 3, k)).collect();
     let mut src = inputs(&[&pattern]).unwrap();
@@ -569,14 +380,7 @@ fn files_decode_ahead_in_any_order() {
     for (f, want) in frames.iter().zip(&direct) {
         assert_same(&f.image, want, &f.name);
     }
-    for &(i, looping) in &[
-        (4, false),
-        (1, false),
-        (8, true),
-        (0, true),
-        (8, false),
-        (3, false),
-    ] {
+    for &(i, looping) in &[(4, false), (1, false), (8, true), (0, true), (8, false), (3, false)] {
         let f = src.fetch(i, looping).unwrap();
         assert_eq!(f.index, i);
         assert_same(&f.image, &direct[i], &f.name);

@@ -10,7 +10,13 @@ fn mappings() -> Vec<(&'static str, Box<dyn Mapping>)> {
     let f = Frame::Default;
     vec![
         ("equirect", MappingSpec::new(MappingKind::Equirect).build(64, 32, &f).unwrap()),
-        ("mirror-ball", MappingSpec::new(MappingKind::MirrorBall).with_circle(BallCircle { cx: 30.0, cy: 21.5, radius: 19.0 }).build(60, 44, &f).unwrap()),
+        (
+            "mirror-ball",
+            MappingSpec::new(MappingKind::MirrorBall)
+                .with_circle(BallCircle { cx: 30.0, cy: 21.5, radius: 19.0 })
+                .build(60, 44, &f)
+                .unwrap(),
+        ),
         ("angular", MappingSpec::new(MappingKind::Angular).build(40, 40, &f).unwrap()),
         ("cube-cross", MappingSpec::new(MappingKind::CubeCross).build(64, 48, &f).unwrap()),
         ("cube-strip", MappingSpec::new(MappingKind::CubeStrip).build(16, 96, &f).unwrap()),

@@ -8,8 +8,7 @@ use std::f64::consts::{FRAC_1_SQRT_2, PI};
 
 use map_util::{all_mappings, angle, Rng};
 use probelight_probe::mapping::{
-    guess, Angular, CubeLayout, CubeMap, Equirect, Frame, Mapping, MappingError, MappingKind, MappingSpec, MirrorBall,
-    IDENTITY,
+    guess, Angular, CubeLayout, CubeMap, Equirect, Frame, Mapping, MappingError, MappingKind, MappingSpec, MirrorBall, IDENTITY,
 };
 use probelight_sh::linalg::normalize;
 

@@ -26,9 +26,7 @@ fn cpu_seconds() -> f64 {
 fn cpu_seconds() -> f64 {
     use std::sync::OnceLock;
     static T0: OnceLock<std::time::Instant> = OnceLock::new();
-    T0.get_or_init(std::time::Instant::now)
-        .elapsed()
-        .as_secs_f64()
+    T0.get_or_init(std::time::Instant::now).elapsed().as_secs_f64()
 }
 
 use probelight_probe::mapping::{CubeLayout, CubeMap, Equirect, MirrorBall, IDENTITY};
@@ -37,16 +35,10 @@ use probelight_project::{Isa, Projector, Threads};
 use probelight_sh::RadianceSh;
 
 fn main() {
-    let order: usize = std::env::args()
-        .nth(1)
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(4);
+    let order: usize = std::env::args().nth(1).and_then(|s| s.parse().ok()).unwrap_or(4);
     let only = std::env::args().nth(2);
     // optional third argument: divide the sizes (cache-resident runs)
-    let d: usize = std::env::args()
-        .nth(3)
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(1);
+    let d: usize = std::env::args().nth(3).and_then(|s| s.parse().ok()).unwrap_or(1);
     let eq = Equirect::new(2400 / d, 1200 / d, IDENTITY).unwrap();
     let ball = MirrorBall::new(1700 / d, 1700 / d, IDENTITY).unwrap();
     let cube = CubeMap::new(CubeLayout::HorizontalCross, 2048 / d, 1536 / d, IDENTITY).unwrap();
@@ -62,10 +54,7 @@ fn main() {
         }
         let (w, h) = p.size();
         let mut img = HdrImage::new(w, h);
-        img.pixels
-            .iter_mut()
-            .enumerate()
-            .for_each(|(i, p)| *p = [(i % 7) as f32, 1.0, 0.5]);
+        img.pixels.iter_mut().enumerate().for_each(|(i, p)| *p = [(i % 7) as f32, 1.0, 0.5]);
         p.set_threads(Threads::Single);
         let mut out = RadianceSh::zeros(order);
         for isa in [Isa::Portable, Isa::Avx2, Isa::Avx512] {
@@ -78,11 +67,7 @@ fn main() {
                 p.project_into(&img, &mut out).unwrap();
                 best = best.min(cpu_seconds() - t);
             }
-            println!(
-                "{name:16} o{order} {w}x{h} {isa:?}: {:.2} ms, {:.0} Mpix/s",
-                best * 1e3,
-                (w * h) as f64 / best / 1e6
-            );
+            println!("{name:16} o{order} {w}x{h} {isa:?}: {:.2} ms, {:.0} Mpix/s", best * 1e3, (w * h) as f64 / best / 1e6);
         }
     }
 }

@@ -96,11 +96,7 @@ impl GeneralWeights {
         // per row: list of (i, dir, Ω), in parallel (the mapping may be slow)
         let rows: Vec<Vec<(usize, [f64; 3], f64)>> = (0..height)
             .into_par_iter()
-            .map(|j| {
-                (0..width)
-                    .filter_map(|i| pixel_sample(mapping, i, j).map(|(d, w)| (i, d, w)))
-                    .collect()
-            })
+            .map(|j| (0..width).filter_map(|i| pixel_sample(mapping, i, j).map(|(d, w)| (i, d, w))).collect())
             .collect();
         let mut g = GeneralWeights {
             runs: Vec::new(),
@@ -121,12 +117,7 @@ impl GeneralWeights {
                 while e < row.len() && row[e].0 == row[e - 1].0 + 1 {
                     e += 1;
                 }
-                let run = Run {
-                    pixel: j * width + row[k].0,
-                    len: e - k,
-                    data: g.x.len(),
-                    dense: g.valid_pixels,
-                };
+                let run = Run { pixel: j * width + row[k].0, len: e - k, data: g.x.len(), dense: g.valid_pixels };
                 for &(_, d, w) in &row[k..e] {
                     g.x.push(d[0] as f32);
                     g.y.push(d[1] as f32);
@@ -342,21 +333,12 @@ pub(crate) fn general_task<const N: usize, const NC: usize>(
 }
 
 /// f64 fallback task for orders above [`MAX_SIMD_ORDER`](crate::lanes::MAX_SIMD_ORDER).
-pub(crate) fn general_task_f64(
-    order: usize,
-    g: &GeneralWeights,
-    runs: &[Run],
-    pixels: &[[f32; 3]],
-    out: &mut [[f64; 3]],
-) {
+pub(crate) fn general_task_f64(order: usize, g: &GeneralWeights, runs: &[Run], pixels: &[[f32; 3]], out: &mut [[f64; 3]]) {
     let n = order * order;
     let mut y = [0.0f64; probelight_sh::num_coeffs(probelight_sh::MAX_ORDER)];
     out.fill([0.0; 3]);
     for run in runs {
-        for (p, (d, w)) in pixels[run.pixel..run.pixel + run.len]
-            .iter()
-            .zip(&g.dirs64[run.dense..run.dense + run.len])
-        {
+        for (p, (d, w)) in pixels[run.pixel..run.pixel + run.len].iter().zip(&g.dirs64[run.dense..run.dense + run.len]) {
             probelight_sh::eval_basis(order, *d, &mut y[..n]);
             for (o, yc) in out.iter_mut().zip(&y[..n]) {
                 for ch in 0..3 {

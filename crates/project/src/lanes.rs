@@ -33,9 +33,7 @@ impl Isa {
             {
                 return Isa::Avx512;
             }
-            if std::arch::is_x86_feature_detected!("avx2")
-                && std::arch::is_x86_feature_detected!("fma")
-            {
+            if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
                 return Isa::Avx2;
             }
         }
@@ -85,11 +83,8 @@ impl BasisConsts {
                 std::f64::consts::SQRT_2 * norm_k(l, m)
             }
         };
-        let mut k = Self {
-            diag: [0.0; MAX_SIMD_ORDER],
-            a: [0.0; MAX_SIMD_ORDER * MAX_SIMD_ORDER],
-            b: [0.0; MAX_SIMD_ORDER * MAX_SIMD_ORDER],
-        };
+        let mut k =
+            Self { diag: [0.0; MAX_SIMD_ORDER], a: [0.0; MAX_SIMD_ORDER * MAX_SIMD_ORDER], b: [0.0; MAX_SIMD_ORDER * MAX_SIMD_ORDER] };
         let mut dfact = 1.0f64; // (2m−1)!!
         for m in 0..MAX_SIMD_ORDER {
             if m > 0 {
@@ -116,13 +111,7 @@ impl BasisConsts {
 /// # Safety
 /// The CPU supports `S`'s instruction set.
 #[inline(always)]
-pub(crate) unsafe fn basis<S: Simd, const N: usize, const NC: usize>(
-    k: &BasisConsts,
-    x: S,
-    y: S,
-    z: S,
-    out: &mut [S; NC],
-) {
+pub(crate) unsafe fn basis<S: Simd, const N: usize, const NC: usize>(k: &BasisConsts, x: S, y: S, z: S, out: &mut [S; NC]) {
     debug_assert_eq!(N * N, NC);
     // SAFETY: forwarded from the caller.
     unsafe {
@@ -140,9 +129,7 @@ pub(crate) unsafe fn basis<S: Simd, const N: usize, const NC: usize>(
             for l in m..N {
                 if l > m {
                     let idx = l * (l + 1) + m;
-                    let p = S::splat(k.a[idx])
-                        .mul(z)
-                        .fms(p1, S::splat(k.b[idx]).mul(p2));
+                    let p = S::splat(k.a[idx]).mul(z).fms(p1, S::splat(k.b[idx]).mul(p2));
                     p2 = p1;
                     p1 = p;
                 }
@@ -188,9 +175,7 @@ mod tests {
         let k = BasisConsts::new();
         let mut s = 1u64;
         let mut rnd = || {
-            s = s
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
+            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
             (s >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
         };
         let mut dirs = [[0.0f64; 3]; 8];
@@ -211,12 +196,7 @@ mod tests {
             let d32 = [d[0] as f32 as f64, d[1] as f32 as f64, d[2] as f32 as f64];
             probelight_sh::eval_basis_recurrence(8, d32, &mut r);
             for c in 0..64 {
-                assert!(
-                    (out[c][i] as f64 - r[c]).abs() < 2e-6,
-                    "coeff {c} lane {i}: {} vs {}",
-                    out[c][i],
-                    r[c]
-                );
+                assert!((out[c][i] as f64 - r[c]).abs() < 2e-6, "coeff {c} lane {i}: {} vs {}", out[c][i], r[c]);
             }
         }
     }

@@ -136,26 +136,14 @@ impl LatLongWeights {
             f.iter_mut().for_each(|v| *v *= w);
         }
         let rpt = rows_per_task(width);
-        let tasks = (0..height)
-            .step_by(rpt)
-            .map(|j| j..(j + rpt).min(height))
-            .collect();
+        let tasks = (0..height).step_by(rpt).map(|j| j..(j + rpt).min(height)).collect();
         let mut q = mat_mul(&e.world_from_probe(), &PROBE_FROM_LOCAL);
         let reflect = det(&q) < 0.0;
         if reflect {
             q.iter_mut().flatten().for_each(|v| *v = -*v);
         }
         let rotation = ShRotation::try_new(order, q)?;
-        Ok(Self {
-            width,
-            half,
-            fold,
-            table,
-            factors,
-            tasks,
-            rotation,
-            reflect,
-        })
+        Ok(Self { width, half, fold, table, factors, tasks, rotation, reflect })
     }
 
     /// Local-frame coefficients → world coefficients (see the module docs).
@@ -219,11 +207,7 @@ unsafe fn block<S: Simd, const FOLD: bool, const CNT: usize, const FIRST: bool>(
 /// # Safety
 /// `S`'s instruction set.
 #[inline(always)]
-unsafe fn flush<S: Simd, const CNT: usize>(
-    a32: &mut [[[S; 3]; 2]; CNT],
-    acc: &mut RowAcc<S>,
-    m0: usize,
-) {
+unsafe fn flush<S: Simd, const CNT: usize>(a32: &mut [[[S; 3]; 2]; CNT], acc: &mut RowAcc<S>, m0: usize) {
     // SAFETY: see the function's contract.
     unsafe {
         for k in 0..CNT {
@@ -268,13 +252,7 @@ unsafe fn pass<S: Simd, const N: usize, const FOLD: bool, const CNT: usize, cons
         while b < full {
             let end = (b + flush_blocks).min(full);
             while b < end {
-                block::<S, FOLD, CNT, FIRST>(
-                    pa.add(b * BLOCK),
-                    pb.add(b * BLOCK),
-                    tab.add(b * per_block),
-                    m0,
-                    &mut a32,
-                );
+                block::<S, FOLD, CNT, FIRST>(pa.add(b * BLOCK), pb.add(b * BLOCK), tab.add(b * per_block), m0, &mut a32);
                 b += 1;
             }
             flush::<S, CNT>(&mut a32, acc, m0);
@@ -287,13 +265,7 @@ unsafe fn pass<S: Simd, const N: usize, const FOLD: bool, const CNT: usize, cons
             if FOLD {
                 tb[..r].copy_from_slice(&row[n + full * BLOCK..2 * n]);
             }
-            block::<S, FOLD, CNT, FIRST>(
-                ta.as_ptr(),
-                tb.as_ptr(),
-                tab.add(full * per_block),
-                m0,
-                &mut a32,
-            );
+            block::<S, FOLD, CNT, FIRST>(ta.as_ptr(), tb.as_ptr(), tab.add(full * per_block), m0, &mut a32);
             flush::<S, CNT>(&mut a32, acc, m0);
         }
     }
@@ -304,10 +276,7 @@ unsafe fn pass<S: Simd, const N: usize, const FOLD: bool, const CNT: usize, cons
 /// # Safety
 /// The CPU supports `S`'s instruction set.
 #[inline(always)]
-unsafe fn row_sums<S: Simd, const N: usize, const FOLD: bool>(
-    t: &LatLongWeights,
-    row: &[f32],
-) -> ([[f64; 3]; N], [[f64; 3]; N]) {
+unsafe fn row_sums<S: Simd, const N: usize, const FOLD: bool>(t: &LatLongWeights, row: &[f32]) -> ([[f64; 3]; N], [[f64; 3]; N]) {
     // SAFETY: forwarded from the caller.
     unsafe {
         let mut acc: RowAcc<S> = [[[S::zero64(); 3]; 2]; MAX_SIMD_ORDER];
@@ -352,10 +321,7 @@ unsafe fn row_sums<S: Simd, const N: usize, const FOLD: bool>(
                 }
             }
         }
-        (
-            std::array::from_fn(|m| sums[m][0]),
-            std::array::from_fn(|m| sums[m][1]),
-        )
+        (std::array::from_fn(|m| sums[m][0]), std::array::from_fn(|m| sums[m][1]))
     }
 }
 
@@ -365,12 +331,7 @@ unsafe fn row_sums<S: Simd, const N: usize, const FOLD: bool>(
 /// # Safety
 /// The CPU supports `S`'s instruction set.
 #[inline(always)]
-unsafe fn task<S: Simd, const N: usize>(
-    t: &LatLongWeights,
-    rows: std::ops::Range<usize>,
-    pixels: &[[f32; 3]],
-    out: &mut [[f64; 3]],
-) {
+unsafe fn task<S: Simd, const N: usize>(t: &LatLongWeights, rows: std::ops::Range<usize>, pixels: &[[f32; 3]], out: &mut [[f64; 3]]) {
     out.fill([0.0; 3]);
     let nc = N * N;
     for j in rows {
@@ -390,12 +351,7 @@ unsafe fn task<S: Simd, const N: usize>(
 /// Adds one row's contribution `Ω_j P̄_lm(cos φ_j) · (C_m, S_m)` to the
 /// local-frame coefficients (see the module docs).
 #[inline(always)]
-fn add_row<const N: usize>(
-    factors: &[f64],
-    cm: &[[f64; 3]; N],
-    sm: &[[f64; 3]; N],
-    out: &mut [[f64; 3]],
-) {
+fn add_row<const N: usize>(factors: &[f64], cm: &[[f64; 3]; N], sm: &[[f64; 3]; N], out: &mut [[f64; 3]]) {
     for m in 0..N {
         for l in m..N {
             let base = l * (l + 1);

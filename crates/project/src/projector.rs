@@ -78,12 +78,7 @@ impl Projector {
     pub fn new(mapping: &dyn Mapping, order: usize) -> Result<Self, ProjectError> {
         check_order(order)?;
         let g = GeneralWeights::new(mapping, order > MAX_SIMD_ORDER);
-        Ok(Self::with_kind(
-            order,
-            mapping.size(),
-            g.tasks.len(),
-            Kind::General(g),
-        ))
+        Ok(Self::with_kind(order, mapping.size(), g.tasks.len(), Kind::General(g)))
     }
 
     /// A projector for a lat-long image: the separable path (orders up to
@@ -94,12 +89,7 @@ impl Projector {
             return Self::new(mapping, order);
         }
         let t = LatLongWeights::new(mapping, order)?;
-        Ok(Self::with_kind(
-            order,
-            mapping.size(),
-            t.tasks.len(),
-            Kind::LatLong(t),
-        ))
+        Ok(Self::with_kind(order, mapping.size(), t.tasks.len(), Kind::LatLong(t)))
     }
 
     fn with_kind(order: usize, size: (usize, usize), tasks: usize, kind: Kind) -> Self {
@@ -165,17 +155,10 @@ impl Projector {
 
     /// Projects a frame into `out` (which must have this projector's order).
     /// No allocation.
-    pub fn project_into(
-        &mut self,
-        image: &HdrImage,
-        out: &mut RadianceSh,
-    ) -> Result<(), ProjectError> {
+    pub fn project_into(&mut self, image: &HdrImage, out: &mut RadianceSh) -> Result<(), ProjectError> {
         check_size(self.size, image)?;
         if out.order() != self.order {
-            return Err(ProjectError::OrderMismatch {
-                expected: self.order,
-                got: out.order(),
-            });
+            return Err(ProjectError::OrderMismatch { expected: self.order, got: out.order() });
         }
         let nc = num_coeffs(self.order);
         let (order, isa, k, px) = (self.order, self.isa, &self.consts, &image.pixels[..]);
@@ -223,10 +206,7 @@ fn run_tasks<T: Sync>(
     task: impl Fn((&T, &mut [[f64; 3]])) + Sync + Send,
 ) {
     match threads {
-        Threads::Global => tasks
-            .par_iter()
-            .zip(partials.par_chunks_mut(nc))
-            .for_each(task),
+        Threads::Global => tasks.par_iter().zip(partials.par_chunks_mut(nc)).for_each(task),
         Threads::Single => tasks.iter().zip(partials.chunks_mut(nc)).for_each(task),
     }
 }

@@ -78,10 +78,7 @@ pub fn pixel_sample(mapping: &dyn Mapping, i: usize, j: usize) -> Option<([f64; 
 /// Checks that `image` has the size `mapping` is laid out for.
 pub(crate) fn check_size(mapping: (usize, usize), image: &HdrImage) -> Result<(), ProjectError> {
     if mapping != (image.width, image.height) || image.pixels.len() != image.width * image.height {
-        return Err(ProjectError::SizeMismatch {
-            expected: mapping,
-            got: (image.width, image.height),
-        });
+        return Err(ProjectError::SizeMismatch { expected: mapping, got: (image.width, image.height) });
     }
     Ok(())
 }
@@ -89,11 +86,7 @@ pub(crate) fn check_size(mapping: (usize, usize), image: &HdrImage) -> Result<()
 /// Reference projection: a plain f64 loop over all pixels through the
 /// [`Mapping`] trait (slow: evaluates the mapping for every pixel of every
 /// frame). `order` is the number of bands (`1 ..= MAX_ORDER`).
-pub fn project_reference(
-    mapping: &dyn Mapping,
-    order: usize,
-    image: &HdrImage,
-) -> Result<RadianceSh, ProjectError> {
+pub fn project_reference(mapping: &dyn Mapping, order: usize, image: &HdrImage) -> Result<RadianceSh, ProjectError> {
     check_order(order)?;
     check_size(mapping.size(), image)?;
     let n = num_coeffs(order);

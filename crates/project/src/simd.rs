@@ -167,12 +167,7 @@ mod tests {
             for c in 0..3 {
                 v[c].store(out.as_mut_ptr());
                 for i in 0..S::LANES {
-                    assert_eq!(
-                        out[i],
-                        (3 * i + c) as f32,
-                        "{} lanes, channel {c}, lane {i}",
-                        S::LANES
-                    );
+                    assert_eq!(out[i], (3 * i + c) as f32, "{} lanes, channel {c}, lane {i}", S::LANES);
                 }
             }
         }
@@ -232,11 +227,7 @@ mod x86 {
                 let ir = _mm256_setr_epi32(0, 3, 6, 1, 4, 7, 2, 5);
                 let ig = _mm256_setr_epi32(1, 4, 7, 2, 5, 0, 3, 6);
                 let ib = _mm256_setr_epi32(2, 5, 0, 3, 6, 1, 4, 7);
-                [
-                    _mm256_permutevar8x32_ps(r, ir),
-                    _mm256_permutevar8x32_ps(g, ig),
-                    _mm256_permutevar8x32_ps(b, ib),
-                ]
+                [_mm256_permutevar8x32_ps(r, ir), _mm256_permutevar8x32_ps(g, ig), _mm256_permutevar8x32_ps(b, ib)]
             }
         }
         #[inline(always)]
@@ -327,11 +318,7 @@ mod x86 {
         unsafe fn load_rgb(p: *const f32) -> [Self; 3] {
             // two two-source permutes per channel (see `RGB16_IDX`)
             unsafe {
-                let a = [
-                    _mm512_loadu_ps(p),
-                    _mm512_loadu_ps(p.add(16)),
-                    _mm512_loadu_ps(p.add(32)),
-                ];
+                let a = [_mm512_loadu_ps(p), _mm512_loadu_ps(p.add(16)), _mm512_loadu_ps(p.add(32))];
                 std::array::from_fn(|c| {
                     let i1 = _mm512_loadu_si512(RGB16_IDX[c][0].as_ptr() as *const _);
                     let i2 = _mm512_loadu_si512(RGB16_IDX[c][1].as_ptr() as *const _);

@@ -82,9 +82,7 @@ impl DownsampleMode {
     pub fn check_factor(self, factor: usize) -> Result<(), StageError> {
         match self {
             _ if factor == 0 => Err(StageError::Downsample(DownsampleError::ZeroFactor)),
-            DownsampleMode::Pyramid if !factor.is_power_of_two() => {
-                Err(StageError::PyramidFactor(factor))
-            }
+            DownsampleMode::Pyramid if !factor.is_power_of_two() => Err(StageError::PyramidFactor(factor)),
             _ => Ok(()),
         }
     }
@@ -117,9 +115,7 @@ pub enum StageError {
     Mapping(#[from] MappingError),
     /// The mapping does not fit the downsampled frame (a cube map whose face
     /// size `K` does not divide, say).
-    #[error(
-        "the {kind} mapping at the downsampled size {width}x{height} (factor {factor}): {source}"
-    )]
+    #[error("the {kind} mapping at the downsampled size {width}x{height} (factor {factor}): {source}")]
     DownsampledMapping {
         /// The mapping.
         kind: MappingKind,
@@ -165,15 +161,7 @@ impl ProjectionConfig {
     /// `width × height` frames in `spec`, projected to `order` bands: the
     /// default frame, no downsampling (area mode).
     pub fn new(spec: MappingSpec, width: usize, height: usize, order: usize) -> Self {
-        Self {
-            spec,
-            frame: Frame::Default,
-            width,
-            height,
-            order,
-            downsample: 1,
-            mode: DownsampleMode::Area,
-        }
+        Self { spec, frame: Frame::Default, width, height, order, downsample: 1, mode: DownsampleMode::Area }
     }
 
     /// Size `(⌈W/K⌉, ⌈H/K⌉)` of the projected (downsampled) image ([`output_size`]).
@@ -236,24 +224,12 @@ impl ProjectionStage {
     /// evaluation of the mapping per pixel (the projector's weights, and the
     /// full-size solid angles for a disc mapping's mask).
     pub fn new(config: &ProjectionConfig) -> Result<Self, StageError> {
-        let ProjectionConfig {
-            spec,
-            frame,
-            width,
-            height,
-            order,
-            downsample: factor,
-            mode,
-        } = *config;
+        let ProjectionConfig { spec, frame, width, height, order, downsample: factor, mode } = *config;
         let frame = &frame;
         probelight_sh::check_order(order).map_err(ProjectError::from)?;
         mode.check_factor(factor)?;
         let full = spec.build(width, height, frame)?;
-        let outside = if factor > 1 {
-            outside_pixels(spec.kind, full.as_ref())
-        } else {
-            Vec::new()
-        };
+        let outside = if factor > 1 { outside_pixels(spec.kind, full.as_ref()) } else { Vec::new() };
         let rim = if outside.is_empty() {
             Vec::new()
         } else {
@@ -263,21 +239,13 @@ impl ProjectionStage {
                 mask.pixels[i] = [0.0; 3];
             }
             let f = mode.apply(&mask, factor)?;
-            f.pixels
-                .iter()
-                .enumerate()
-                .filter(|(_, p)| p[0] > 0.0 && p[0] < 1.0)
-                .map(|(q, p)| (q, 1.0 / p[0]))
-                .collect()
+            f.pixels.iter().enumerate().filter(|(_, p)| p[0] > 0.0 && p[0] < 1.0).map(|(q, p)| (q, 1.0 / p[0])).collect()
         };
         let (pw, ph) = output_size(width, height, factor);
         let projector = if spec.kind == MappingKind::Equirect {
             Projector::equirect(&Equirect::new(pw, ph, frame.world_from_probe()?)?, order)?
         } else {
-            Projector::new(
-                projected_mapping(spec, frame, (width, height), factor)?.as_ref(),
-                order,
-            )?
+            Projector::new(projected_mapping(spec, frame, (width, height), factor)?.as_ref(), order)?
         };
         Ok(Self {
             spec,
@@ -285,11 +253,7 @@ impl ProjectionStage {
             input_size: (width, height),
             factor,
             mode,
-            scratch: if outside.is_empty() {
-                HdrImage::new(0, 0)
-            } else {
-                HdrImage::new(width, height)
-            },
+            scratch: if outside.is_empty() { HdrImage::new(0, 0) } else { HdrImage::new(width, height) },
             outside,
             rim,
             projector,
@@ -346,16 +310,10 @@ impl ProjectionStage {
 
     /// Masks, downsamples and normalises the rim of `image` (see the module docs); the result is
     /// projected by [`Prepared::project`]. Fails on a frame of another size.
-    pub fn prepare<'s, 'i>(
-        &'s mut self,
-        image: &'i HdrImage,
-    ) -> Result<Prepared<'s, 'i>, StageError> {
+    pub fn prepare<'s, 'i>(&'s mut self, image: &'i HdrImage) -> Result<Prepared<'s, 'i>, StageError> {
         let got = (image.width, image.height);
         if got != self.input_size || image.pixels.len() != got.0 * got.1 {
-            return Err(StageError::FrameSize {
-                expected: self.input_size,
-                got,
-            });
+            return Err(StageError::FrameSize { expected: self.input_size, got });
         }
         let image = if self.factor == 1 {
             std::borrow::Cow::Borrowed(image)
@@ -375,11 +333,7 @@ impl ProjectionStage {
             }
             std::borrow::Cow::Owned(small)
         };
-        Ok(Prepared {
-            image,
-            projector: &mut self.projector,
-            coeffs: &mut self.coeffs,
-        })
+        Ok(Prepared { image, projector: &mut self.projector, coeffs: &mut self.coeffs })
     }
 
     /// Masks, downsamples and projects one frame: `L_lm`, radiance
@@ -396,13 +350,7 @@ impl ProjectionStage {
 /// is built from this.
 pub fn outside_pixels(kind: MappingKind, mapping: &dyn Mapping) -> Vec<usize> {
     if matches!(kind, MappingKind::MirrorBall | MappingKind::Angular) {
-        mapping
-            .solid_angles()
-            .iter()
-            .enumerate()
-            .filter(|(_, &w)| w == 0.0)
-            .map(|(k, _)| k)
-            .collect()
+        mapping.solid_angles().iter().enumerate().filter(|(_, &w)| w == 0.0).map(|(k, _)| k).collect()
     } else {
         Vec::new()
     }
@@ -419,30 +367,19 @@ pub fn resampled_mapping(
     to: (usize, usize),
 ) -> Result<Box<dyn Mapping>, MappingError> {
     if spec.kind == MappingKind::Equirect {
-        return Ok(Box::new(Equirect::new(
-            to.0,
-            to.1,
-            frame.world_from_probe()?,
-        )?));
+        return Ok(Box::new(Equirect::new(to.0, to.1, frame.world_from_probe()?)?));
     }
     spec.resampled(from, to).build(to.0, to.1, frame)
 }
 
 /// [`ProjectionStage::projected_mapping`] before the stage exists.
-fn projected_mapping(
-    spec: MappingSpec,
-    frame: &Frame,
-    input: (usize, usize),
-    factor: usize,
-) -> Result<Box<dyn Mapping>, StageError> {
+fn projected_mapping(spec: MappingSpec, frame: &Frame, input: (usize, usize), factor: usize) -> Result<Box<dyn Mapping>, StageError> {
     let (width, height) = output_size(input.0, input.1, factor);
-    resampled_mapping(spec, frame, input, (width, height)).map_err(|source| {
-        StageError::DownsampledMapping {
-            kind: spec.kind,
-            width,
-            height,
-            factor,
-            source,
-        }
+    resampled_mapping(spec, frame, input, (width, height)).map_err(|source| StageError::DownsampledMapping {
+        kind: spec.kind,
+        width,
+        height,
+        factor,
+        source,
     })
 }

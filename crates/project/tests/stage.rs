@@ -12,9 +12,7 @@ use probelight_sh::RadianceSh;
 /// pixels outside a disc are bright, so a missing mask shows.
 fn random_image(w: usize, h: usize, mut seed: u64) -> HdrImage {
     let mut next = || {
-        seed = seed
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
+        seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
         (seed >> 11) as f64 / (1u64 << 53) as f64
     };
     let mut img = HdrImage::new(w, h);
@@ -26,26 +24,14 @@ fn random_image(w: usize, h: usize, mut seed: u64) -> HdrImage {
 
 fn max_diff_rel_l00(a: &RadianceSh, b: &RadianceSh) -> f64 {
     let l00 = b.coeffs()[0].iter().fold(0.0f64, |m, v| m.max(v.abs()));
-    a.coeffs()
-        .iter()
-        .zip(b.coeffs())
-        .flat_map(|(p, q)| (0..3).map(move |k| (p[k] - q[k]).abs()))
-        .fold(0.0, f64::max)
-        / l00
+    a.coeffs().iter().zip(b.coeffs()).flat_map(|(p, q)| (0..3).map(move |k| (p[k] - q[k]).abs())).fold(0.0, f64::max) / l00
 }
 
 /// The expected result, step by step: mask the full-size mapping's pixels
 /// of zero solid angle (disc mappings, K > 1), downsample, divide each
 /// pixel by the downsampled mask where it is partial (the rim), reference
 /// projection with the mapping rebuilt at the downsampled size.
-fn expected(
-    spec: MappingSpec,
-    frame: &Frame,
-    img: &HdrImage,
-    order: usize,
-    k: usize,
-    mode: DownsampleMode,
-) -> RadianceSh {
+fn expected(spec: MappingSpec, frame: &Frame, img: &HdrImage, order: usize, k: usize, mode: DownsampleMode) -> RadianceSh {
     let (w, h) = (img.width, img.height);
     let mut masked = img.clone();
     let mut mask = HdrImage::new(w, h);
@@ -73,13 +59,8 @@ fn expected(
     }
     let (sw, sh) = (small.width, small.height);
     let mapping: Box<dyn Mapping> = match spec.kind {
-        MappingKind::Equirect => {
-            Box::new(Equirect::new(sw, sh, frame.world_from_probe().unwrap()).unwrap())
-        }
-        _ => spec
-            .resampled((w, h), (sw, sh))
-            .build(sw, sh, frame)
-            .unwrap(),
+        MappingKind::Equirect => Box::new(Equirect::new(sw, sh, frame.world_from_probe().unwrap()).unwrap()),
+        _ => spec.resampled((w, h), (sw, sh)).build(sw, sh, frame).unwrap(),
     };
     project_reference(mapping.as_ref(), order, &small).unwrap()
 }
@@ -89,15 +70,7 @@ fn cases() -> Vec<(MappingSpec, usize, usize)> {
         (MappingSpec::new(MappingKind::Equirect), 98, 49),
         (MappingSpec::new(MappingKind::MirrorBall), 80, 80),
         // an off-centre explicit circle in a non-square frame: the circle scales with the image
-        (
-            MappingSpec::new(MappingKind::MirrorBall).with_circle(BallCircle {
-                cx: 41.0,
-                cy: 37.5,
-                radius: 33.0,
-            }),
-            84,
-            78,
-        ),
+        (MappingSpec::new(MappingKind::MirrorBall).with_circle(BallCircle { cx: 41.0, cy: 37.5, radius: 33.0 }), 84, 78),
         (MappingSpec::new(MappingKind::Angular), 75, 75),
         (MappingSpec::new(MappingKind::CubeCross), 72, 54),
         (MappingSpec::new(MappingKind::CubeStrip), 18, 108),
@@ -128,21 +101,13 @@ fn stage_equals_reference_of_masked_downsampled_frame() {
             })
             .unwrap();
             assert_eq!(stage.projected_size(), (w.div_ceil(k), h.div_ceil(k)));
-            assert_eq!(
-                stage.projected_spec(),
-                spec.resampled((w, h), stage.projected_size())
-            );
+            assert_eq!(stage.projected_spec(), spec.resampled((w, h), stage.projected_size()));
             let want = expected(spec, &frame, &img, order, k, DownsampleMode::Area);
             let got = stage.project(&img).unwrap().clone();
             let e = max_diff_rel_l00(&got, &want);
             assert!(e < TOL, "{} {w}x{h} K={k}: rel error {e}", spec.kind);
             // the buffers are reused: a second frame gives the same result
-            assert_eq!(
-                stage.project(&img).unwrap(),
-                &got,
-                "{} K={k}: second frame",
-                spec.kind
-            );
+            assert_eq!(stage.project(&img).unwrap(), &got, "{} K={k}: second frame", spec.kind);
         }
     }
 }
@@ -166,18 +131,14 @@ fn mask_matters_for_a_downsampled_disc() {
     .unwrap();
     let got = stage.project(&img).unwrap().clone();
     let small = downsample(&img, 3).unwrap();
-    let unmasked =
-        project_reference(stage.projected_mapping().unwrap().as_ref(), 3, &small).unwrap();
+    let unmasked = project_reference(stage.projected_mapping().unwrap().as_ref(), 3, &small).unwrap();
     assert!(max_diff_rel_l00(&got, &unmasked) > 1e-3);
 }
 
 #[test]
 fn pyramid_mode_equals_reference() {
     let frame = Frame::Default;
-    for (spec, w, h) in [
-        (MappingSpec::new(MappingKind::MirrorBall), 66, 66),
-        (MappingSpec::new(MappingKind::Equirect), 100, 50),
-    ] {
+    for (spec, w, h) in [(MappingSpec::new(MappingKind::MirrorBall), 66, 66), (MappingSpec::new(MappingKind::Equirect), 100, 50)] {
         let img = random_image(w, h, 11);
         let mut stage = ProjectionStage::new(&ProjectionConfig {
             spec,
@@ -208,11 +169,7 @@ fn latlong_takes_the_separable_path() {
             mode: DownsampleMode::Area,
         })
         .unwrap();
-        assert_eq!(
-            stage.projector_mut().path(),
-            ProjectionPath::LatLong,
-            "K={k}"
-        );
+        assert_eq!(stage.projector_mut().path(), ProjectionPath::LatLong, "K={k}");
     }
     let mut ball = ProjectionStage::new(&ProjectionConfig {
         spec: MappingKind::MirrorBall.into(),
@@ -240,54 +197,17 @@ fn invalid_inputs_are_errors() {
         mode: DownsampleMode::Area,
     })
     .unwrap();
-    assert_eq!(
-        stage.project(&HdrImage::new(40, 41)).err(),
-        Some(StageError::FrameSize {
-            expected: (40, 40),
-            got: (40, 41)
-        })
-    );
+    assert_eq!(stage.project(&HdrImage::new(40, 41)).err(), Some(StageError::FrameSize { expected: (40, 40), got: (40, 41) }));
     assert!(stage.project(&HdrImage::new(40, 40)).is_ok());
     let new = |spec: MappingSpec, w, h, order, k, mode| {
-        ProjectionStage::new(&ProjectionConfig {
-            spec,
-            frame: Frame::Default,
-            width: w,
-            height: h,
-            order,
-            downsample: k,
-            mode,
-        })
-        .err()
+        ProjectionStage::new(&ProjectionConfig { spec, frame: Frame::Default, width: w, height: h, order, downsample: k, mode }).err()
     };
-    assert_eq!(
-        new(spec, 40, 40, 3, 3, DownsampleMode::Pyramid),
-        Some(StageError::PyramidFactor(3))
-    );
-    assert!(matches!(
-        new(spec, 40, 40, 3, 0, DownsampleMode::Area),
-        Some(StageError::Downsample(_))
-    ));
-    assert!(matches!(
-        new(spec, 40, 40, 0, 1, DownsampleMode::Area),
-        Some(StageError::Project(_))
-    ));
-    assert!(matches!(
-        new(spec, 40, 30, 3, 1, DownsampleMode::Area),
-        Some(StageError::Mapping(_))
-    ));
+    assert_eq!(new(spec, 40, 40, 3, 3, DownsampleMode::Pyramid), Some(StageError::PyramidFactor(3)));
+    assert!(matches!(new(spec, 40, 40, 3, 0, DownsampleMode::Area), Some(StageError::Downsample(_))));
+    assert!(matches!(new(spec, 40, 40, 0, 1, DownsampleMode::Area), Some(StageError::Project(_))));
+    assert!(matches!(new(spec, 40, 30, 3, 1, DownsampleMode::Area), Some(StageError::Mapping(_))));
     // a 4N × 3N cross whose face size N = 10 is not divisible by K = 3
-    assert!(matches!(
-        new(
-            MappingKind::CubeCross.into(),
-            40,
-            30,
-            3,
-            3,
-            DownsampleMode::Area
-        ),
-        Some(StageError::DownsampledMapping { .. })
-    ));
+    assert!(matches!(new(MappingKind::CubeCross.into(), 40, 30, 3, 3, DownsampleMode::Area), Some(StageError::DownsampledMapping { .. })));
 }
 
 /// White furnace through the downsampled disc mappings: constant radiance
@@ -324,16 +244,9 @@ fn constant_radiance_survives_downsampling_a_disc() {
                 let want = c as f64 * 2.0 * std::f64::consts::PI.sqrt();
                 let r = 48.0 / k as f64;
                 for (i, v) in sh.coeffs().iter().enumerate() {
-                    let (expect, tol) = if i == 0 {
-                        (want, 1e-6)
-                    } else {
-                        (0.0, 1.0 / (r * r))
-                    };
+                    let (expect, tol) = if i == 0 { (want, 1e-6) } else { (0.0, 1.0 / (r * r)) };
                     for x in v {
-                        assert!(
-                            (x - expect).abs() <= tol * want,
-                            "{kind:?} K={k} {mode:?}: L[{i}] = {x} vs {expect}"
-                        );
+                        assert!((x - expect).abs() <= tol * want, "{kind:?} K={k} {mode:?}: L[{i}] = {x} vs {expect}");
                     }
                 }
             }

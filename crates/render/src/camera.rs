@@ -149,24 +149,14 @@ impl Camera {
     pub fn view(&self) -> Mat4 {
         let (r, u, b) = self.basis();
         let e = self.eye;
-        [
-            [r[0], u[0], b[0], 0.0],
-            [r[1], u[1], b[1], 0.0],
-            [r[2], u[2], b[2], 0.0],
-            [-dot(r, e), -dot(u, e), -dot(b, e), 1.0],
-        ]
+        [[r[0], u[0], b[0], 0.0], [r[1], u[1], b[1], 0.0], [r[2], u[2], b[2], 0.0], [-dot(r, e), -dot(u, e), -dot(b, e), 1.0]]
     }
 
     /// `clip_from_view` for `aspect` = width / height (module docs).
     pub fn projection(&self, aspect: f32) -> Mat4 {
         let f = 1.0 / (0.5 * self.fov_y_deg.to_radians()).tan();
         let (n, fa) = (self.near, self.far);
-        [
-            [f / aspect, 0.0, 0.0, 0.0],
-            [0.0, f, 0.0, 0.0],
-            [0.0, 0.0, fa / (n - fa), -1.0],
-            [0.0, 0.0, n * fa / (n - fa), 0.0],
-        ]
+        [[f / aspect, 0.0, 0.0, 0.0], [0.0, f, 0.0, 0.0], [0.0, 0.0, fa / (n - fa), -1.0], [0.0, 0.0, n * fa / (n - fa), 0.0]]
     }
 
     /// `clip_from_world = projection · view`.
@@ -183,11 +173,7 @@ impl Camera {
         let aspect = width as f32 / height as f32;
         let x = (2.0 * px / width as f32 - 1.0) * t * aspect;
         let y = (1.0 - 2.0 * py / height as f32) * t;
-        normalize([
-            x * r[0] + y * u[0] - b[0],
-            x * r[1] + y * u[1] - b[1],
-            x * r[2] + y * u[2] - b[2],
-        ])
+        normalize([x * r[0] + y * u[0] - b[0], x * r[1] + y * u[1] - b[1], x * r[2] + y * u[2] - b[2]])
     }
 }
 
@@ -229,12 +215,7 @@ pub enum CameraSpec {
 impl Default for CameraSpec {
     /// The framing orbit ([`Camera::framing`]).
     fn default() -> Self {
-        CameraSpec::Orbit {
-            az_deg: DEFAULT_AZIMUTH_DEG,
-            el_deg: DEFAULT_ELEVATION_DEG,
-            distance: None,
-            fov_y_deg: DEFAULT_FOV_Y_DEG,
-        }
+        CameraSpec::Orbit { az_deg: DEFAULT_AZIMUTH_DEG, el_deg: DEFAULT_ELEVATION_DEG, distance: None, fov_y_deg: DEFAULT_FOV_Y_DEG }
     }
 }
 
@@ -307,12 +288,9 @@ impl FromStr for CameraSpec {
                 }
                 Ok(CameraSpec::LookAt { eye, target, up, fov_y_deg: fov })
             }
-            (None, None, None) => Ok(CameraSpec::Orbit {
-                az_deg: DEFAULT_AZIMUTH_DEG,
-                el_deg: DEFAULT_ELEVATION_DEG,
-                distance: None,
-                fov_y_deg: fov,
-            }),
+            (None, None, None) => {
+                Ok(CameraSpec::Orbit { az_deg: DEFAULT_AZIMUTH_DEG, el_deg: DEFAULT_ELEVATION_DEG, distance: None, fov_y_deg: fov })
+            }
             (Some(_), _, _) => Err(bad("give either AZ,EL[,DIST] or eye=…:target=…, not both")),
             _ => Err(bad("a look-at camera needs both eye= and target=")),
         }

@@ -233,9 +233,7 @@ impl Renderer {
         }
         let color_format = ctx.caps.require_color_target()?;
         let image_format = ctx.caps.require_sampled(false)?;
-        ctx.scoped("the renderer's pipelines and buffers", || {
-            Self::create(ctx, scene, settings, (tw, th), color_format, image_format)
-        })
+        ctx.scoped("the renderer's pipelines and buffers", || Self::create(ctx, scene, settings, (tw, th), color_format, image_format))
     }
 
     fn create(
@@ -629,10 +627,9 @@ impl Renderer {
         let mut full = RgbaImage::new(tw as usize, th as usize);
         let decoded = {
             let data = slice.get_mapped_range().map_err(|e| h.device_error(e.to_string()))?;
-            full.pixels
-                .chunks_exact_mut(tw as usize)
-                .enumerate()
-                .try_for_each(|(y, row)| probelight_gpu::caps::decode_rgba_f32(self.color_format, &data[y * self.padded_row as usize..], row))
+            full.pixels.chunks_exact_mut(tw as usize).enumerate().try_for_each(|(y, row)| {
+                probelight_gpu::caps::decode_rgba_f32(self.color_format, &data[y * self.padded_row as usize..], row)
+            })
         };
         self.readback.unmap();
         decoded?;
@@ -718,7 +715,11 @@ fn upload_rgb(queue: &wgpu::Queue, tex: &wgpu::Texture, image: &HdrImage) -> Res
     queue.write_texture(
         wgpu::TexelCopyTextureInfo { texture: tex, mip_level: 0, origin: wgpu::Origin3d::ZERO, aspect: wgpu::TextureAspect::All },
         &bytes,
-        wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(image.width as u32 * texel), rows_per_image: Some(image.height as u32) },
+        wgpu::TexelCopyBufferLayout {
+            offset: 0,
+            bytes_per_row: Some(image.width as u32 * texel),
+            rows_per_image: Some(image.height as u32),
+        },
         wgpu::Extent3d { width: image.width as u32, height: image.height as u32, depth_or_array_layers: 1 },
     );
     Ok(())
@@ -774,11 +775,8 @@ fn make_bind_group(
     plate: &wgpu::Texture,
 ) -> wgpu::BindGroup {
     let plate_view = plate.create_view(&Default::default());
-    let mut entries: Vec<wgpu::BindGroupEntry> = buffers
-        .iter()
-        .enumerate()
-        .map(|(i, b)| wgpu::BindGroupEntry { binding: i as u32, resource: b.as_entire_binding() })
-        .collect();
+    let mut entries: Vec<wgpu::BindGroupEntry> =
+        buffers.iter().enumerate().map(|(i, b)| wgpu::BindGroupEntry { binding: i as u32, resource: b.as_entire_binding() }).collect();
     entries.push(wgpu::BindGroupEntry { binding: 5, resource: wgpu::BindingResource::TextureView(probe_view) });
     entries.push(wgpu::BindGroupEntry { binding: 6, resource: wgpu::BindingResource::TextureView(&plate_view) });
     device.create_bind_group(&wgpu::BindGroupDescriptor { label: Some("render"), layout, entries: &entries })
@@ -797,11 +795,7 @@ fn pipeline(
         label: Some(vs),
         layout: Some(layout),
         vertex: wgpu::VertexState { module, entry_point: Some(vs), compilation_options: Default::default(), buffers },
-        primitive: wgpu::PrimitiveState {
-            topology: wgpu::PrimitiveTopology::TriangleList,
-            cull_mode: None,
-            ..Default::default()
-        },
+        primitive: wgpu::PrimitiveState { topology: wgpu::PrimitiveTopology::TriangleList, cull_mode: None, ..Default::default() },
         depth_stencil: Some(wgpu::DepthStencilState {
             format: DEPTH_FORMAT,
             depth_write_enabled: Some(depth),

@@ -201,13 +201,22 @@ mod tests {
     /// A quad on y = 0 (two triangles) as a ground plane under one object
     /// triangle, `order` bands, transfer `f(v, c, j)`.
     fn scene(order: usize, channels: usize, kind: TransferKind, f: impl Fn(usize, usize, usize) -> f32) -> PrtScene {
-        let positions = vec![[0.0, 0.5, 0.0], [1.0, 0.5, 0.0], [0.0, 1.5, 0.0], [-2.0, 0.0, -2.0], [2.0, 0.0, -2.0], [2.0, 0.0, 2.0], [-2.0, 0.0, 2.0]];
+        let positions =
+            vec![[0.0, 0.5, 0.0], [1.0, 0.5, 0.0], [0.0, 1.5, 0.0], [-2.0, 0.0, -2.0], [2.0, 0.0, -2.0], [2.0, 0.0, 2.0], [-2.0, 0.0, 2.0]];
         let nv = positions.len();
         let nc = order * order;
         let data = (0..nv * channels * nc).map(|i| f(i / (channels * nc), (i / nc) % channels, i % nc)).collect();
         PrtScene {
             positions,
-            normals: vec![[0.0, 0.0, 1.0], [0.0, 0.0, 1.0], [0.0, 0.0, 1.0], [0.0, 1.0, 0.0], [0.0, 1.0, 0.0], [0.0, 1.0, 0.0], [0.0, 1.0, 0.0]],
+            normals: vec![
+                [0.0, 0.0, 1.0],
+                [0.0, 0.0, 1.0],
+                [0.0, 0.0, 1.0],
+                [0.0, 1.0, 0.0],
+                [0.0, 1.0, 0.0],
+                [0.0, 1.0, 0.0],
+                [0.0, 1.0, 0.0],
+            ],
             albedo: vec![[0.8, 0.5, 0.25]; nv],
             triangles: vec![[0, 1, 2], [3, 4, 5], [3, 5, 6]],
             ground_start: Some(3),

@@ -73,7 +73,13 @@ impl DisplayTransform {
     /// One linear channel value to an encoded display value in `[0, 1]`.
     #[inline]
     pub fn apply(&self, linear: f32) -> f32 {
-        let x = if linear.is_finite() { linear * self.exposure.exp2() } else if linear > 0.0 { f32::MAX } else { 0.0 };
+        let x = if linear.is_finite() {
+            linear * self.exposure.exp2()
+        } else if linear > 0.0 {
+            f32::MAX
+        } else {
+            0.0
+        };
         let t = match self.curve {
             ToneCurve::Clamp => x,
             ToneCurve::Filmic => aces_filmic(x),

@@ -24,9 +24,9 @@
 mod common;
 
 use common::*;
-use probelight_probe::mapping::{Frame, MappingKind, MappingSpec};
 use probelight_gpu::project::round_to_f16;
 use probelight_gpu::GpuContext;
+use probelight_probe::mapping::{Frame, MappingKind, MappingSpec};
 use probelight_probe::HdrImage;
 use probelight_render::output::{read_exr_rgba, write_exr_rgba, RgbaImage};
 use probelight_render::reference::{render_reference, ProbeView};

@@ -40,8 +40,8 @@
 use crate::{convolve::clamped_cosine_factors, RadianceSh};
 
 pub mod arcore;
-pub mod filament;
 pub mod engine;
+pub mod filament;
 pub mod webxr;
 
 pub use engine::{convert, to_probelight, Convention, Kind};

@@ -83,7 +83,13 @@ pub const fn index(l: usize, m: i32) -> usize {
 pub fn band_of(i: usize) -> (usize, i32) {
     let l = (i as f64).sqrt().floor() as usize;
     // guard against rounding at perfect squares
-    let l = if (l + 1) * (l + 1) <= i { l + 1 } else if l * l > i { l - 1 } else { l };
+    let l = if (l + 1) * (l + 1) <= i {
+        l + 1
+    } else if l * l > i {
+        l - 1
+    } else {
+        l
+    };
     (l, i as i32 - (l * (l + 1)) as i32)
 }
 

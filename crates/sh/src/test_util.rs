@@ -48,7 +48,6 @@ impl Rng {
     }
 }
 
-
 /// `n` nearly uniform unit directions on a Fibonacci spiral.
 pub fn fibonacci_sphere(n: usize) -> Vec<[f64; 3]> {
     let golden = std::f64::consts::PI * (3.0 - 5f64.sqrt());

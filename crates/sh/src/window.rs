@@ -332,8 +332,8 @@ impl ChannelSearch<'_> {
         for i in 0..nt {
             for j in 0..np {
                 let c = v(i, j);
-                let is_min = (i.saturating_sub(1)..=(i + 1).min(nt - 1))
-                    .all(|ii| [np - 1, 0, 1].iter().all(|dj| v(ii, (j + dj) % np) >= c));
+                let is_min =
+                    (i.saturating_sub(1)..=(i + 1).min(nt - 1)).all(|ii| [np - 1, 0, 1].iter().all(|dj| v(ii, (j + dj) % np) >= c));
                 if !is_min {
                     continue;
                 }
@@ -403,7 +403,8 @@ mod tests {
     use crate::quadrature::gauss_legendre;
     use crate::test_util::fibonacci_sphere;
 
-    const FIXED: [Window; 5] = [Window::None, Window::Hanning, Window::Lanczos, Window::Gaussian { sigma: 0.25 }, Window::Gaussian { sigma: 1.0 }];
+    const FIXED: [Window; 5] =
+        [Window::None, Window::Hanning, Window::Lanczos, Window::Gaussian { sigma: 0.25 }, Window::Gaussian { sigma: 1.0 }];
 
     /// Minimum of each channel of `sh` over a 20 000-point Fibonacci sphere
     /// (spacing ≈ 0.025 rad), independent of the grid `dering` uses.

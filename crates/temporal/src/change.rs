@@ -81,7 +81,15 @@ impl ChangeDetector {
             return Err(TemporalError::BadDetector("solid angles must be a non-empty list of finite values >= 0".into()));
         }
         let n = solid_angles.len();
-        Ok(Self { threshold, solid_angles, reference: vec![[0.0; 3]; n], reference_l1: 0.0, has_reference: false, max_skip: None, skipped: 0 })
+        Ok(Self {
+            threshold,
+            solid_angles,
+            reference: vec![[0.0; 3]; n],
+            reference_l1: 0.0,
+            has_reference: false,
+            max_skip: None,
+            skipped: 0,
+        })
     }
 
     /// Forces a re-projection after `n` skipped frames in a row.
@@ -125,7 +133,11 @@ impl ChangeDetector {
     /// wrong number of cells.
     pub fn observe(&mut self, thumb: &[[f32; 3]]) -> Result<ChangeDecision, TemporalError> {
         if thumb.len() != self.solid_angles.len() {
-            return Err(TemporalError::BadDetector(format!("thumbnail has {} cells, the detector was built for {}", thumb.len(), self.solid_angles.len())));
+            return Err(TemporalError::BadDetector(format!(
+                "thumbnail has {} cells, the detector was built for {}",
+                thumb.len(),
+                self.solid_angles.len()
+            )));
         }
         let relative_change = if self.has_reference {
             let d = self.change_l1(thumb).into_iter().fold(0.0f64, f64::max);

@@ -151,7 +151,10 @@ mod tests {
         let frames = [vec![[1.0; 3]], vec![[2.0; 3]], vec![[4.0; 3]]];
         let y = filter_offline(&FilterSpec::Linear, &times, &frames).unwrap();
         assert_eq!(scalar(&y), vec![1.0, 1.5, 3.0]);
-        assert!(matches!(filter_offline(&FilterSpec::None, &[0.0, 0.0], &frames[..2]), Err(TemporalError::TimesNotIncreasing { index: 1, .. })));
+        assert!(matches!(
+            filter_offline(&FilterSpec::None, &[0.0, 0.0], &frames[..2]),
+            Err(TemporalError::TimesNotIncreasing { index: 1, .. })
+        ));
         assert!(matches!(filter_offline(&FilterSpec::None, &[0.0], &frames[..2]), Err(TemporalError::ShapeMismatch(_))));
         let ragged = [vec![[1.0; 3]], vec![[1.0; 3]; 2]];
         assert!(matches!(gaussian_offline(1.0, &[0.0, 1.0], &ragged), Err(TemporalError::ShapeMismatch(_))));

@@ -58,10 +58,9 @@ fn param(filter: &'static str, name: &str, s: Option<&str>, default: Option<f64>
     match (s, default) {
         (None, Some(d)) => Ok(d),
         (None, None) => Err(TemporalError::BadParameter { filter, why: format!("missing {name}") }),
-        (Some(s), _) => s.trim().parse::<f64>().map_err(|e| TemporalError::BadParameter {
-            filter,
-            why: format!("{name} {s:?} is not a number ({e})"),
-        }),
+        (Some(s), _) => {
+            s.trim().parse::<f64>().map_err(|e| TemporalError::BadParameter { filter, why: format!("{name} {s:?} is not a number ({e})") })
+        }
     }
 }
 
@@ -104,7 +103,10 @@ impl FromStr for FilterSpec {
                 let min_cutoff = positive("one-euro", "MINCUTOFF (Hz)", param("one-euro", "MINCUTOFF", a, Some(1.0))?)?;
                 let beta = param("one-euro", "BETA", b, Some(1.0))?;
                 if !(beta.is_finite() && beta >= 0.0) {
-                    return Err(TemporalError::BadParameter { filter: "one-euro", why: format!("BETA must be finite and >= 0, got {beta}") });
+                    return Err(TemporalError::BadParameter {
+                        filter: "one-euro",
+                        why: format!("BETA must be finite and >= 0, got {beta}"),
+                    });
                 }
                 Ok(FilterSpec::OneEuro { min_cutoff, beta, d_cutoff: 1.0 })
             }
@@ -155,7 +157,23 @@ mod tests {
 
     #[test]
     fn rejects_bad_input() {
-        for s in ["", "box", "ema", "ema:", "ema:-1", "ema:0", "ema:nan", "ema:1:2", "linear:3", "one-euro:0", "one-euro:1:-1", "one-euro:1:1:1", "gaussian", "gaussian:x", "gaussian:inf"] {
+        for s in [
+            "",
+            "box",
+            "ema",
+            "ema:",
+            "ema:-1",
+            "ema:0",
+            "ema:nan",
+            "ema:1:2",
+            "linear:3",
+            "one-euro:0",
+            "one-euro:1:-1",
+            "one-euro:1:1:1",
+            "gaussian",
+            "gaussian:x",
+            "gaussian:inf",
+        ] {
             assert!(s.parse::<FilterSpec>().is_err(), "{s:?} should be rejected");
         }
         assert_eq!(FilterSpec::Gaussian { sigma: 1.0 }.streaming().err(), Some(TemporalError::NotStreaming("gaussian")));

@@ -217,12 +217,7 @@ struct Scratch {
 /// current rayon pool. Errors: order out of `1..=8`, no samples (shadowed
 /// and interreflected only), no caster when rays are needed, cancellation.
 /// Unshadowed transfer is the closed form of [`unshadowed_transfer`].
-pub fn bake(
-    scene: &Scene,
-    caster: Option<&dyn RayCaster>,
-    opts: &BakeOptions,
-    progress: &Progress,
-) -> Result<Transfer, BakeError> {
+pub fn bake(scene: &Scene, caster: Option<&dyn RayCaster>, opts: &BakeOptions, progress: &Progress) -> Result<Transfer, BakeError> {
     if !(1..=MAX_TRANSFER_ORDER).contains(&opts.order) {
         return Err(BakeError::OrderOutOfRange(opts.order));
     }
@@ -332,16 +327,7 @@ pub fn bake(
         }
         prev = next;
     }
-    Ok(Transfer {
-        order,
-        kind: opts.kind,
-        channels,
-        samples: samples.len(),
-        pattern: opts.pattern,
-        seed: opts.seed,
-        bounces,
-        data: total,
-    })
+    Ok(Transfer { order, kind: opts.kind, channels, samples: samples.len(), pattern: opts.pattern, seed: opts.seed, bounces, data: total })
 }
 
 /// Closed-form unshadowed transfer of every vertex ([`unshadowed_transfer`]

@@ -15,8 +15,8 @@
 pub mod bake;
 pub mod export;
 pub mod mesh;
-pub mod prt;
 pub mod procedural;
+pub mod prt;
 pub mod sampling;
 pub mod trace;
 pub mod unshadowed;

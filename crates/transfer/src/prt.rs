@@ -192,16 +192,15 @@ impl PrtScene {
         if !(1..=crate::bake::MAX_TRANSFER_ORDER).contains(&order) {
             return Err(PrtError::Invalid(format!("SH order {order}")));
         }
-        let kind = TransferKind::from_code(u32_at(20))
-            .ok_or_else(|| PrtError::Invalid(format!("transfer kind code {}", u32_at(20))))?;
+        let kind = TransferKind::from_code(u32_at(20)).ok_or_else(|| PrtError::Invalid(format!("transfer kind code {}", u32_at(20))))?;
         let channels = u32_at(24) as usize;
         if channels != 1 && channels != 3 {
             return Err(PrtError::Invalid(format!("{channels} channels")));
         }
         let (v, f) = (u32_at(28) as u64, u32_at(32) as u64);
         let samples = u32_at(36) as usize;
-        let pattern = SamplePattern::from_code(u32_at(40))
-            .ok_or_else(|| PrtError::Invalid(format!("sample pattern code {}", u32_at(40))))?;
+        let pattern =
+            SamplePattern::from_code(u32_at(40)).ok_or_else(|| PrtError::Invalid(format!("sample pattern code {}", u32_at(40))))?;
         let bounces = u32_at(44) as usize;
         let seed = u64::from_le_bytes(b[48..56].try_into().unwrap());
         let ground = u32_at(56);
@@ -227,16 +226,13 @@ impl PrtScene {
             w
         };
         let (v, f) = (v as usize, f as usize);
-        let mut vec3 = |n: usize| -> Vec<[f32; 3]> {
-            (0..n).map(|_| [0; 3].map(|_| f32::from_le_bytes(word()))).collect()
-        };
+        let mut vec3 = |n: usize| -> Vec<[f32; 3]> { (0..n).map(|_| [0; 3].map(|_| f32::from_le_bytes(word()))).collect() };
         let positions = vec3(v);
         let normals = vec3(v);
         let albedo = vec3(v);
         let triangles: Vec<[u32; 3]> = (0..f).map(|_| [0; 3].map(|_| u32::from_le_bytes(word()))).collect();
         let data: Vec<f32> = (0..v * channels * nc as usize).map(|_| f32::from_le_bytes(word())).collect();
-        let metadata = String::from_utf8(b[pos..body_end].to_vec())
-            .map_err(|_| PrtError::Invalid("metadata is not UTF-8".into()))?;
+        let metadata = String::from_utf8(b[pos..body_end].to_vec()).map_err(|_| PrtError::Invalid("metadata is not UTF-8".into()))?;
         if let Some((i, t)) = triangles.iter().enumerate().find(|(_, t)| t.iter().any(|&k| k as usize >= v)) {
             return Err(PrtError::Invalid(format!("triangle {i} {t:?} indexes past {v} vertices")));
         }

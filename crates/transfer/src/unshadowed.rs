@@ -152,11 +152,7 @@ mod tests {
         // R (ShRotation, independent code: Ivanic–Ruedenberg recurrences)
         // equals the closed form at the rotated normal. Rounding: 1e-13.
         let order = 8;
-        let rots = [
-            axis_angle([0.0, 1.0, 0.0], 0.7),
-            axis_angle([0.6, 0.0, 0.8], -2.1),
-            axis_angle([1.0 / 3f64.sqrt(); 3], 2.5),
-        ];
+        let rots = [axis_angle([0.0, 1.0, 0.0], 0.7), axis_angle([0.6, 0.0, 0.8], -2.1), axis_angle([1.0 / 3f64.sqrt(); 3], 2.5)];
         for r in rots {
             for n in normals() {
                 let rn = [0, 1, 2].map(|i| r[i][0] * n[0] + r[i][1] * n[1] + r[i][2] * n[2]);

@@ -7,8 +7,7 @@ use std::f64::consts::PI;
 use probelight_transfer::sampling::SphereSamples;
 use probelight_transfer::unshadowed::unshadowed_monte_carlo;
 use probelight_transfer::{
-    bake, trace::BruteForceCaster, BakeOptions, Backend, GroundPlane, Mesh, Progress, RayCaster, SamplePattern,
-    Scene, TransferKind,
+    bake, trace::BruteForceCaster, Backend, BakeOptions, GroundPlane, Mesh, Progress, RayCaster, SamplePattern, Scene, TransferKind,
 };
 
 const T00_OPEN: f64 = 0.886_226_925_452_758; // √π/2
@@ -172,7 +171,20 @@ fn lone_plane_is_unshadowed_and_closed_box_is_black() {
     for k in 0..8u32 {
         cube.positions.push([(k & 1) as f32, ((k >> 1) & 1) as f32, (k >> 2) as f32]);
     }
-    cube.triangles = vec![[0, 2, 1], [1, 2, 3], [4, 5, 6], [5, 7, 6], [0, 1, 4], [1, 5, 4], [2, 6, 3], [3, 6, 7], [0, 4, 2], [2, 4, 6], [1, 3, 5], [3, 7, 5]];
+    cube.triangles = vec![
+        [0, 2, 1],
+        [1, 2, 3],
+        [4, 5, 6],
+        [5, 7, 6],
+        [0, 1, 4],
+        [1, 5, 4],
+        [2, 6, 3],
+        [3, 6, 7],
+        [0, 4, 2],
+        [2, 4, 6],
+        [1, 3, 5],
+        [3, 7, 5],
+    ];
     let inner = Mesh {
         positions: vec![[0.4, 0.5, 0.4], [0.6, 0.5, 0.4], [0.5, 0.5, 0.6]],
         normals: None,
@@ -266,9 +278,7 @@ fn interreflection_adds_bounded_energy_and_converges() {
     // Each bounce is a convex combination of the previous one times
     // ρ · (estimated cosine-weighted occluded fraction) ≤ ρ · 1.01, so the
     // increments shrink at least geometrically with ratio ρ = 0.8.
-    let inc = |b: usize| {
-        runs[b].data.iter().zip(&runs[b - 1].data).map(|(a, p)| (a - p).abs()).fold(0.0f32, f32::max)
-    };
+    let inc = |b: usize| runs[b].data.iter().zip(&runs[b - 1].data).map(|(a, p)| (a - p).abs()).fold(0.0f32, f32::max);
     for b in 2..=4 {
         assert!(inc(b) <= 0.8 * 1.01 * inc(b - 1), "bounce {b}: {} vs {}", inc(b), inc(b - 1));
     }

@@ -123,7 +123,8 @@ impl App {
             .with_title(self.options.title.clone())
             .with_inner_size(winit::dpi::LogicalSize::new(w as f64, h as f64));
         let window = Arc::new(event_loop.create_window(attrs).map_err(|e| ViewerError::Window(e.to_string()))?);
-        let instance = wgpu::Instance::new(wgpu::InstanceDescriptor::new_with_display_handle_from_env(Box::new(event_loop.owned_display_handle())));
+        let instance =
+            wgpu::Instance::new(wgpu::InstanceDescriptor::new_with_display_handle_from_env(Box::new(event_loop.owned_display_handle())));
         let surface = instance.create_surface(Arc::clone(&window)).map_err(|e| ViewerError::Window(e.to_string()))?;
         let adapter = pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions {
             power_preference: wgpu::PowerPreference::from_env().unwrap_or(wgpu::PowerPreference::HighPerformance),
@@ -173,7 +174,14 @@ impl App {
 
         let egui_ctx = egui::Context::default();
         let max_tex = ctx.device.limits().max_texture_dimension_2d as usize;
-        let egui_state = egui_winit::State::new(egui_ctx.clone(), egui::ViewportId::ROOT, &window, Some(window.scale_factor() as f32), None, Some(max_tex));
+        let egui_state = egui_winit::State::new(
+            egui_ctx.clone(),
+            egui::ViewportId::ROOT,
+            &window,
+            Some(window.scale_factor() as f32),
+            None,
+            Some(max_tex),
+        );
         let egui_renderer = egui_wgpu::Renderer::new(&ctx.device, format, egui_wgpu::RendererOptions::default());
         let display = DisplayPass::new(&ctx.device, format);
         self.gfx = Some(Gfx { window, surface, config, ctx, display, egui_ctx, egui_state, egui_renderer, pipeline });
@@ -207,7 +215,11 @@ impl App {
         let gfx = self.gfx.as_mut().expect("initialised");
         // the viewport of the 3D view (known from the previous UI pass)
         let ppp = gfx.window.scale_factor() as f32;
-        let vp = if self.viewport.is_positive() { self.viewport } else { egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(gfx.config.width as f32 / ppp, gfx.config.height as f32 / ppp)) };
+        let vp = if self.viewport.is_positive() {
+            self.viewport
+        } else {
+            egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(gfx.config.width as f32 / ppp, gfx.config.height as f32 / ppp))
+        };
         let (vw, vh) = ((vp.width() * ppp) as u32, (vp.height() * ppp) as u32);
         let (rw, rh) = {
             let s = self.options.render_scale.clamp(0.05, 2.0);
@@ -280,8 +292,16 @@ impl App {
         let mut u = DisplayUniform::new(self.edit.exposure, self.options.tone, !gfx.config.format.is_srgb(), checker);
         u.viewport_origin = [vp.min.x * ppp, vp.min.y * ppp];
         u.viewport_size = [vw.max(1) as f32, vh.max(1) as f32];
-        gfx.display.draw(&gfx.ctx.device, &gfx.ctx.queue, &mut enc, &view, gfx.pipeline.renderer().expect("built on the window's GPU (checked in init)").target(), u);
-        let screen = egui_wgpu::ScreenDescriptor { size_in_pixels: [gfx.config.width, gfx.config.height], pixels_per_point: full.pixels_per_point };
+        gfx.display.draw(
+            &gfx.ctx.device,
+            &gfx.ctx.queue,
+            &mut enc,
+            &view,
+            gfx.pipeline.renderer().expect("built on the window's GPU (checked in init)").target(),
+            u,
+        );
+        let screen =
+            egui_wgpu::ScreenDescriptor { size_in_pixels: [gfx.config.width, gfx.config.height], pixels_per_point: full.pixels_per_point };
         let extra = gfx.egui_renderer.update_buffers(&gfx.ctx.device, &gfx.ctx.queue, &mut enc, &paint, &screen);
         {
             let pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
@@ -327,7 +347,8 @@ impl App {
             Key::Named(NamedKey::ArrowRight) | Key::Named(NamedKey::ArrowLeft) if pacer.is_paused() => {
                 let i = gfx.pipeline.current_index().unwrap_or(0);
                 let len = gfx.pipeline.source().len().unwrap_or(usize::MAX);
-                let j = if matches!(key, Key::Named(NamedKey::ArrowRight)) { (i + 1).min(len.saturating_sub(1)) } else { i.saturating_sub(1) };
+                let j =
+                    if matches!(key, Key::Named(NamedKey::ArrowRight)) { (i + 1).min(len.saturating_sub(1)) } else { i.saturating_sub(1) };
                 if gfx.pipeline.source().seekable() {
                     gfx.pipeline.pacer_mut().seek(j, now);
                 }
@@ -336,7 +357,8 @@ impl App {
             Key::Character(c) => match c.as_str() {
                 "q" | "Q" => event_loop.exit(),
                 "b" | "B" => {
-                    self.edit.backdrop = if self.edit.backdrop == Backdrop::Transparent { Backdrop::Environment } else { Backdrop::Transparent }
+                    self.edit.backdrop =
+                        if self.edit.backdrop == Backdrop::Transparent { Backdrop::Environment } else { Backdrop::Transparent }
                 }
                 "r" | "R" => self.orbit = self.options.orbit,
                 s => {
@@ -402,13 +424,11 @@ fn controls(ui: &mut egui::Ui, pipeline: &mut LivePipeline, s: &mut UiState) {
             // lighting
             ui.label("Lighting");
             ui.add(egui::Slider::new(&mut s.edit.lighting.order, 1..=8).text("SH order (bands)"));
-            egui::ComboBox::from_label("downsample K")
-                .selected_text(s.edit.lighting.downsample.to_string())
-                .show_ui(ui, |ui| {
-                    for k in FACTORS {
-                        ui.selectable_value(&mut s.edit.lighting.downsample, k, k.to_string());
-                    }
-                });
+            egui::ComboBox::from_label("downsample K").selected_text(s.edit.lighting.downsample.to_string()).show_ui(ui, |ui| {
+                for k in FACTORS {
+                    ui.selectable_value(&mut s.edit.lighting.downsample, k, k.to_string());
+                }
+            });
             let wname = windows().iter().find(|(_, w)| *w == s.edit.lighting.window).map_or("custom", |(n, _)| n);
             egui::ComboBox::from_label("SH window").selected_text(wname).show_ui(ui, |ui| {
                 for (n, w) in windows() {
@@ -429,10 +449,17 @@ fn controls(ui: &mut egui::Ui, pipeline: &mut LivePipeline, s: &mut UiState) {
             if s.edit.lighting.backend == Backend::Gpu {
                 ui.horizontal(|ui| {
                     let mut overlap = s.edit.scheduling == Scheduling::Overlapped;
-                    if ui.checkbox(&mut overlap, "overlap frames").on_hover_text("upload and project the next frame while this one renders; off: every stage waited for, the stage times add up").changed() {
+                    if ui
+                        .checkbox(&mut overlap, "overlap frames")
+                        .on_hover_text(
+                            "upload and project the next frame while this one renders; off: every stage waited for, the stage times add up",
+                        )
+                        .changed()
+                    {
                         s.edit.scheduling = if overlap { Scheduling::Overlapped } else { Scheduling::Serial };
                     }
-                    ui.checkbox(&mut s.edit.lighting.gpu.timing, "GPU timestamps").on_hover_text("time each pass on the GPU (may serialise frames on some drivers)");
+                    ui.checkbox(&mut s.edit.lighting.gpu.timing, "GPU timestamps")
+                        .on_hover_text("time each pass on the GPU (may serialise frames on some drivers)");
                     let mut half = s.edit.lighting.gpu.upload == UploadFormat::F16;
                     if ui.checkbox(&mut half, "f16 upload").on_hover_text("half the bytes per frame; texels rounded to 11 bits").changed() {
                         s.edit.lighting.gpu.upload = if half { UploadFormat::F16 } else { UploadFormat::F32 };
@@ -489,14 +516,16 @@ fn controls(ui: &mut egui::Ui, pipeline: &mut LivePipeline, s: &mut UiState) {
                 }
             });
             if t.overlapped {
-                ui.label("overlapped: upload = packing, project = wait for the coefficients").on_hover_text("turn off 'overlap frames' for wall-clock stage times");
+                ui.label("overlapped: upload = packing, project = wait for the coefficients")
+                    .on_hover_text("turn off 'overlap frames' for wall-clock stage times");
             }
             let r = pipeline.rebuilds();
             ui.label(format!("rebuilt: projector {}, filter {}, renderer {}", r.projector, r.filter, r.renderer));
             if let Some(ctx) = pipeline.context() {
                 ui.label(format!("adapter: {}", ctx.describe()));
             }
-            let projection = if pipeline.lighting_stage().backend() == probelight_live::lighting::ResolvedBackend::Gpu { "GPU" } else { "CPU" };
+            let projection =
+                if pipeline.lighting_stage().backend() == probelight_live::lighting::ResolvedBackend::Gpu { "GPU" } else { "CPU" };
             ui.label(format!("projection on the {projection}, rendering on the GPU"));
             if let Some(m) = s.message {
                 ui.colored_label(egui::Color32::from_rgb(255, 110, 90), m);

@@ -18,21 +18,16 @@ pub fn storage<T: bytemuck::Pod>(ctx: &GpuContext, data: &[T]) -> wgpu::Buffer {
 
 /// A uniform buffer holding `bytes`.
 pub fn uniform(ctx: &GpuContext, bytes: &[u8]) -> wgpu::Buffer {
-    ctx.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-        label: None,
-        contents: bytes,
-        usage: wgpu::BufferUsages::UNIFORM,
-    })
+    ctx.device.create_buffer_init(&wgpu::util::BufferInitDescriptor { label: None, contents: bytes, usage: wgpu::BufferUsages::UNIFORM })
 }
 
 /// Runs entry point `main` of `source` once over `invocations` threads of a
 /// 64-wide workgroup (2-D dispatch above 65535 groups), binding `buffers`
 /// to group 0 in order.
 pub fn run_compute(ctx: &GpuContext, source: &str, buffers: &[&wgpu::Buffer], invocations: usize) {
-    let module = ctx.device.create_shader_module(wgpu::ShaderModuleDescriptor {
-        label: Some("test kernel"),
-        source: wgpu::ShaderSource::Wgsl(source.into()),
-    });
+    let module = ctx
+        .device
+        .create_shader_module(wgpu::ShaderModuleDescriptor { label: Some("test kernel"), source: wgpu::ShaderSource::Wgsl(source.into()) });
     let pipeline = ctx.device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
         label: Some("test kernel"),
         layout: None,
@@ -41,11 +36,8 @@ pub fn run_compute(ctx: &GpuContext, source: &str, buffers: &[&wgpu::Buffer], in
         compilation_options: Default::default(),
         cache: None,
     });
-    let entries: Vec<_> = buffers
-        .iter()
-        .enumerate()
-        .map(|(i, b)| wgpu::BindGroupEntry { binding: i as u32, resource: b.as_entire_binding() })
-        .collect();
+    let entries: Vec<_> =
+        buffers.iter().enumerate().map(|(i, b)| wgpu::BindGroupEntry { binding: i as u32, resource: b.as_entire_binding() }).collect();
     let bind = ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
         label: None,
         layout: &pipeline.get_bind_group_layout(0),

@@ -184,11 +184,7 @@ impl<'a> Bytes<'a> {
             }
             _ => Err(ProbeError::Truncated {
                 path: self.path.to_path_buf(),
-                reason: format!(
-                    "the header ends (file is {} bytes) inside {what} at byte {}",
-                    self.b.len(),
-                    self.pos
-                ),
+                reason: format!("the header ends (file is {} bytes) inside {what} at byte {}", self.b.len(), self.pos),
             }),
         }
     }
@@ -247,8 +243,7 @@ impl ExrHeader {
             }
             let type_name = r.cstr("an attribute type")?;
             let size = r.i32("an attribute size")?;
-            let size = usize::try_from(size)
-                .map_err(|_| corrupt_header(path, format!("attribute {name:?} has size {size}")))?;
+            let size = usize::try_from(size).map_err(|_| corrupt_header(path, format!("attribute {name:?} has size {size}")))?;
             let value = r.take(size, &format!("attribute {name:?}"))?;
             let mut v = Bytes { b: value, pos: 0, path };
             let short = |n: usize| {
@@ -262,9 +257,7 @@ impl ExrHeader {
                 ("channels", "chlist") => {
                     let mut list = Vec::new();
                     loop {
-                        let cname = v.cstr("a channel name").map_err(|_| {
-                            corrupt_header(path, "channel list is not terminated")
-                        })?;
+                        let cname = v.cstr("a channel name").map_err(|_| corrupt_header(path, "channel list is not terminated"))?;
                         if cname.is_empty() {
                             break;
                         }
@@ -350,7 +343,11 @@ impl ExrHeader {
         // OpenEXR ImfTiledMisc.cpp: levelSize and roundLog2.
         let log2 = |x: usize| {
             let floor = usize::BITS - 1 - x.leading_zeros();
-            if round_up && !x.is_power_of_two() { floor + 1 } else { floor }
+            if round_up && !x.is_power_of_two() {
+                floor + 1
+            } else {
+                floor
+            }
         };
         let level_size = |size: usize, l: u32| {
             let mut s = size >> l;
@@ -384,12 +381,7 @@ fn pick_channels(path: &Path, channels: &[ChannelInfo]) -> Result<Pick, ProbeErr
                 reason: "luminance/chroma (Y, RY, BY) images are not supported".into(),
             })
         }
-        _ => {
-            return Err(ProbeError::Channels {
-                path: path.to_path_buf(),
-                found: channels.iter().map(|c| c.name.clone()).collect(),
-            })
-        }
+        _ => return Err(ProbeError::Channels { path: path.to_path_buf(), found: channels.iter().map(|c| c.name.clone()).collect() }),
     };
     for &i in &pick.0 {
         let c = &channels[i];
@@ -490,8 +482,7 @@ fn check_chunks(path: &Path, bytes: &[u8], h: &ExrHeader) -> Result<(), ProbeErr
             return Err(truncated(format!("starts at byte {off}")));
         }
         let size = i32::from_le_bytes(bytes[off + head - 4..off + head].try_into().unwrap());
-        let size = usize::try_from(size)
-            .map_err(|_| corrupt_data(path, format!("chunk {i} has negative size {size}")))?;
+        let size = usize::try_from(size).map_err(|_| corrupt_data(path, format!("chunk {i} has negative size {size}")))?;
         if (off + head).saturating_add(size) > bytes.len() {
             return Err(truncated(format!("at byte {off} needs {} bytes", head + size)));
         }
@@ -585,15 +576,10 @@ fn decode_fast_impl(path: &Path, bytes: &[u8], out: &mut HdrImage, sanitize_line
                     }
                     RLE_COMPRESSION => rle_decompress(data, &mut s.packed, expected)
                         .map_err(|e| corrupt_data(path, format!("chunk {i}: RLE data: {e}")))?,
-                    _ => {
-                        return Err(corrupt_data(path, format!("uncompressed chunk {i} has {size} bytes, expected {expected}")))
-                    }
+                    _ => return Err(corrupt_data(path, format!("uncompressed chunk {i} has {size} bytes, expected {expected}"))),
                 }
                 if s.packed.len() != expected {
-                    return Err(corrupt_data(
-                        path,
-                        format!("chunk {i} decompresses to {} bytes, expected {expected}", s.packed.len()),
-                    ));
+                    return Err(corrupt_data(path, format!("chunk {i} decompresses to {} bytes, expected {expected}", s.packed.len())));
                 }
                 unpredict_deinterleave(&mut s.packed, &mut s.unpacked);
                 &s.unpacked
@@ -865,20 +851,14 @@ pub fn write(path: impl AsRef<Path>, image: &HdrImage, options: ExrWriteOptions)
                 let [r, g, b] = px(p);
                 (r, g, b)
             });
-            Image::from_layer(Layer::new(size, LayerAttributes::default(), encoding, ch))
-                .write()
-                .to_buffered(w)
-                .map_err(map_err)
+            Image::from_layer(Layer::new(size, LayerAttributes::default(), encoding, ch)).write().to_buffered(w).map_err(map_err)
         }
         WriteSample::Half => {
             let ch = SpecificChannels::rgb(|p: Vec2<usize>| {
                 let [r, g, b] = px(p);
                 (f16::from_f32(r), f16::from_f32(g), f16::from_f32(b))
             });
-            Image::from_layer(Layer::new(size, LayerAttributes::default(), encoding, ch))
-                .write()
-                .to_buffered(w)
-                .map_err(map_err)
+            Image::from_layer(Layer::new(size, LayerAttributes::default(), encoding, ch)).write().to_buffered(w).map_err(map_err)
         }
     })
 }

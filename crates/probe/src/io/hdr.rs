@@ -97,10 +97,7 @@ pub fn decode(path: &Path, bytes: &[u8]) -> Result<HdrImage, ProbeError> {
             match fmt.trim() {
                 "32-bit_rle_rgbe" => {}
                 "32-bit_rle_xyze" => {
-                    return Err(ProbeError::Unsupported {
-                        path: path.to_path_buf(),
-                        reason: "XYZE (CIE XYZ) pixels".into(),
-                    })
+                    return Err(ProbeError::Unsupported { path: path.to_path_buf(), reason: "XYZE (CIE XYZ) pixels".into() })
                 }
                 f => return Err(corrupt(path, format!("unknown FORMAT={f}"))),
             }
@@ -133,10 +130,9 @@ pub fn decode(path: &Path, bytes: &[u8]) -> Result<HdrImage, ProbeError> {
                 path: path.to_path_buf(),
                 reason: format!("the data ends at byte {} in scan line {s} of {n_lines}", bytes.len()),
             },
-            LineError::Bad(why) => ProbeError::CorruptData {
-                path: path.to_path_buf(),
-                reason: format!("scan line {s} (byte {at}): {why}"),
-            },
+            LineError::Bad(why) => {
+                ProbeError::CorruptData { path: path.to_path_buf(), reason: format!("scan line {s} (byte {at}): {why}") }
+            }
         })?;
     }
 

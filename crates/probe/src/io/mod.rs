@@ -43,11 +43,7 @@ impl ImageFormat {
             Some(Self::Exr)
         } else if head.starts_with(b"#?") {
             Some(Self::Hdr)
-        } else if head.len() >= 3
-            && head[0] == b'P'
-            && (head[1] == b'F' || head[1] == b'f')
-            && head[2].is_ascii_whitespace()
-        {
+        } else if head.len() >= 3 && head[0] == b'P' && (head[1] == b'F' || head[1] == b'f') && head[2].is_ascii_whitespace() {
             Some(Self::Pfm)
         } else {
             None
@@ -91,15 +87,8 @@ pub fn decode_image_into(path: &Path, bytes: &[u8], out: &mut HdrImage) -> Resul
         Some(ImageFormat::Exr) => return exr::decode_into(path, bytes, out),
         Some(ImageFormat::Hdr) => hdr::decode(path, bytes)?,
         Some(ImageFormat::Pfm) => pfm::decode(path, bytes)?,
-        None if bytes.is_empty() => {
-            return Err(ProbeError::Truncated { path: path.to_path_buf(), reason: "the file is empty".into() })
-        }
-        None => {
-            return Err(ProbeError::UnknownFormat {
-                path: path.to_path_buf(),
-                magic: bytes[..bytes.len().min(8)].to_vec(),
-            })
-        }
+        None if bytes.is_empty() => return Err(ProbeError::Truncated { path: path.to_path_buf(), reason: "the file is empty".into() }),
+        None => return Err(ProbeError::UnknownFormat { path: path.to_path_buf(), magic: bytes[..bytes.len().min(8)].to_vec() }),
     };
     Ok(())
 }
@@ -185,9 +174,7 @@ where
         Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
         _ => PathBuf::from("."),
     };
-    let name = path
-        .file_name()
-        .ok_or_else(|| ProbeError::Write { path: path.to_path_buf(), reason: "no file name".into() })?;
+    let name = path.file_name().ok_or_else(|| ProbeError::Write { path: path.to_path_buf(), reason: "no file name".into() })?;
     let (tmp, file) = create_temp(&dir, name).map_err(|e| ProbeError::io(path, e))?;
     let result = (|| {
         let mut w = BufWriter::new(file);

@@ -67,7 +67,11 @@ pub fn decode(path: &Path, bytes: &[u8]) -> Result<HdrImage, ProbeError> {
     let get = |b: &[u8]| {
         let b = [b[0], b[1], b[2], b[3]];
         let v = if little { f32::from_le_bytes(b) } else { f32::from_be_bytes(b) };
-        if mul == 1.0 { v } else { v * mul }
+        if mul == 1.0 {
+            v
+        } else {
+            v * mul
+        }
     };
     let mut img = HdrImage::new(w, h);
     let row_bytes = w * channels * 4;
@@ -88,7 +92,11 @@ pub fn decode(path: &Path, bytes: &[u8]) -> Result<HdrImage, ProbeError> {
 }
 
 fn tokens_kind(channels: usize) -> &'static str {
-    if channels == 3 { "RGB (PF)" } else { "grey (Pf)" }
+    if channels == 3 {
+        "RGB (PF)"
+    } else {
+        "grey (Pf)"
+    }
 }
 
 /// Writes an RGB PFM (`PF`, little-endian, bottom row first), atomically.

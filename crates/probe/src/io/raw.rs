@@ -58,11 +58,7 @@ impl FromStr for RawFormat {
         match s.to_ascii_lowercase().as_str() {
             "rgbf32le" | "rgb" | "rgbf32" => Ok(RawFormat::Rgb32f),
             "gbrpf32le" | "gbrpf32" => Ok(RawFormat::Gbrpf32le),
-            _ => Err(ProbeError::RawFormat {
-                reason: format!(
-                    "unknown raw pixel format {s:?} (accepted: rgbf32le (or rgb), gbrpf32le)"
-                ),
-            }),
+            _ => Err(ProbeError::RawFormat { reason: format!("unknown raw pixel format {s:?} (accepted: rgbf32le (or rgb), gbrpf32le)") }),
         }
     }
 }
@@ -86,31 +82,12 @@ pub struct RawReader<R> {
 impl<R: Read> RawReader<R> {
     /// A reader of `width × height` frames; `name` (`"stdin"`, a path)
     /// names the stream in errors.
-    pub fn new(
-        reader: R,
-        name: impl Into<String>,
-        width: usize,
-        height: usize,
-        format: RawFormat,
-    ) -> Result<Self, ProbeError> {
+    pub fn new(reader: R, name: impl Into<String>, width: usize, height: usize, format: RawFormat) -> Result<Self, ProbeError> {
         let frame_bytes = match format.frame_bytes(width, height) {
             Some(b) if b > 0 && width * height <= super::MAX_PIXELS => b,
-            _ => {
-                return Err(ProbeError::RawFormat {
-                    reason: format!("frame size {width}x{height} is zero or too large"),
-                })
-            }
+            _ => return Err(ProbeError::RawFormat { reason: format!("frame size {width}x{height} is zero or too large") }),
         };
-        Ok(RawReader {
-            reader,
-            name: name.into(),
-            width,
-            height,
-            format,
-            frame: 0,
-            frame_bytes,
-            buf: Vec::new(),
-        })
+        Ok(RawReader { reader, name: name.into(), width, height, format, frame: 0, frame_bytes, buf: Vec::new() })
     }
 
     /// The stream's name as given.
@@ -155,13 +132,7 @@ impl<R: Read> RawReader<R> {
                     let (g, rest) = self.buf.split_at(plane);
                     let (b, r) = rest.split_at(plane);
                     let f = |s: &[u8]| f32::from_le_bytes([s[0], s[1], s[2], s[3]]);
-                    for (((p, r), g), b) in image
-                        .pixels
-                        .iter_mut()
-                        .zip(r.chunks_exact(4))
-                        .zip(g.chunks_exact(4))
-                        .zip(b.chunks_exact(4))
-                    {
+                    for (((p, r), g), b) in image.pixels.iter_mut().zip(r.chunks_exact(4)).zip(g.chunks_exact(4)).zip(b.chunks_exact(4)) {
                         *p = [f(r), f(g), f(b)];
                     }
                 }
@@ -172,12 +143,7 @@ impl<R: Read> RawReader<R> {
             return Ok(false);
         }
         if got < self.frame_bytes {
-            return Err(ProbeError::RawTruncated {
-                stream: self.name.clone(),
-                frame: self.frame,
-                got,
-                expected: self.frame_bytes,
-            });
+            return Err(ProbeError::RawTruncated { stream: self.name.clone(), frame: self.frame, got, expected: self.frame_bytes });
         }
         self.frame += 1;
         Ok(true)
@@ -191,10 +157,7 @@ impl<R: Read> RawReader<R> {
     /// otherwise what [`sanitize`](crate::sanitize::sanitize) would count.
     /// [`read_into`](Self::read_into) followed by `sanitize` is the reference
     /// it is tested against.
-    pub fn read_sanitized_into(
-        &mut self,
-        image: &mut HdrImage,
-    ) -> Result<Option<SanitizeStats>, ProbeError> {
+    pub fn read_sanitized_into(&mut self, image: &mut HdrImage) -> Result<Option<SanitizeStats>, ProbeError> {
         let n = self.width * self.height;
         if image.width != self.width || image.height != self.height || image.pixels.len() != n {
             *image = HdrImage::new(self.width, self.height);
@@ -232,10 +195,7 @@ impl<R: Read> RawReader<R> {
                     for (k, out) in image.pixels.chunks_mut(px).enumerate() {
                         let o = 4 * k * px;
                         let e = o + 4 * out.len();
-                        let planes = r[o..e]
-                            .chunks_exact(4)
-                            .zip(g[o..e].chunks_exact(4))
-                            .zip(b[o..e].chunks_exact(4));
+                        let planes = r[o..e].chunks_exact(4).zip(g[o..e].chunks_exact(4)).zip(b[o..e].chunks_exact(4));
                         for (p, ((r, g), b)) in out.iter_mut().zip(planes) {
                             *p = [f(r), f(g), f(b)];
                         }
@@ -249,12 +209,7 @@ impl<R: Read> RawReader<R> {
             return Ok(None);
         }
         if got < self.frame_bytes {
-            return Err(ProbeError::RawTruncated {
-                stream: self.name.clone(),
-                frame: self.frame,
-                got,
-                expected: self.frame_bytes,
-            });
+            return Err(ProbeError::RawTruncated { stream: self.name.clone(), frame: self.frame, got, expected: self.frame_bytes });
         }
         self.frame += 1;
         Ok(Some(stats))
@@ -267,10 +222,7 @@ impl<R: Read> RawReader<R> {
     }
 
     fn io(&self, source: std::io::Error) -> ProbeError {
-        ProbeError::StreamIo {
-            stream: self.name.clone(),
-            source,
-        }
+        ProbeError::StreamIo { stream: self.name.clone(), source }
     }
 }
 

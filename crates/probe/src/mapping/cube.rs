@@ -40,9 +40,17 @@ impl CubeFace {
     fn of_direction(p: [f64; 3]) -> Self {
         let a = p.map(f64::abs);
         if a[0] >= a[1] && a[0] >= a[2] {
-            if p[0] >= 0.0 { Self::PosX } else { Self::NegX }
+            if p[0] >= 0.0 {
+                Self::PosX
+            } else {
+                Self::NegX
+            }
         } else if a[1] >= a[2] {
-            if p[1] >= 0.0 { Self::PosY } else { Self::NegY }
+            if p[1] >= 0.0 {
+                Self::PosY
+            } else {
+                Self::NegY
+            }
         } else if p[2] >= 0.0 {
             Self::PosZ
         } else {

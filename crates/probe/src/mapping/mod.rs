@@ -342,7 +342,11 @@ impl Frame {
 /// One `+`-separated step of a frame spec.
 fn parse_step(t: &str) -> Result<Frame, String> {
     let num = |x: &str, what: &str| -> Result<f64, String> {
-        x.trim().parse::<f64>().ok().filter(|v| v.is_finite()).ok_or_else(|| format!("{what} {:?} in step {t:?} is not a finite number", x.trim()))
+        x.trim()
+            .parse::<f64>()
+            .ok()
+            .filter(|v| v.is_finite())
+            .ok_or_else(|| format!("{what} {:?} in step {t:?} is not a finite number", x.trim()))
     };
     let axis_of = |a: &str| -> Result<[f64; 3], String> {
         match a.trim() {
@@ -380,7 +384,8 @@ fn parse_step(t: &str) -> Result<Frame, String> {
     }
     if let Some(rest) = t.strip_prefix("matrix:") {
         let v: Vec<f64> = rest.split(',').map(|c| num(c, "matrix entry")).collect::<Result<_, _>>()?;
-        let m: [f64; 9] = v.try_into().map_err(|v: Vec<f64>| format!("step {t:?} has {} matrix entries, expected 9 (row-major)", v.len()))?;
+        let m: [f64; 9] =
+            v.try_into().map_err(|v: Vec<f64>| format!("step {t:?} has {} matrix entries, expected 9 (row-major)", v.len()))?;
         let m = [[m[0], m[1], m[2]], [m[3], m[4], m[5]], [m[6], m[7], m[8]]];
         check_orthonormal(&m).map_err(|_| format!("the matrix of step {t:?} is not orthonormal (M·Mᵀ = I within 1e-9)"))?;
         return Ok(Frame::Matrix(m));
@@ -460,4 +465,3 @@ fn check_orthonormal(m: &Mat3) -> Result<(), MappingError> {
         Err(MappingError::NotOrthonormal(*m))
     }
 }
-

@@ -204,6 +204,10 @@ pub(crate) fn rim_pixel_direction(
     try_normalize(acc).or_else(|| {
         let (nx, ny) = (0.0f64.clamp(x0, x1), 0.0f64.clamp(y0, y1));
         let r = nx.hypot(ny);
-        if r > 1.0 { None } else { dir(nx, ny) }
+        if r > 1.0 {
+            None
+        } else {
+            dir(nx, ny)
+        }
     })
 }

@@ -84,10 +84,7 @@ impl MappingSpec {
     /// scales with the image.
     pub fn resampled(&self, from: (usize, usize), to: (usize, usize)) -> Self {
         let (sx, sy) = (to.0 as f64 / from.0 as f64, to.1 as f64 / from.1 as f64);
-        Self {
-            kind: self.kind,
-            circle: self.circle.map(|c| BallCircle { cx: c.cx * sx, cy: c.cy * sy, radius: c.radius * sx }),
-        }
+        Self { kind: self.kind, circle: self.circle.map(|c| BallCircle { cx: c.cx * sx, cy: c.cy * sy, radius: c.radius * sx }) }
     }
 
     /// Builds the mapping for a `width × height` image, validating the

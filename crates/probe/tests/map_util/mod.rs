@@ -41,10 +41,7 @@ pub fn all_mappings(n: usize) -> Vec<(MappingKind, Box<dyn Mapping>)> {
         (MappingKind::CubeCross, 3 * (n / 4).max(1), 4 * (n / 4).max(1)),
         (MappingKind::CubeStrip, (n / 4).max(1), 6 * (n / 4).max(1)),
     ];
-    sizes
-        .into_iter()
-        .map(|(k, w, h)| (k, MappingSpec::new(k).build(w, h, &Frame::Default).expect("valid size")))
-        .collect()
+    sizes.into_iter().map(|(k, w, h)| (k, MappingSpec::new(k).build(w, h, &Frame::Default).expect("valid size"))).collect()
 }
 
 /// `n`-point Gauss–Legendre rule on `[a, b]`, written independently of the

@@ -4,19 +4,48 @@
 
 use probelight_probe::HdrImage;
 use probelight_sh::{clamped_cosine_zonal, zonal_rotated, RadianceSh};
-use probelight_transfer::{bake, BakeOptions, Backend, GroundPlane, Mesh, PrtScene, Progress, SamplePattern, Scene, Transfer, TransferKind};
+use probelight_transfer::{
+    bake, Backend, BakeOptions, GroundPlane, Mesh, Progress, PrtScene, SamplePattern, Scene, Transfer, TransferKind,
+};
 
 /// An icosphere of `subdiv` subdivisions (12, 42, 162, 642 … vertices).
 pub fn icosphere(subdiv: u32, radius: f32, center: [f32; 3]) -> Mesh {
     let t = (1.0 + 5f32.sqrt()) / 2.0;
     let mut p: Vec<[f32; 3]> = vec![
-        [-1.0, t, 0.0], [1.0, t, 0.0], [-1.0, -t, 0.0], [1.0, -t, 0.0],
-        [0.0, -1.0, t], [0.0, 1.0, t], [0.0, -1.0, -t], [0.0, 1.0, -t],
-        [t, 0.0, -1.0], [t, 0.0, 1.0], [-t, 0.0, -1.0], [-t, 0.0, 1.0],
+        [-1.0, t, 0.0],
+        [1.0, t, 0.0],
+        [-1.0, -t, 0.0],
+        [1.0, -t, 0.0],
+        [0.0, -1.0, t],
+        [0.0, 1.0, t],
+        [0.0, -1.0, -t],
+        [0.0, 1.0, -t],
+        [t, 0.0, -1.0],
+        [t, 0.0, 1.0],
+        [-t, 0.0, -1.0],
+        [-t, 0.0, 1.0],
     ];
     let mut f: Vec<[u32; 3]> = vec![
-        [0, 11, 5], [0, 5, 1], [0, 1, 7], [0, 7, 10], [0, 10, 11], [1, 5, 9], [5, 11, 4], [11, 10, 2], [10, 7, 6], [7, 1, 8],
-        [3, 9, 4], [3, 4, 2], [3, 2, 6], [3, 6, 8], [3, 8, 9], [4, 9, 5], [2, 4, 11], [6, 2, 10], [8, 6, 7], [9, 8, 1],
+        [0, 11, 5],
+        [0, 5, 1],
+        [0, 1, 7],
+        [0, 7, 10],
+        [0, 10, 11],
+        [1, 5, 9],
+        [5, 11, 4],
+        [11, 10, 2],
+        [10, 7, 6],
+        [7, 1, 8],
+        [3, 9, 4],
+        [3, 4, 2],
+        [3, 2, 6],
+        [3, 6, 8],
+        [3, 8, 9],
+        [4, 9, 5],
+        [2, 4, 11],
+        [6, 2, 10],
+        [8, 6, 7],
+        [9, 8, 1],
     ];
     for _ in 0..subdiv {
         let mut cache = std::collections::HashMap::new();
@@ -50,24 +79,25 @@ pub fn icosphere(subdiv: u32, radius: f32, center: [f32; 3]) -> Mesh {
 pub fn furnace_sphere(albedo: [f32; 3], order: usize) -> PrtScene {
     let scene = Scene::build(&[icosphere(3, 1.0, [0.0, 0.0, 0.0])], Some(albedo), albedo, None);
     let z = clamped_cosine_zonal(order);
-    let data = scene
-        .normals
-        .iter()
-        .flat_map(|n| zonal_rotated(order, &z, n.map(|c| c as f64)).into_iter().map(|x| x as f32))
-        .collect();
-    let transfer = Transfer { order, kind: TransferKind::Unshadowed, channels: 1, samples: 0, pattern: SamplePattern::Hammersley, seed: 0, bounces: 0, data };
+    let data = scene.normals.iter().flat_map(|n| zonal_rotated(order, &z, n.map(|c| c as f64)).into_iter().map(|x| x as f32)).collect();
+    let transfer = Transfer {
+        order,
+        kind: TransferKind::Unshadowed,
+        channels: 1,
+        samples: 0,
+        pattern: SamplePattern::Hammersley,
+        seed: 0,
+        bounces: 0,
+        data,
+    };
     PrtScene::new(&scene, transfer, "{}".into())
 }
 
 /// A sphere resting above a ground plane, baked with shadowed transfer
 /// (obvhs, `samples` Hammersley directions).
 pub fn shadow_scene(order: usize, samples: usize, ground_cells: u32) -> PrtScene {
-    let scene = Scene::build(
-        &[icosphere(2, 0.5, [0.0, 0.6, 0.0])],
-        None,
-        [0.7, 0.55, 0.4],
-        Some(GroundPlane { cells: ground_cells, scale: 4.0 }),
-    );
+    let scene =
+        Scene::build(&[icosphere(2, 0.5, [0.0, 0.6, 0.0])], None, [0.7, 0.55, 0.4], Some(GroundPlane { cells: ground_cells, scale: 4.0 }));
     let caster = Backend::Obvhs.build(&scene.positions, &scene.triangles).unwrap();
     let opts = BakeOptions { kind: TransferKind::Shadowed, order, samples, pattern: SamplePattern::Hammersley, ..Default::default() };
     let t = bake(&scene, Some(caster.as_ref()), &opts, &Progress::default()).unwrap();

@@ -101,7 +101,14 @@ mod tests {
     fn hello_ar_diffuse(raw: &[f32; 27], ch: usize, n: [f64; 3]) -> f64 {
         let c = |i: usize| raw[3 * i + ch] as f64 * SHADER_FACTORS[i];
         let [x, y, z] = n;
-        c(0) + c(1) * y + c(2) * z + c(3) * x + c(4) * y * x + c(5) * y * z + c(6) * (3.0 * z * z - 1.0) + c(7) * z * x + c(8) * (x * x - y * y)
+        c(0) + c(1) * y
+            + c(2) * z
+            + c(3) * x
+            + c(4) * y * x
+            + c(5) * y * z
+            + c(6) * (3.0 * z * z - 1.0)
+            + c(7) * z * x
+            + c(8) * (x * x - y * y)
     }
 
     #[test]

@@ -142,7 +142,14 @@ mod tests {
     fn filament_shader(sh: &[[f32; 3]; 9], ch: usize, n: [f64; 3]) -> f64 {
         let s = |i: usize| sh[i][ch] as f64;
         let [x, y, z] = n;
-        s(0) + s(1) * y + s(2) * z + s(3) * x + s(4) * y * x + s(5) * y * z + s(6) * (3.0 * z * z - 1.0) + s(7) * z * x + s(8) * (x * x - y * y)
+        s(0) + s(1) * y
+            + s(2) * z
+            + s(3) * x
+            + s(4) * y * x
+            + s(5) * y * z
+            + s(6) * (3.0 * z * z - 1.0)
+            + s(7) * z * x
+            + s(8) * (x * x - y * y)
     }
 
     /// Real SH with the Condon–Shortley phase, written from the textbook

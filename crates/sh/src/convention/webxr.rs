@@ -87,10 +87,7 @@ mod tests {
         let sh = random_sh(21);
         let back = from_sh_coefficients(&to_sh_coefficients(&sh)).unwrap();
         crate::test_util::assert_close(back.coeffs(), sh.coeffs(), 1e-6, "WebXR round trip (f32)");
-        assert_eq!(
-            from_sh_coefficients(&[0.0; 9]).unwrap_err(),
-            crate::ShError::WrongLength { order: 3, expected: 27, got: 9 }
-        );
+        assert_eq!(from_sh_coefficients(&[0.0; 9]).unwrap_err(), crate::ShError::WrongLength { order: 3, expected: 27, got: 9 });
     }
 
     #[test]

@@ -36,15 +36,11 @@ pub(super) fn parse(bytes: &[u8], dir: &Path) -> Result<Mesh, MeshErrorKind> {
     let mut buffers: Vec<Vec<u8>> = Vec::new();
     for b in doc.buffers() {
         let data = match b.source() {
-            gltf::buffer::Source::Bin => {
-                doc.blob.clone().ok_or_else(|| syntax("buffer refers to a GLB chunk that is absent"))?
-            }
+            gltf::buffer::Source::Bin => doc.blob.clone().ok_or_else(|| syntax("buffer refers to a GLB chunk that is absent"))?,
             gltf::buffer::Source::Uri(uri) => {
                 if let Some(rest) = uri.strip_prefix("data:") {
                     let b64 = rest.split_once(";base64,").map(|x| x.1).ok_or_else(|| syntax("data URI is not base64"))?;
-                    base64::engine::general_purpose::STANDARD
-                        .decode(b64)
-                        .map_err(|e| syntax(format!("buffer data URI: {e}")))?
+                    base64::engine::general_purpose::STANDARD.decode(b64).map_err(|e| syntax(format!("buffer data URI: {e}")))?
                 } else {
                     let p = dir.join(uri);
                     std::fs::read(&p).map_err(|e| syntax(format!("buffer \"{}\": {e}", p.display())))?
@@ -52,12 +48,7 @@ pub(super) fn parse(bytes: &[u8], dir: &Path) -> Result<Mesh, MeshErrorKind> {
             }
         };
         if data.len() < b.length() {
-            return Err(MeshErrorKind::Truncated(format!(
-                "buffer {} holds {} bytes, declares {}",
-                b.index(),
-                data.len(),
-                b.length()
-            )));
+            return Err(MeshErrorKind::Truncated(format!("buffer {} holds {} bytes, declares {}", b.index(), data.len(), b.length())));
         }
         buffers.push(data);
     }
@@ -105,18 +96,12 @@ pub(super) fn parse(bytes: &[u8], dir: &Path) -> Result<Mesh, MeshErrorKind> {
 }
 
 /// Appends one primitive; returns whether it had normals and colours.
-fn append_primitive(
-    mesh: &mut Mesh,
-    prim: &gltf::Primitive,
-    m: &Mat4,
-    buffers: &[Vec<u8>],
-) -> Result<(bool, bool), MeshErrorKind> {
+fn append_primitive(mesh: &mut Mesh, prim: &gltf::Primitive, m: &Mat4, buffers: &[Vec<u8>]) -> Result<(bool, bool), MeshErrorKind> {
     if !matches!(prim.mode(), Mode::Triangles | Mode::TriangleStrip | Mode::TriangleFan) {
         return Ok((false, false));
     }
     let reader = prim.reader(|b| buffers.get(b.index()).map(|v| v.as_slice()));
-    let pos: Vec<[f32; 3]> =
-        reader.read_positions().ok_or_else(|| syntax("a triangle primitive has no POSITION"))?.collect();
+    let pos: Vec<[f32; 3]> = reader.read_positions().ok_or_else(|| syntax("a triangle primitive has no POSITION"))?.collect();
     let base = mesh.positions.len() as u32;
     let n = pos.len();
     mesh.positions.extend(pos.iter().map(|p| {

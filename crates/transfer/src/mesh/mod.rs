@@ -134,12 +134,7 @@ impl Mesh {
 }
 
 /// Pushes the fan triangulation `(v0, vi, vi+1)` of one polygon face.
-pub(crate) fn push_polygon(
-    tris: &mut Vec<[u32; 3]>,
-    face: usize,
-    idx: &[i64],
-    vertices: usize,
-) -> Result<(), MeshErrorKind> {
+pub(crate) fn push_polygon(tris: &mut Vec<[u32; 3]>, face: usize, idx: &[i64], vertices: usize) -> Result<(), MeshErrorKind> {
     if idx.len() < 3 {
         return Err(MeshErrorKind::DegenerateFace { face, count: idx.len() });
     }
@@ -177,9 +172,7 @@ pub fn angle_weighted_normals(positions: &[[f32; 3]], triangles: &[[u32; 3]]) ->
         let p = t.map(|i| positions[i as usize]);
         let Some(nf) = try_normalize(cross(sub(p[1], p[0]), sub(p[2], p[0]))) else { continue };
         for k in 0..3 {
-            let (Some(e1), Some(e2)) =
-                (try_normalize(sub(p[(k + 1) % 3], p[k])), try_normalize(sub(p[(k + 2) % 3], p[k])))
-            else {
+            let (Some(e1), Some(e2)) = (try_normalize(sub(p[(k + 1) % 3], p[k])), try_normalize(sub(p[(k + 2) % 3], p[k]))) else {
                 continue;
             };
             let angle = dot(e1, e2).clamp(-1.0, 1.0).acos();
@@ -189,9 +182,7 @@ pub fn angle_weighted_normals(positions: &[[f32; 3]], triangles: &[[u32; 3]]) ->
             }
         }
     }
-    acc.into_iter()
-        .map(|a| try_normalize(a).map_or([0.0, 1.0, 0.0], |n| n.map(|c| c as f32)))
-        .collect()
+    acc.into_iter().map(|a| try_normalize(a).map_or([0.0, 1.0, 0.0], |n| n.map(|c| c as f32))).collect()
 }
 
 /// The ground plane added under a scene (the thesis bakes it too).
@@ -237,12 +228,7 @@ impl Scene {
     /// `default_albedo` elsewhere. The ground plane (if any) lies in the plane
     /// `y = min_y` of the bounding box, centred under it, normal `+Y`, albedo
     /// `albedo_override.unwrap_or(default_albedo)`.
-    pub fn build(
-        meshes: &[Mesh],
-        albedo_override: Option<[f32; 3]>,
-        default_albedo: [f32; 3],
-        ground: Option<GroundPlane>,
-    ) -> Scene {
+    pub fn build(meshes: &[Mesh], albedo_override: Option<[f32; 3]>, default_albedo: [f32; 3], ground: Option<GroundPlane>) -> Scene {
         let mut s = Scene::default();
         for m in meshes {
             let base = s.positions.len() as u32;
@@ -251,16 +237,12 @@ impl Scene {
             match &m.normals {
                 // a glTF primitive without NORMAL leaves NaNs: computed ones fill them
                 Some(n) => {
-                    let computed = n
-                        .iter()
-                        .any(|v| !v.iter().all(|c| c.is_finite()))
-                        .then(|| angle_weighted_normals(&m.positions, &m.triangles));
-                    s.normals.extend(n.iter().enumerate().map(|(i, &v)| {
-                        match (try_normalize(v.map(|c| c as f64)), &computed) {
-                            (Some(u), _) => u.map(|c| c as f32),
-                            (None, Some(c)) => c[i],
-                            (None, None) => [0.0, 1.0, 0.0],
-                        }
+                    let computed =
+                        n.iter().any(|v| !v.iter().all(|c| c.is_finite())).then(|| angle_weighted_normals(&m.positions, &m.triangles));
+                    s.normals.extend(n.iter().enumerate().map(|(i, &v)| match (try_normalize(v.map(|c| c as f64)), &computed) {
+                        (Some(u), _) => u.map(|c| c as f32),
+                        (None, Some(c)) => c[i],
+                        (None, None) => [0.0, 1.0, 0.0],
                     }))
                 }
                 None => s.normals.extend(angle_weighted_normals(&m.positions, &m.triangles)),
@@ -374,11 +356,8 @@ mod tests {
 
     #[test]
     fn ground_plane_lies_under_the_scene_and_faces_up() {
-        let m = Mesh {
-            positions: vec![[0.0, 1.0, 0.0], [1.0, 2.0, 0.0], [0.0, 1.5, 1.0]],
-            triangles: vec![[0, 1, 2]],
-            ..Default::default()
-        };
+        let m =
+            Mesh { positions: vec![[0.0, 1.0, 0.0], [1.0, 2.0, 0.0], [0.0, 1.5, 1.0]], triangles: vec![[0, 1, 2]], ..Default::default() };
         let s = Scene::build(&[m], None, [0.5; 3], Some(GroundPlane { cells: 4, scale: 3.0 }));
         assert_eq!(s.ground_start, Some(3));
         assert_eq!(s.num_vertices(), 3 + 25);

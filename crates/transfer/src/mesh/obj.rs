@@ -75,11 +75,7 @@ pub(super) fn parse(bytes: &[u8]) -> Result<Mesh, MeshErrorKind> {
     }
     if !colors.is_empty() {
         if colors.len() != mesh.positions.len() {
-            return Err(MeshErrorKind::Syntax(format!(
-                "{} of {} 'v' records carry colours",
-                colors.len(),
-                mesh.positions.len()
-            )));
+            return Err(MeshErrorKind::Syntax(format!("{} of {} 'v' records carry colours", colors.len(), mesh.positions.len())));
         }
         mesh.colors = Some(colors);
     }
@@ -95,11 +91,7 @@ pub(super) fn parse(bytes: &[u8]) -> Result<Mesh, MeshErrorKind> {
         }
         // positions no face uses have no normal: compute all instead
         if seen.iter().all(|&s| s) {
-            mesh.normals = Some(
-                acc.into_iter()
-                    .map(|a| try_normalize(a).map_or([0.0, 1.0, 0.0], |n| n.map(|c| c as f32)))
-                    .collect(),
-            );
+            mesh.normals = Some(acc.into_iter().map(|a| try_normalize(a).map_or([0.0, 1.0, 0.0], |n| n.map(|c| c as f32))).collect());
         }
     }
     Ok(mesh)

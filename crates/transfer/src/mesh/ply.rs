@@ -120,10 +120,7 @@ impl Values for Binary<'_> {
 pub(super) fn parse(bytes: &[u8]) -> Result<Mesh, MeshErrorKind> {
     // the header is ASCII and ends with a line "end_header"
     let marker = b"end_header";
-    let end = bytes
-        .windows(marker.len())
-        .position(|w| w == marker)
-        .ok_or_else(|| syntax("no 'end_header' line: not a PLY file"))?;
+    let end = bytes.windows(marker.len()).position(|w| w == marker).ok_or_else(|| syntax("no 'end_header' line: not a PLY file"))?;
     let mut body = end + marker.len();
     while body < bytes.len() && bytes[body] == b'\r' {
         body += 1;

@@ -63,22 +63,10 @@ impl EmbreeCaster {
             let scene = (a.new_scene)(device);
             (a.set_scene_build_quality)(scene, sys::RTC_BUILD_QUALITY_HIGH);
             let geom = (a.new_geometry)(device, sys::RTC_GEOMETRY_TYPE_TRIANGLE);
-            let vb = (a.set_new_geometry_buffer)(
-                geom,
-                sys::RTC_BUFFER_TYPE_VERTEX,
-                0,
-                sys::RTC_FORMAT_FLOAT3,
-                12,
-                positions.len(),
-            ) as *mut [f32; 3];
-            let ib = (a.set_new_geometry_buffer)(
-                geom,
-                sys::RTC_BUFFER_TYPE_INDEX,
-                0,
-                sys::RTC_FORMAT_UINT3,
-                12,
-                triangles.len(),
-            ) as *mut [u32; 3];
+            let vb = (a.set_new_geometry_buffer)(geom, sys::RTC_BUFFER_TYPE_VERTEX, 0, sys::RTC_FORMAT_FLOAT3, 12, positions.len())
+                as *mut [f32; 3];
+            let ib = (a.set_new_geometry_buffer)(geom, sys::RTC_BUFFER_TYPE_INDEX, 0, sys::RTC_FORMAT_UINT3, 12, triangles.len())
+                as *mut [u32; 3];
             if vb.is_null() || ib.is_null() {
                 (a.release_geometry)(geom);
                 (a.release_scene)(scene);

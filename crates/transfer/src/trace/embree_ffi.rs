@@ -194,15 +194,9 @@ pub struct Api {
     /// `void rtcReleaseScene(RTCScene)`.
     pub release_scene: unsafe extern "C" fn(scene: RTCScene),
     /// `void rtcOccluded16(const int* valid, RTCScene, struct RTCIntersectContext*, struct RTCRay16*)`.
-    pub occluded16:
-        unsafe extern "C" fn(valid: *const c_int, scene: RTCScene, ctx: *mut RTCIntersectContext, ray: *mut RTCRay16),
+    pub occluded16: unsafe extern "C" fn(valid: *const c_int, scene: RTCScene, ctx: *mut RTCIntersectContext, ray: *mut RTCRay16),
     /// `void rtcIntersect16(const int* valid, RTCScene, struct RTCIntersectContext*, struct RTCRayHit16*)`.
-    pub intersect16: unsafe extern "C" fn(
-        valid: *const c_int,
-        scene: RTCScene,
-        ctx: *mut RTCIntersectContext,
-        rayhit: *mut RTCRayHit16,
-    ),
+    pub intersect16: unsafe extern "C" fn(valid: *const c_int, scene: RTCScene, ctx: *mut RTCIntersectContext, rayhit: *mut RTCRayHit16),
     /// `RTC_DEVICE_PROPERTY_VERSION` of the loaded library (e.g. 31305).
     pub version: isize,
     /// Keeps the function pointers valid (never unloaded: lives in a static).
@@ -356,11 +350,8 @@ mod tests {
         assert_eq!((offset_of!(RTCRayHit16, ray), offset_of!(RTCRayHit16, hit)), (0, 768));
         if size_of::<usize>() == 8 {
             assert_eq!((size_of::<RTCIntersectContext>(), align_of::<RTCIntersectContext>()), (24, 8));
-            let ctx = [
-                offset_of!(RTCIntersectContext, flags),
-                offset_of!(RTCIntersectContext, filter),
-                offset_of!(RTCIntersectContext, inst_id),
-            ];
+            let ctx =
+                [offset_of!(RTCIntersectContext, flags), offset_of!(RTCIntersectContext, filter), offset_of!(RTCIntersectContext, inst_id)];
             assert_eq!(ctx, [0, 8, 16]);
         }
     }
@@ -404,8 +395,7 @@ int main(void) {
         .unwrap();
         let exe = dir.path().join("layout");
         let cc = std::env::var("CC").unwrap_or_else(|_| "cc".into());
-        let built =
-            std::process::Command::new(&cc).arg("-std=c11").arg("-I").arg(inc).arg(&src).arg("-o").arg(&exe).output();
+        let built = std::process::Command::new(&cc).arg("-std=c11").arg("-I").arg(inc).arg(&src).arg("-o").arg(&exe).output();
         let built = match built {
             Ok(o) if o.status.success() => o,
             Ok(o) => panic!("compiling the layout probe failed: {}", String::from_utf8_lossy(&o.stderr)),
@@ -416,8 +406,7 @@ int main(void) {
         };
         drop(built);
         let out = std::process::Command::new(&exe).output().unwrap();
-        let got: Vec<i64> =
-            String::from_utf8(out.stdout).unwrap().split_whitespace().map(|w| w.parse().unwrap()).collect();
+        let got: Vec<i64> = String::from_utf8(out.stdout).unwrap().split_whitespace().map(|w| w.parse().unwrap()).collect();
         let r = |f: usize| f as i64;
         #[rustfmt::skip]
         let want: Vec<i64> = vec![

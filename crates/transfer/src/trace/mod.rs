@@ -181,7 +181,20 @@ mod tests {
         for c in 0..8u32 {
             p.push([0.2 + 0.3 * (c & 1) as f32, 0.1 + 0.3 * ((c >> 1) & 1) as f32, -0.6 + 0.3 * (c >> 2) as f32]);
         }
-        for f in [[0, 1, 3], [0, 3, 2], [4, 6, 7], [4, 7, 5], [0, 4, 5], [0, 5, 1], [2, 3, 7], [2, 7, 6], [0, 2, 6], [0, 6, 4], [1, 5, 7], [1, 7, 3]] {
+        for f in [
+            [0, 1, 3],
+            [0, 3, 2],
+            [4, 6, 7],
+            [4, 7, 5],
+            [0, 4, 5],
+            [0, 5, 1],
+            [2, 3, 7],
+            [2, 7, 6],
+            [0, 2, 6],
+            [0, 6, 4],
+            [1, 5, 7],
+            [1, 7, 3],
+        ] {
             t.push([b + f[0], b + f[1], b + f[2]]);
         }
         (p, t)
@@ -213,10 +226,8 @@ mod tests {
                 assert_eq!(oa[i], ha[i].is_some(), "{}: occluded and intersect disagree", a.name());
                 match (ha[i], hb[i]) {
                     (Some(x), Some(y)) => {
-                        let same = x.triangle == y.triangle
-                            && (x.t - y.t).abs() < 1e-4
-                            && (x.u - y.u).abs() < 1e-3
-                            && (x.v - y.v).abs() < 1e-3;
+                        let same =
+                            x.triangle == y.triangle && (x.t - y.t).abs() < 1e-4 && (x.u - y.u).abs() < 1e-3 && (x.v - y.v).abs() < 1e-3;
                         bad_hit += !same as usize;
                     }
                     (None, None) => {}
