@@ -95,6 +95,9 @@ const MAX_SPARES: usize = DECODE_AHEAD + 2;
 pub type RawSize = (usize, usize, RawFormat);
 
 /// Where frames come from.
+// built once per source and moved into it: the size of the synthetic
+// variant's parameters costs nothing worth boxing for
+#[allow(clippy::large_enum_variant)]
 pub enum SourceSpec {
     /// Command-line inputs, concatenated: files, printf patterns
     /// (`frame_%04d.exr`), directories (natural order), `-` for raw frames
