@@ -1,5 +1,5 @@
 //! The workspace's one small vector/matrix module: 3-vectors as `[f64; 3]`
-//! (and `[f32; 3]` in [`f32`] for the renderer), 3×3 matrices as [`Mat3`].
+//! (and `[f32; 3]` in [`linalg::f32`](mod@f32) for the renderer), 3×3 matrices as [`Mat3`].
 //!
 //! # Majorness
 //!
