@@ -75,7 +75,7 @@ fn main() {
     for &k in &factors {
         for fmt in [UploadFormat::F32, UploadFormat::F16] {
             let mut c = ProjectorConfig::new(spec, w, h, order);
-            c.downsample = k;
+            c.projection.downsample = k;
             c.upload = fmt;
             let t = Instant::now();
             let mut p = GpuProjector::new(&ctx, c).expect("projector");

@@ -80,10 +80,10 @@
 use std::time::Instant;
 
 use bytemuck::{Pod, Zeroable};
-use probelight_probe::downsample::output_size;
-use probelight_probe::mapping::{Frame, MappingSpec};
+use probelight_probe::mapping::MappingSpec;
 use probelight_probe::HdrImage;
 use probelight_probe::Mapping;
+use probelight_project::stage::{DownsampleMode, ProjectionConfig};
 use probelight_sh::{num_coeffs, RadianceSh};
 use rayon::prelude::*;
 use wgpu::util::DeviceExt;
@@ -120,22 +120,15 @@ impl UploadFormat {
     }
 }
 
-/// What a [`GpuProjector`] is built for: one image size, mapping, order and
-/// downsampling factor.
+/// What a [`GpuProjector`] is built for: the projection configuration
+/// every backend takes ([`ProjectionConfig`]: mapping, frame, size, order,
+/// downsampling) plus the GPU's own options. The GPU downsamples
+/// area-exactly only: [`ProjectionConfig::mode`] must be
+/// [`DownsampleMode::Area`] when `downsample > 1`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ProjectorConfig {
-    /// The probe mapping.
-    pub spec: MappingSpec,
-    /// The probe frame (`world_from_probe`).
-    pub frame: Frame,
-    /// Full-resolution frame width.
-    pub width: usize,
-    /// Full-resolution frame height.
-    pub height: usize,
-    /// SH order (bands), `1 ..= MAX_GPU_ORDER`.
-    pub order: usize,
-    /// Box downsampling factor `K >= 1` (1: project the full frame).
-    pub downsample: usize,
+    /// What is projected (orders `1 ..= MAX_GPU_ORDER`).
+    pub projection: ProjectionConfig,
     /// Texel format of the upload.
     pub upload: UploadFormat,
     /// Frame slots, `1 ..= MAX_SLOTS` ([`GpuProjector`]'s "Frame slots"):
@@ -145,36 +138,35 @@ pub struct ProjectorConfig {
 }
 
 impl ProjectorConfig {
-    /// Defaults: default frame, no downsampling, f32 upload, one slot.
+    /// `width × height` frames in `spec` projected to `order` bands: default
+    /// frame, no downsampling, f32 upload, one slot.
     pub fn new(spec: MappingSpec, width: usize, height: usize, order: usize) -> Self {
-        Self { spec, frame: Frame::Default, width, height, order, downsample: 1, upload: UploadFormat::F32, slots: 1 }
+        Self::with(ProjectionConfig::new(spec, width, height, order))
+    }
+
+    /// `projection` with an f32 upload and one slot.
+    pub fn with(projection: ProjectionConfig) -> Self {
+        Self { projection, upload: UploadFormat::F32, slots: 1 }
     }
 
     /// Size of the projected (downsampled) image: `(⌈W/K⌉, ⌈H/K⌉)`
-    /// ([`output_size`]).
+    /// ([`output_size`](probelight_probe::downsample::output_size)).
     pub fn projected_size(&self) -> (usize, usize) {
-        output_size(self.width, self.height, self.downsample)
+        self.projection.projected_size()
     }
 
-    /// The CPU projection stage this configuration computes (area-exact
-    /// downsampling): the reference and fallback of the GPU projector.
+    /// The CPU projection stage this configuration computes: the reference
+    /// and fallback of the GPU projector.
     pub fn cpu_stage(&self) -> Result<probelight_project::stage::ProjectionStage, probelight_project::stage::StageError> {
-        probelight_project::stage::ProjectionStage::new(&probelight_project::stage::ProjectionConfig {
-            spec: self.spec,
-            frame: self.frame,
-            width: self.width,
-            height: self.height,
-            order: self.order,
-            downsample: self.downsample,
-            mode: probelight_project::stage::DownsampleMode::Area,
-        })
+        probelight_project::stage::ProjectionStage::new(&self.projection)
     }
 
     /// The mapping of the downsampled image: the same kind, a ball's /
     /// angular map's circle scaled by `W'/W` (centre `x`, radius) and `H'/H`
     /// (centre `y`), as the CPU pipeline does. Identity for `K = 1`.
     pub fn projected_spec(&self) -> MappingSpec {
-        self.spec.resampled((self.width, self.height), self.projected_size())
+        let p = &self.projection;
+        p.spec.resampled((p.width, p.height), self.projected_size())
     }
 }
 
@@ -321,7 +313,7 @@ fn buffer_init(ctx: &GpuContext, label: &str, contents: &[u8], usage: wgpu::Buff
 /// `+Z` for pixels without solid angle).
 pub fn projection_samples(config: &ProjectorConfig) -> Result<Vec<[f32; 4]>, GpuError> {
     let (pw, ph) = config.projected_size();
-    let mapping = config.projected_spec().build(pw, ph, &config.frame)?;
+    let mapping = config.projected_spec().build(pw, ph, &config.projection.frame)?;
     let m: &dyn Mapping = mapping.as_ref();
     let mut out = vec![[0.0, 0.0, 1.0, 0.0]; pw * ph];
     out.par_chunks_mut(pw).enumerate().for_each(|(j, row)| {
@@ -339,10 +331,10 @@ pub fn projection_samples(config: &ProjectorConfig) -> Result<Vec<[f32; 4]>, Gpu
 /// ([`probelight_project::stage::outside_pixels`]: outside the disc of a
 /// mirror ball or angular map), 1 elsewhere.
 pub fn inside_mask(config: &ProjectorConfig) -> Result<Vec<u32>, GpuError> {
-    let n = config.width * config.height;
+    let n = config.projection.width * config.projection.height;
     let mut bits = vec![u32::MAX; n.div_ceil(32)];
-    let full = config.spec.build(config.width, config.height, &config.frame)?;
-    for k in probelight_project::stage::outside_pixels(config.spec.kind, full.as_ref()) {
+    let full = config.projection.spec.build(config.projection.width, config.projection.height, &config.projection.frame)?;
+    for k in probelight_project::stage::outside_pixels(config.projection.spec.kind, full.as_ref()) {
         bits[k / 32] &= !(1u32 << (k % 32));
     }
     Ok(bits)
@@ -375,37 +367,48 @@ impl GpuProjector {
     /// order outside `1 ..= 8`, a factor of 0, no slot, or sizes beyond the
     /// device's limits.
     pub fn new(ctx: &GpuContext, config: ProjectorConfig) -> Result<Self, GpuError> {
-        if !(1..=MAX_GPU_ORDER).contains(&config.order) {
-            return Err(GpuError::Order(config.order));
+        if !(1..=MAX_GPU_ORDER).contains(&config.projection.order) {
+            return Err(GpuError::Order(config.projection.order));
         }
-        if config.downsample == 0 || config.width == 0 || config.height == 0 {
-            return Err(GpuError::Downsample { factor: config.downsample, width: config.width, height: config.height });
+        if config.projection.mode != DownsampleMode::Area && config.projection.downsample > 1 {
+            return Err(GpuError::Unsupported {
+                what: format!("{:?} downsampling on the GPU", config.projection.mode),
+                needs: "the area mode (the GPU downsamples area-exactly), or CPU projection".into(),
+            });
+        }
+        if config.projection.downsample == 0 || config.projection.width == 0 || config.projection.height == 0 {
+            return Err(GpuError::Downsample {
+                factor: config.projection.downsample,
+                width: config.projection.width,
+                height: config.projection.height,
+            });
         }
         if !(1..=MAX_SLOTS).contains(&config.slots) {
             return Err(GpuError::TooLarge(format!("{} frame slots: 1 ..= {MAX_SLOTS} are supported", config.slots)));
         }
-        if config.width * config.height * 16 > limits_storage(ctx) {
+        if config.projection.width * config.projection.height * 16 > limits_storage(ctx) {
             return Err(GpuError::TooLarge(format!(
                 "a {}x{} frame's sample table exceeds the storage-buffer limit",
-                config.width, config.height
+                config.projection.width, config.projection.height
             )));
         }
-        let mapping = MappingUniform::new(&config.spec, config.width, config.height, &config.frame)?;
+        let mapping =
+            MappingUniform::new(&config.projection.spec, config.projection.width, config.projection.height, &config.projection.frame)?;
         let frame_format = config.upload.texture_format(&ctx.caps)?;
-        let storage_format = if config.downsample > 1 { Some(ctx.caps.require_storage_target()?) } else { None };
+        let storage_format = if config.projection.downsample > 1 { Some(ctx.caps.require_storage_target()?) } else { None };
         let samples = projection_samples(&config)?;
         let limits = ctx.device.limits();
         let max_dim = limits.max_texture_dimension_2d as usize;
-        if config.width > max_dim || config.height > max_dim {
+        if config.projection.width > max_dim || config.projection.height > max_dim {
             return Err(GpuError::TooLarge(format!(
                 "a {}x{} frame exceeds the device's texture limit {max_dim}",
-                config.width, config.height
+                config.projection.width, config.projection.height
             )));
         }
         let (pw, ph) = config.projected_size();
         let project_groups = (pw.div_ceil(16) as u32, ph.div_ceil(16) as u32);
         let num_groups = project_groups.0 as usize * project_groups.1 as usize;
-        let n = num_coeffs(config.order);
+        let n = num_coeffs(config.projection.order);
         let partial_bytes = (num_groups * n * 3 * 4) as u64;
         if partial_bytes > limits.max_storage_buffer_binding_size {
             return Err(GpuError::TooLarge(format!("{partial_bytes} bytes of workgroup partials exceed the storage-buffer limit")));
@@ -428,7 +431,7 @@ impl GpuProjector {
         let (pw, ph) = config.projected_size();
         let project_groups = (pw.div_ceil(16) as u32, ph.div_ceil(16) as u32);
         let num_groups = project_groups.0 as usize * project_groups.1 as usize;
-        let n = num_coeffs(config.order);
+        let n = num_coeffs(config.projection.order);
         let partial_bytes = (num_groups * n * 3 * 4) as u64;
         let u = wgpu::BufferUsages::UNIFORM;
         let storage = wgpu::BufferUsages::STORAGE;
@@ -451,8 +454,8 @@ impl GpuProjector {
         let downsample_inputs = match &downsampler {
             Some(d) => {
                 let params = DownsampleParams {
-                    width: config.width as u32,
-                    height: config.height as u32,
+                    width: config.projection.width as u32,
+                    height: config.projection.height as u32,
                     out_width: pw as u32,
                     out_height: ph as u32,
                 };
@@ -472,19 +475,20 @@ impl GpuProjector {
             usage: storage,
             mapped_at_creation: false,
         });
-        let project_pipeline = pipeline(ctx, "sh project", &project_module(), "project_partial", &[("ORDER", config.order as f64)]);
+        let project_pipeline =
+            pipeline(ctx, "sh project", &project_module(), "project_partial", &[("ORDER", config.projection.order as f64)]);
         let rparams = ReduceParams { num_groups: num_groups as u32, _pad: [0; 3] };
         let rparams_buf = buffer_init(ctx, "reduce params", bytemuck::bytes_of(&rparams), u);
         let reduce_pipeline = pipeline(ctx, "sh reduce", REDUCE_WGSL, "reduce_partials", &[]);
         let coeff_bytes = (n * 16) as u64;
 
         let bpp = crate::caps::bytes_per_texel(frame_format)? as usize;
-        let upload_row = (config.width * bpp).next_multiple_of(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT as usize);
-        let upload_bytes = (upload_row * config.height) as u64;
+        let upload_row = (config.projection.width * bpp).next_multiple_of(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT as usize);
+        let upload_bytes = (upload_row * config.projection.height) as u64;
         if upload_bytes > limits.max_buffer_size {
             return Err(GpuError::TooLarge(format!(
                 "a {}x{} frame's upload buffer ({upload_bytes} bytes) exceeds the device's buffer limit",
-                config.width, config.height
+                config.projection.width, config.projection.height
             )));
         }
         let mut slots = Vec::with_capacity(config.slots);
@@ -492,7 +496,7 @@ impl GpuProjector {
             let texture = texture_2d(
                 &ctx.device,
                 "probelight frame",
-                (config.width as u32, config.height as u32),
+                (config.projection.width as u32, config.projection.height as u32),
                 frame_format,
                 tex | wgpu::TextureUsages::COPY_DST | wgpu::TextureUsages::COPY_SRC,
             );
@@ -637,7 +641,7 @@ impl GpuProjector {
     /// after all work submitted before it).
     pub fn upload(&mut self, ctx: &GpuContext, slot: usize, image: &HdrImage) -> Result<(), GpuError> {
         self.slot(slot)?;
-        let (w, h) = (self.config.width, self.config.height);
+        let (w, h) = (self.config.projection.width, self.config.projection.height);
         if (image.width, image.height) != (w, h) || image.pixels.len() != w * h {
             return Err(GpuError::SizeMismatch { expected: (w, h), got: (image.width, image.height) });
         }
@@ -892,7 +896,7 @@ fn dispatch_projection(pass: &mut wgpu::ComputePass<'_>, p: &GpuProjector, slot:
     pass.dispatch_workgroups(p.project_groups.0, p.project_groups.1, 1);
     pass.set_pipeline(&p.reduce_pipeline);
     pass.set_bind_group(0, &s.reduce_bind, &[]);
-    pass.dispatch_workgroups((num_coeffs(p.config.order) * 3) as u32, 1, 1);
+    pass.dispatch_workgroups((num_coeffs(p.config.projection.order) * 3) as u32, 1, 1);
 }
 
 /// Packs one row of RGB f32 into RGBA f16 (alpha 1), [`pack_f16`] per

@@ -46,8 +46,8 @@ fn cpu_small(config: &ProjectorConfig, image: &HdrImage) -> HdrImage {
 fn reference(config: &ProjectorConfig, image: &HdrImage) -> Vec<[f64; 3]> {
     let small = cpu_small(config, image);
     let (pw, ph) = config.projected_size();
-    let m = config.projected_spec().build(pw, ph, &config.frame).unwrap();
-    probelight_project::project_reference(m.as_ref(), config.order, &small).unwrap().into_vec()
+    let m = config.projected_spec().build(pw, ph, &config.projection.frame).unwrap();
+    probelight_project::project_reference(m.as_ref(), config.projection.order, &small).unwrap().into_vec()
 }
 
 fn max_rel_err(gpu: &[[f64; 3]], cpu: &[[f64; 3]]) -> f64 {
@@ -78,8 +78,14 @@ fn check(ctx: &GpuContext, name: &str, config: ProjectorConfig, image: &HdrImage
     let sh = p.project(ctx, image).unwrap();
     let cpu = reference(&config, &as_uploaded(&p, image));
     let e = max_rel_err(sh.coeffs(), &cpu);
-    let tol = tolerance(&p, config.order);
-    assert!(e <= tol, "{} {name} order {} K={}: max |gpu - cpu| = {e:e} of L00 > {tol:e}", ctx.describe(), config.order, config.downsample);
+    let tol = tolerance(&p, config.projection.order);
+    assert!(
+        e <= tol,
+        "{} {name} order {} K={}: max |gpu - cpu| = {e:e} of L00 > {tol:e}",
+        ctx.describe(),
+        config.projection.order,
+        config.projection.downsample
+    );
     e
 }
 
@@ -101,7 +107,7 @@ fn all_orders(kind: MappingKind) {
         let mut worst = 0.0f64;
         for order in 1..=8 {
             let mut c = ProjectorConfig::new(spec, w, h, order);
-            c.frame = frame;
+            c.projection.frame = frame;
             worst = worst.max(check(&ctx, name, c, &img));
         }
         eprintln!("{:?} {name}: orders 1..=8, max error {worst:.2e} of L00", ctx.backend());
@@ -146,8 +152,8 @@ fn white_furnace_on(ctx: &GpuContext) {
         // disc mappings too: the downsampling normalises the rim
         for k in [1, 2, 4] {
             let mut c = ProjectorConfig::new(spec, w, h, 3);
-            c.frame = frame;
-            c.downsample = k;
+            c.projection.frame = frame;
+            c.projection.downsample = k;
             let img = HdrImage { width: w, height: h, pixels: vec![[1.0; 3]; w * h] };
             // 1 is exact in f16 and every downsampled texel is 1: no format-dependent term
             let sh = GpuProjector::new(ctx, c).unwrap().project(ctx, &img).unwrap();
@@ -176,7 +182,7 @@ fn downsampling_matches_cpu_on(ctx: &GpuContext) {
     let spec = MappingSpec::new(MappingKind::MirrorBall).with_circle(BallCircle { cx: 50.0, cy: 35.0, radius: 34.0 });
     for k in [2, 3, 8, 13] {
         let mut c = ProjectorConfig::new(spec, w, h, 2);
-        c.downsample = k;
+        c.projection.downsample = k;
         let mut p = GpuProjector::new(ctx, c.clone()).unwrap();
         p.project(ctx, &img).unwrap();
         let tex = p.downsampled_texture().unwrap();
@@ -207,8 +213,8 @@ fn downsampled_projection_on(ctx: &GpuContext) {
         // must stay >= 2 px (30 / 8 = 3.75)
         for k in [2, 4, 8] {
             let mut c = ProjectorConfig::new(spec, w, h, 4);
-            c.frame = frame;
-            c.downsample = k;
+            c.projection.frame = frame;
+            c.projection.downsample = k;
             check(ctx, name, c, &img);
         }
     }
@@ -222,7 +228,7 @@ fn f16_upload_projects_rounded_image() {
             let mut img = random_image(w, h, 11);
             img.pixels[0] = [1e6, 3.0, 70000.0]; // beyond the f16 range: clamped to 65504
             let mut c = ProjectorConfig::new(spec, w, h, 5);
-            c.frame = frame;
+            c.projection.frame = frame;
             c.upload = UploadFormat::F16;
             let p = GpuProjector::new(&ctx, c.clone()).unwrap();
             assert_eq!(p.frame_format(), wgpu::TextureFormat::Rgba16Float, "{}: f16 images can be sampled everywhere", ctx.describe());
@@ -243,12 +249,12 @@ fn invalid_configurations_on(ctx: &GpuContext) {
     assert!(matches!(GpuProjector::new(ctx, ProjectorConfig::new(spec, 64, 32, 0)), Err(GpuError::Order(0))));
     assert!(matches!(GpuProjector::new(ctx, ProjectorConfig::new(spec, 64, 32, 9)), Err(GpuError::Order(9))));
     let mut c = ProjectorConfig::new(spec, 64, 32, 2);
-    c.downsample = 0;
+    c.projection.downsample = 0;
     assert!(matches!(GpuProjector::new(ctx, c), Err(GpuError::Downsample { .. })));
     assert!(matches!(GpuProjector::new(ctx, ProjectorConfig::new(spec, 64, 30, 2)), Err(GpuError::Mapping(_))));
     // a cube map whose faces would straddle downsampled pixels
     let mut c = ProjectorConfig::new(MappingSpec::new(MappingKind::CubeCross), 64, 48, 2);
-    c.downsample = 3;
+    c.projection.downsample = 3;
     assert!(matches!(GpuProjector::new(ctx, c), Err(GpuError::Mapping(_))));
     let mut p = GpuProjector::new(ctx, ProjectorConfig::new(spec, 64, 32, 2)).unwrap();
     assert!(matches!(p.project(ctx, &HdrImage::new(32, 16)), Err(GpuError::SizeMismatch { .. })));
@@ -269,7 +275,7 @@ fn two_slots_on(ctx: &GpuContext) {
     let frames: Vec<HdrImage> = (0..4).map(|k| random_image(64, 64, 100 + k)).collect();
     for k in [1, 2] {
         let mut c = ProjectorConfig::new(spec, 64, 64, 3);
-        c.downsample = k;
+        c.projection.downsample = k;
         let mut single = GpuProjector::new(ctx, c.clone()).unwrap();
         let expected: Vec<_> = frames.iter().map(|f| single.project(ctx, f).unwrap()).collect();
         c.slots = 2;
@@ -307,7 +313,7 @@ fn projection_passes_are_timed_by_the_gpu() {
 fn timed_on(ctx: &GpuContext) {
     let spec = MappingSpec::new(MappingKind::MirrorBall);
     let mut c = ProjectorConfig::new(spec, 256, 256, 4);
-    c.downsample = 2;
+    c.projection.downsample = 2;
     let mut p = GpuProjector::new(ctx, c).unwrap();
     if !p.set_timing(ctx, true) {
         assert!(!ctx.has_timestamps());

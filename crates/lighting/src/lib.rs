@@ -624,22 +624,8 @@ fn build_projection(
     match c.backend.resolve(gpu.map(|g| g.as_ref()))? {
         ResolvedBackend::Cpu => Ok(Projection::Cpu(Box::new(ProjectionStage::new(&projection)?))),
         ResolvedBackend::Gpu => {
-            if c.downsample_mode != DownsampleMode::Area && c.downsample > 1 {
-                return Err(LightingError::BadSetting(
-                    "the GPU projector downsamples area-exactly only: use the area mode or CPU projection".into(),
-                ));
-            }
             let ctx = Arc::clone(gpu.expect("resolved to the GPU with a context"));
-            let config = ProjectorConfig {
-                spec,
-                frame: c.frame,
-                width,
-                height,
-                order: c.order,
-                downsample: c.downsample,
-                upload: c.gpu.upload,
-                slots: c.gpu.slots,
-            };
+            let config = ProjectorConfig { projection, upload: c.gpu.upload, slots: c.gpu.slots };
             let mut projector = GpuProjector::new(&ctx, config)?;
             projector.set_timing(&ctx, c.gpu.timing);
             Ok(Projection::Gpu { ctx, projector: Box::new(projector) })
