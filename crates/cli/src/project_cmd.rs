@@ -55,15 +55,13 @@ pub fn run(mut args: ProjectArgs) -> Result<()> {
     // the synthetic sequence's analytic coefficients, for the summary
     let synth_params =
         synth.then(|| probelight_probe::synth::SynthParams { frames: args.probe.synth_frames.unwrap_or(120), fps, ..Default::default() });
-    // the GPU only where it is asked for or a hardware adapter exists
+    // `auto` projects on the CPU here: opening an adapter costs ~0.2 s per
+    // run, and an offline sequence is bound by decoding, not projection
     let gpu = match args.lighting.projection {
-        ProjectionArg::Cpu => None,
         ProjectionArg::Gpu => {
             Some(crate::gpu_choice::headless_gpu("projecting", args.quiet).context("--projection gpu needs a GPU adapter")?)
         }
-        ProjectionArg::Auto => {
-            probelight_gpu::GpuContext::new_headless().ok().filter(|c| !probelight_lighting::is_software(c)).map(std::sync::Arc::new)
-        }
+        ProjectionArg::Cpu | ProjectionArg::Auto => None,
     };
     let (w, h) = source.size();
     let mut stage = LightingStage::new(config.clone(), (w, h), gpu).with_context(|| format!("probe {}", source.description()))?;
