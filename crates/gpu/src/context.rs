@@ -73,7 +73,7 @@ impl GpuContext {
     /// A headless context on one of `backends` only (e.g.
     /// `wgpu::Backends::GL`), whatever `WGPU_BACKEND` says; the other
     /// `WGPU_*` variables are honoured. For tests that run on every backend
-    /// ([`test_contexts`]) and for a user's explicit choice.
+    /// (`test_contexts()`, behind the `test-util` feature) and for a user's explicit choice.
     pub fn new_headless_with(backends: wgpu::Backends) -> Result<Self, GpuError> {
         pollster::block_on(Self::headless(Some(backends), format!("{backends:?}")))
     }

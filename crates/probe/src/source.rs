@@ -42,7 +42,7 @@
 //! ([`crate::io::exr::decode_sanitized_into`]), raw streams each 192 KiB block
 //! right after reading it ([`RawReader::read_sanitized_into`]); `.hdr` and PFM
 //! are decoded, then sanitised on the same thread (single-threaded
-//! [`sanitize_samples`], so the decode thread does not queue work behind the
+//! [`sanitize_samples`](crate::sanitize::sanitize_samples), so the decode thread does not queue work behind the
 //! consumer's rayon jobs).
 //!
 //! # Recycled buffers

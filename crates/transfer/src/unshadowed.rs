@@ -37,7 +37,7 @@ use crate::sampling::SphereSamples;
 /// zonal coefficients. `n` must be unit length (the scene's normals are);
 /// it is not renormalised.
 ///
-/// This is the one definition used by the bake ([`crate::bake`], kind
+/// This is the one definition used by the bake ([`crate::bake()`], kind
 /// unshadowed) and by the renderer's shadow catcher (the ground plane's
 /// unshadowed irradiance).
 pub fn unshadowed_transfer(order: usize, n: [f64; 3]) -> Vec<f64> {
