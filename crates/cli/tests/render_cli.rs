@@ -8,8 +8,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use probelight_probe::HdrImage;
-use probelight_sh::{clamped_cosine_zonal, zonal_rotated};
-use probelight_transfer::{Mesh, PrtScene, SamplePattern, Scene, Transfer, TransferKind};
+use probelight_transfer::{BakeOptions, Mesh, Progress, PrtScene, Scene, TransferKind};
 
 fn bin() -> Command {
     Command::new(env!("CARGO_BIN_EXE_probelight"))
@@ -64,18 +63,14 @@ fn sphere_mesh(n: u32) -> Mesh {
 fn furnace_prt(dir: &Path, rho: [f32; 3]) -> PathBuf {
     let order = 3;
     let scene = Scene::build(&[sphere_mesh(3)], Some(rho), rho, None);
-    let z = clamped_cosine_zonal(order);
-    let data = scene.normals.iter().flat_map(|n| zonal_rotated(order, &z, n.map(|c| c as f64)).into_iter().map(|x| x as f32)).collect();
-    let t = Transfer {
-        order,
-        kind: TransferKind::Unshadowed,
-        channels: 1,
-        samples: 0,
-        pattern: SamplePattern::Hammersley,
-        seed: 0,
-        bounces: 0,
-        data,
-    };
+    // the closed-form clamped cosine per exact normal (no occlusion on a convex object)
+    let t = probelight_transfer::bake(
+        &scene,
+        None,
+        &BakeOptions { kind: TransferKind::Unshadowed, order, ..BakeOptions::default() },
+        &Progress::default(),
+    )
+    .unwrap();
     let path = dir.join("sphere.prt");
     PrtScene::new(&scene, t, "{}".into()).write(&path).unwrap();
     path

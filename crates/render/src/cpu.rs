@@ -267,10 +267,9 @@ fn check_specular(specular: f32) -> Result<(), RenderError> {
 mod tests {
     use super::*;
     use crate::reference::render_reference;
-    use probelight_sh::{clamped_cosine_zonal, zonal_rotated};
     use probelight_testkit::compare::{compare_linear_rgba, LinearDiff, LinearTolerance};
     use probelight_transfer::procedural::uv_sphere;
-    use probelight_transfer::{bake, Backend, BakeOptions, GroundPlane, Progress, SamplePattern, Scene, Transfer, TransferKind};
+    use probelight_transfer::{bake, Backend, BakeOptions, GroundPlane, Progress, SamplePattern, Scene, TransferKind};
 
     /// Two spheres (one partly hiding the other) over a ground plane,
     /// shadowed transfer baked with obvhs (order 3, 64 Hammersley samples).
@@ -288,18 +287,9 @@ mod tests {
     /// transfer (the clamped cosine rotated to each exact normal).
     fn furnace_sphere(rho: [f32; 3], order: usize) -> PrtScene {
         let scene = Scene::build(&[uv_sphere([0.0, 0.0, 0.0], 1.0, 16, 32, None)], Some(rho), rho, None);
-        let z = clamped_cosine_zonal(order);
-        let data = scene.normals.iter().flat_map(|n| zonal_rotated(order, &z, n.map(|c| c as f64)).into_iter().map(|x| x as f32)).collect();
-        let transfer = Transfer {
-            order,
-            kind: TransferKind::Unshadowed,
-            channels: 1,
-            samples: 0,
-            pattern: SamplePattern::Hammersley,
-            seed: 0,
-            bounces: 0,
-            data,
-        };
+        let transfer =
+            bake(&scene, None, &BakeOptions { kind: TransferKind::Unshadowed, order, ..BakeOptions::default() }, &Progress::default())
+                .unwrap();
         PrtScene::new(&scene, transfer, "{}".into())
     }
 

@@ -3,10 +3,8 @@
 #![allow(dead_code)]
 
 use probelight_probe::HdrImage;
-use probelight_sh::{clamped_cosine_zonal, zonal_rotated, RadianceSh};
-use probelight_transfer::{
-    bake, Backend, BakeOptions, GroundPlane, Mesh, Progress, PrtScene, SamplePattern, Scene, Transfer, TransferKind,
-};
+use probelight_sh::RadianceSh;
+use probelight_transfer::{bake, Backend, BakeOptions, GroundPlane, Mesh, Progress, PrtScene, SamplePattern, Scene, TransferKind};
 
 /// An icosphere of `subdiv` subdivisions (12, 42, 162, 642 … vertices).
 pub fn icosphere(subdiv: u32, radius: f32, center: [f32; 3]) -> Mesh {
@@ -78,18 +76,9 @@ pub fn icosphere(subdiv: u32, radius: f32, center: [f32; 3]) -> Mesh {
 /// cosine rotated to each vertex normal (no occlusion on a convex object).
 pub fn furnace_sphere(albedo: [f32; 3], order: usize) -> PrtScene {
     let scene = Scene::build(&[icosphere(3, 1.0, [0.0, 0.0, 0.0])], Some(albedo), albedo, None);
-    let z = clamped_cosine_zonal(order);
-    let data = scene.normals.iter().flat_map(|n| zonal_rotated(order, &z, n.map(|c| c as f64)).into_iter().map(|x| x as f32)).collect();
-    let transfer = Transfer {
-        order,
-        kind: TransferKind::Unshadowed,
-        channels: 1,
-        samples: 0,
-        pattern: SamplePattern::Hammersley,
-        seed: 0,
-        bounces: 0,
-        data,
-    };
+    // the closed-form clamped cosine per exact normal (no occlusion on a convex object)
+    let transfer =
+        bake(&scene, None, &BakeOptions { kind: TransferKind::Unshadowed, order, ..BakeOptions::default() }, &Progress::default()).unwrap();
     PrtScene::new(&scene, transfer, "{}".into())
 }
 
