@@ -215,3 +215,40 @@ fn view_opens_a_window_and_presents_frames() {
     let error_line = e.lines().any(|l| l.trim_start().to_lowercase().starts_with("error"));
     assert!(!e.contains("panicked") && !error_line, "{e}");
 }
+
+/// With a display but no GPU driver (`WGPU_BACKEND=dx12` finds no adapter
+/// on Linux), `view` fails with one clear error naming what to install
+/// and the headless alternative, not a panic.
+#[test]
+fn view_without_a_gpu_driver_says_what_to_install() {
+    if Command::new("xvfb-run").arg("--help").output().is_err() {
+        probelight_testkit::skip("a virtual display (xvfb-run, package xvfb)", "xvfb-run is not installed");
+        return;
+    }
+    // a scene to view: the preview demo's unshadowed bake (no GPU needed)
+    let cache = tempfile::tempdir().unwrap();
+    let frames = tempfile::tempdir().unwrap();
+    let r = run(bin()
+        .args(["demo", "--headless", "--preview", "--transfer", "unshadowed", "--frames", "1", "--size", "32x18", "-o"])
+        .arg(frames.path())
+        .arg("--cache-dir")
+        .arg(cache.path())
+        .env("WGPU_BACKEND", "dx12"));
+    assert!(r.status.success(), "{}", stderr(&r));
+    let prt =
+        std::fs::read_dir(cache.path()).unwrap().map(|e| e.unwrap().path()).find(|p| p.extension().is_some_and(|e| e == "prt")).unwrap();
+    let mut x = Command::new("xvfb-run");
+    x.arg("-a").arg(exe()).args(["view", prt.to_str().unwrap(), "--exit-after", "2"]);
+    for (k, v) in bin().get_envs() {
+        match v {
+            Some(v) => x.env(k, v),
+            None => x.env_remove(k),
+        };
+    }
+    x.env("WGPU_BACKEND", "dx12");
+    let r = run(&mut x);
+    let e = stderr(&r);
+    assert!(!r.status.success(), "view without an adapter must fail: {e}");
+    assert!(e.contains("mesa-vulkan-drivers") && e.contains("probelight render"), "names what to install and the headless path: {e}");
+    assert!(!e.contains("panicked"), "{e}");
+}

@@ -125,21 +125,15 @@ impl App {
         let window = Arc::new(event_loop.create_window(attrs).map_err(|e| ViewerError::Window(e.to_string()))?);
         let instance =
             wgpu::Instance::new(wgpu::InstanceDescriptor::new_with_display_handle_from_env(Box::new(event_loop.owned_display_handle())));
-        let surface = instance.create_surface(Arc::clone(&window)).map_err(|e| ViewerError::Window(e.to_string()))?;
+        // no backend able to present (no Vulkan/GL driver) fails here already
+        let surface = instance.create_surface(Arc::clone(&window)).map_err(no_driver)?;
         let adapter = pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions {
             power_preference: wgpu::PowerPreference::from_env().unwrap_or(wgpu::PowerPreference::HighPerformance),
             force_fallback_adapter: false,
             compatible_surface: Some(&surface),
             ..Default::default()
         }))
-        .map_err(|e| {
-            ViewerError::Adapter(format!(
-                "no GPU adapter can draw into this window ({e}). The viewer needs a Vulkan or OpenGL driver: on \
-                 Debian/Ubuntu `apt install mesa-vulkan-drivers` (lavapipe, software Vulkan) or `libgl1-mesa-dri \
-                 libegl-mesa0` (llvmpipe through GL); without one, `probelight render` and `probelight demo --headless` \
-                 render on the CPU"
-            ))
-        })?;
+        .map_err(no_driver)?;
         let info = adapter.get_info();
         if self.options.render_scale_auto && info.device_type == wgpu::DeviceType::Cpu {
             // a software adapter rasterises on the same cores: a smaller
@@ -591,4 +585,15 @@ impl ApplicationHandler for App {
             g.window.request_redraw();
         }
     }
+}
+
+/// The error when no GPU driver can draw into the window: what to install,
+/// and the headless alternative.
+fn no_driver(e: impl std::fmt::Display) -> ViewerError {
+    ViewerError::Adapter(format!(
+        "no GPU adapter can draw into this window ({e}). The viewer needs a Vulkan or OpenGL driver: on \
+         Debian/Ubuntu `apt install mesa-vulkan-drivers` (lavapipe, software Vulkan) or `libgl1-mesa-dri \
+         libegl-mesa0` (llvmpipe through GL); without one, `probelight render` and `probelight demo --headless` \
+         render on the CPU"
+    ))
 }
