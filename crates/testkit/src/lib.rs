@@ -56,7 +56,8 @@ pub fn data_file(relative: &str) -> Option<PathBuf> {
 ///
 /// The note goes to the terminal directly (not through `eprintln!`, which
 /// the test harness captures and hides for passing tests), as one line
-/// `SKIPPED <test>: <what> — <reason>`, so `cargo test … 2>&1 | grep -c
+/// `SKIPPED <test>: <what> — <reason>` started on a fresh line (the harness
+/// may be half-way through its own `test … ok` line), so `cargo test … 2>&1 | grep -c
 /// ^SKIPPED` counts the skips of a run.
 pub fn skip(what: &str, reason: &str) {
     use std::io::Write;
@@ -64,5 +65,5 @@ pub fn skip(what: &str, reason: &str) {
     if in_ci() {
         panic!("CI=true but {what} is not available: {reason}");
     }
-    let _ = writeln!(std::io::stderr().lock(), "SKIPPED {test}: {what} — {reason}");
+    let _ = writeln!(std::io::stderr().lock(), "\nSKIPPED {test}: {what} — {reason}");
 }
