@@ -12,7 +12,11 @@ pub fn headless_gpu(what: &str, quiet: bool) -> Option<Arc<GpuContext>> {
     match GpuContext::new_headless() {
         Ok(ctx) => {
             if !quiet {
-                let soft = if probelight_lighting::is_software(&ctx) { " — a software adapter: projecting on the CPU" } else { "" };
+                let soft = if probelight_lighting::is_software(&ctx) {
+                    " — a software adapter: `--projection auto` projects on the CPU"
+                } else {
+                    ""
+                };
                 eprintln!("{what} on the GPU: {}{soft}", ctx.describe());
             }
             Some(Arc::new(ctx))

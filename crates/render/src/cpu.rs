@@ -54,7 +54,7 @@ use crate::camera::{Camera, CameraSpec};
 use crate::cpu_shade::{intersect_triangle, render_frame, FrameShader, SurfaceHit};
 use crate::output::RgbaImage;
 use crate::reference::ProbeView;
-use crate::renderer::{Backdrop, RenderSettings};
+use crate::renderer::{check_specular, Backdrop, RenderSettings};
 use crate::scene::{pack_lighting, PreparedScene};
 use crate::RenderError;
 
@@ -253,14 +253,6 @@ fn check_image(what: &str, image: &HdrImage) -> Result<(), RenderError> {
         return Err(RenderError::BadOption(format!("{what} image is {}x{} with {} pixels", image.width, image.height, image.pixels.len())));
     }
     Ok(())
-}
-
-fn check_specular(specular: f32) -> Result<(), RenderError> {
-    if specular.is_finite() && specular >= 0.0 {
-        Ok(())
-    } else {
-        Err(RenderError::BadOption(format!("specular weight {specular} must be a finite number >= 0")))
-    }
 }
 
 #[cfg(test)]
