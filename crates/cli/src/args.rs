@@ -20,7 +20,7 @@ pub enum DownsampleMode {
     /// Area-exact reduction by any integer factor, in one step.
     #[default]
     Area,
-    /// The thesis' iterated 2×2 box (factor must be a power of two).
+    /// Hajisharif's (2012) iterated 2×2 box (factor must be a power of two).
     Pyramid,
 }
 
@@ -66,7 +66,7 @@ pub struct LightingArgs {
     /// Downsample each frame by this integer factor before projecting.
     #[arg(long, short = 'd', default_value_t = 1)]
     pub downsample: usize,
-    /// Downsampling algorithm: area (exact, any factor) or pyramid (the thesis' iterated 2x2
+    /// Downsampling algorithm: area (exact, any factor) or pyramid (Hajisharif's (2012) iterated 2x2
     /// box, power-of-two factors; CPU projection only).
     #[arg(long, value_enum, default_value = "area")]
     pub downsample_mode: DownsampleMode,

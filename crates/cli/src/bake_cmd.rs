@@ -28,7 +28,7 @@ pub enum KindArg {
 /// Sphere sampling on the command line.
 #[derive(Clone, Copy, Debug, ValueEnum)]
 pub enum PatternArg {
-    /// √N × √N jittered cells (the thesis' eq 1.17).
+    /// √N × √N jittered cells (Hajisharif's (2012) eq 1.17).
     Stratified,
     /// Hammersley low-discrepancy points, seeded shift.
     Hammersley,

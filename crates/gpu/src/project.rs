@@ -1,4 +1,4 @@
-//! SH projection of light-probe frames on the GPU (the thesis' CUDA kernel
+//! SH projection of light-probe frames on the GPU (Hajisharif's (2012) CUDA kernel
 //! in WGSL compute).
 //!
 //! # What is computed

@@ -1,4 +1,4 @@
-//! Per-stage milliseconds and frames/s of the live pipeline (the thesis'
+//! Per-stage milliseconds and frames/s of the live pipeline (Hajisharif's (2012)
 //! table 4.2: 9 fps at 1628×814 up to 64 fps at 50×25 on a GTX 580).
 //!
 //! ```text
@@ -8,7 +8,7 @@
 //!
 //! Setup: a 1280×720 render of the scene (no supersampling), probe frames
 //! of 2400×1700 with a mirror ball of radius 850 centred in the frame (the
-//! thesis' camera frames), synthesised once from the built-in synthetic
+//! Hajisharif's camera frames), synthesised once from the built-in synthetic
 //! sequence and stored as uncompressed f32 EXR files so that decoding is
 //! real; downsampling factors 1, 2, 4, 8, 16, 32. Each factor runs
 //! `--frames` frames (after one warm-up frame) with every frame processed

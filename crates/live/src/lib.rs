@@ -1,4 +1,4 @@
-//! The live image-based-lighting pipeline (the thesis' real-time loop):
+//! The live image-based-lighting pipeline (Hajisharif's (2012) real-time loop):
 //!
 //! ```text
 //! frame source ──decode ahead──▶ upload ─▶ downsample ─▶ project onto SH ─▶ window ─▶ temporal filter ─▶ render

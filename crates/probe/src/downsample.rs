@@ -1,5 +1,5 @@
 //! Downsampling of probe frames: area-exact reduction by an integer factor,
-//! and the thesis' iterated 2×2 box.
+//! and Hajisharif's (2012) iterated 2×2 box.
 //!
 //! # What an output pixel is
 //!
@@ -180,7 +180,7 @@ pub fn downsample_reference(img: &HdrImage, k: usize) -> Result<HdrImage, Downsa
     Ok(out)
 }
 
-/// One step of the thesis' 2×2 box filter: [`downsample`] with `k = 2`.
+/// One step of Hajisharif's (2012) 2×2 box filter: [`downsample`] with `k = 2`.
 /// Even sizes average each 2×2 block; an odd width or height `n` becomes
 /// `⌈n/2⌉` output pixels of `n/⌈n/2⌉` (< 2) input pixels each, area-weighted,
 /// so the output still covers the whole image (no row/column dropped).
@@ -188,7 +188,7 @@ pub fn box_2x2(img: &HdrImage) -> Result<HdrImage, DownsampleError> {
     downsample(img, 2)
 }
 
-/// `levels` iterations of [`box_2x2`] (the thesis' pyramid). For sizes
+/// `levels` iterations of [`box_2x2`] (Hajisharif's (2012) pyramid). For sizes
 /// divisible by `2^levels` this equals `downsample(img, 2^levels)` exactly;
 /// otherwise the per-level rounding of odd sizes makes it differ slightly
 /// from the one-step reduction.

@@ -22,7 +22,7 @@
 //! * **Lamp**: a larger, softer warm-orange disc low above the horizon,
 //!   moving from azimuth −120° to −40°, switched **on** for
 //!   `τ ∈ [0.15, 0.45) ∪ [0.6, 0.85)` and off otherwise (abrupt, like the
-//!   lights of the thesis' laboratory sequence: a test for temporal filters).
+//!   lights of Hajisharif's (2012) laboratory sequence: a test for temporal filters).
 //!
 //! # Reference coefficients
 //!

@@ -3,7 +3,7 @@
 //!
 //! ```text
 //! frame (W × H) → zero the pixels outside a disc mapping (only if K > 1)
-//!               → downsample by K (area-exact or the thesis' 2×2 pyramid)
+//!               → downsample by K (area-exact or Hajisharif's (2012) 2×2 pyramid)
 //!               → L_lm = Σ_p L_p · Y_lm(ω_p) · Ω_p   over the W' × H' pixels
 //! ```
 //!
@@ -72,7 +72,7 @@ pub enum DownsampleMode {
     /// Area-exact reduction by any integer factor, in one step.
     #[default]
     Area,
-    /// The thesis' iterated 2×2 box (factor must be a power of two).
+    /// Hajisharif's (2012) iterated 2×2 box (factor must be a power of two).
     Pyramid,
 }
 

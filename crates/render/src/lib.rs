@@ -5,7 +5,7 @@
 //!   `B = albedo/π · Σ_j L_j T_j` per vertex, interpolated across triangles
 //!   (Sloan, Kautz & Snyder 2002; formulas in [`scene`]).
 //! * Specular by reflection mapping, `C = C_diffuse + k_s · C_reflection`
-//!   (the thesis' eq. 3.1), the probe image looked up in its own mapping
+//!   (Hajisharif's (2012) eq. 3.1), the probe image looked up in its own mapping
 //!   (mirror ball, angular, lat-long, cube) with `probelight_gpu`'s WGSL
 //!   copy of [`probelight_probe::mapping`].
 //! * Backdrop: the probe seen through the camera, a plate, or transparent

@@ -13,7 +13,7 @@
 //! 1. the scene (indexed triangles, no culling): per vertex the PRT dot
 //!    products of [`scene`](crate::scene) from three storage buffers
 //!    (lighting `n²×3`, transfer `V·C·n²`, unshadowed ground transfer);
-//!    per fragment `C = C_diffuse + k_s · C_reflection` (the thesis'
+//!    per fragment `C = C_diffuse + k_s · C_reflection` (Hajisharif's (2012)
 //!    eq. 3.1) for the object, alpha 1, and `backdrop · E_s/E_u` for the
 //!    ground (shadow catcher), alpha 0;
 //! 2. the backdrop: a full-screen triangle at the far plane, depth-tested

@@ -4,7 +4,7 @@
 //! # Diffuse PRT
 //!
 //! Exit radiance of vertex `v`, channel `c` (Sloan, Kautz & Snyder 2002,
-//! eq. 6; the thesis' eq. 2.7), with radiance coefficients `L_j` (index
+//! eq. 6; Hajisharif's (2012) eq. 2.7), with radiance coefficients `L_j` (index
 //! `j = l(l+1)+m`, [probelight_sh#conventions]) and transfer `T[v][c'][j]`
 //! (`c' = c` for 3-channel interreflected transfer, else 0):
 //!

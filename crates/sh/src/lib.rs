@@ -8,7 +8,7 @@
 //! other crate links here.
 //!
 //! * **Order** `n` is the number of *bands*: an order-`n` expansion has bands
-//!   `l = 0 ..= n-1` and `n²` coefficients (the thesis' "order 4" = 16
+//!   `l = 0 ..= n-1` and `n²` coefficients (Hajisharif's (2012) "order 4" = 16
 //!   coefficients). See [`num_coeffs`].
 //! * **Index order**: coefficient `(l, m)`, `-l <= m <= l`, lives at index
 //!   `l·(l+1) + m` ([`index`]): `Y00, Y1-1, Y10, Y11, Y2-2, …`.

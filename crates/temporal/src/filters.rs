@@ -85,7 +85,7 @@ impl TemporalFilter for Passthrough {
     }
 }
 
-/// The thesis' linear interpolation between successive lighting estimates.
+/// Hajisharif's (2012) linear interpolation between successive lighting estimates.
 ///
 /// ```text
 /// y_0 = x_0,    y_k = ½ (x_{k−1} + x_k)

@@ -8,7 +8,7 @@
 //! | spec (CLI)                  | type        | what it does                                             |
 //! |-----------------------------|-------------|----------------------------------------------------------|
 //! | `none`                      | [`Passthrough`] | output = input                                       |
-//! | `linear`                    | [`Linear`]  | mean of frames `k−1` and `k` (the thesis' interpolation) |
+//! | `linear`                    | [`Linear`]  | mean of frames `k−1` and `k` (Hajisharif's (2012) interpolation) |
 //! | `ema:SECONDS`               | [`Ema`]     | exponential smoothing, time constant in seconds          |
 //! | `one-euro[:MINCUTOFF[:BETA]]` | [`OneEuro`] | speed-adaptive low-pass (Casiez et al. 2012)          |
 //! | `gaussian:SIGMA`            | [`filter_offline`] | zero-phase Gaussian over the whole sequence (σ in s) |

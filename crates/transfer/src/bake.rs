@@ -1,4 +1,4 @@
-//! Baking of per-vertex SH transfer vectors (thesis eqs 1.8, 2.7, 1.16;
+//! Baking of per-vertex SH transfer vectors (Hajisharif 2012, eqs 1.8, 2.7, 1.16;
 //! Sloan, Kautz & Snyder 2002).
 //!
 //! For a vertex at `x` with normal `N`, the transfer vector is

@@ -1,4 +1,4 @@
-//! Precomputed radiance transfer (PRT) baking: the thesis' off-line step
+//! Precomputed radiance transfer (PRT) baking: Hajisharif's (2012) off-line step
 //! (eqs 1.8, 2.7, 1.16; Sloan, Kautz & Snyder 2002).
 //!
 //! Pipeline: load meshes ([`mesh::Mesh::load`]: PLY, OBJ, glTF 2.0) →

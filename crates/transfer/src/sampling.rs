@@ -4,11 +4,11 @@
 //! A transfer integral `∫_S² f(ω) dω` is estimated by `(4π/N) Σ_s f(ω_s)`
 //! with `N` uniformly distributed directions (Green 2003, "Spherical
 //! Harmonic Lighting: The Gritty Details", §"Monte Carlo integration"). One
-//! sample set serves every vertex, as in the thesis, so `Y_lm(ω_s)` is
+//! sample set serves every vertex, as in Hajisharif (2012), so `Y_lm(ω_s)` is
 //! computed once.
 //!
 //! * [`SamplePattern::Stratified`]: `√N × √N` jittered cells `(ξx, ξy)` of
-//!   the unit square, mapped by the thesis' eq 1.17
+//!   the unit square, mapped by Hajisharif's (2012) eq 1.17
 //!   `θ = 2·arccos(√(1 − ξx))`, `φ = 2π·ξy`, which is area-preserving
 //!   (`cos θ = 1 − 2ξx`), so the directions are uniform on the sphere.
 //!   Samples are ordered cell by cell (θ rows, φ within a row), so
@@ -26,7 +26,7 @@ use std::f64::consts::PI;
 /// How sample directions are placed.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum SamplePattern {
-    /// Jittered `√N × √N` grid (the thesis' sampling).
+    /// Jittered `√N × √N` grid (Hajisharif's (2012) sampling).
     Stratified,
     /// Hammersley points with a seeded toroidal shift.
     Hammersley,
@@ -54,7 +54,7 @@ impl SamplePattern {
 /// the workspace's one definition).
 pub use probelight_sh::SplitMix64;
 
-/// The thesis' eq 1.17: unit square → uniform direction on the sphere.
+/// Hajisharif's (2012) eq 1.17: unit square → uniform direction on the sphere.
 /// `θ = 2·arccos(√(1 − ξx))`, `φ = 2π·ξy`.
 pub fn square_to_sphere(xi_x: f64, xi_y: f64) -> [f64; 3] {
     let theta = 2.0 * (1.0 - xi_x).max(0.0).sqrt().acos();

@@ -17,7 +17,7 @@ use winit::window::{Window, WindowId};
 use crate::display::{DisplayPass, DisplayUniform};
 use crate::{Orbit, PipelineBuilder, ViewerError, ViewerOptions};
 
-/// Downsampling factors offered (the thesis' table 4.2 and beyond).
+/// Downsampling factors offered (Hajisharif's (2012) table 4.2 and beyond).
 const FACTORS: [usize; 7] = [1, 2, 4, 8, 16, 32, 64];
 
 fn windows() -> [(&'static str, ShWindow); 5] {

@@ -185,7 +185,7 @@ pub fn angle_weighted_normals(positions: &[[f32; 3]], triangles: &[[u32; 3]]) ->
     acc.into_iter().map(|a| try_normalize(a).map_or([0.0, 1.0, 0.0], |n| n.map(|c| c as f32))).collect()
 }
 
-/// The ground plane added under a scene (the thesis bakes it too).
+/// The ground plane added under a scene (as Hajisharif 2012 bakes it).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct GroundPlane {
     /// Grid cells along each side; the plane has `(cells+1)²` vertices and
