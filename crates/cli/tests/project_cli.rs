@@ -129,6 +129,40 @@ fn raw_stdin_in_both_layouts_matches_the_exr_frames() {
     }
 }
 
+/// stdin redirected from a file (`< frames.raw`, mapped rather than read)
+/// gives the same coefficients as the same bytes through a pipe, and the
+/// same error for a truncated last frame; `PROBELIGHT_NO_MMAP=1` reads it.
+#[test]
+fn raw_stdin_from_a_file_equals_a_pipe() {
+    let dir = tempfile::tempdir().unwrap();
+    let pat = synth(dir.path(), "equirect", "128x64", 3);
+    let mut bytes = Vec::new();
+    for k in 0..3 {
+        bytes.extend_from_slice(&encode(&read_image(dir.path().join(format!("equirect_{k:03}.exr"))).unwrap(), RawFormat::Rgb32f));
+    }
+    let file = dir.path().join("frames.raw");
+    std::fs::write(&file, &bytes).unwrap();
+    let _ = pat;
+    let args = ["project", "-q", "-", "--raw", "128x64"];
+    let mut piped = bin().args(args).stdin(Stdio::piped()).stdout(Stdio::piped()).stderr(Stdio::piped()).spawn().unwrap();
+    piped.stdin.take().unwrap().write_all(&bytes).unwrap();
+    let piped = piped.wait_with_output().unwrap();
+    assert!(piped.status.success(), "{}", String::from_utf8_lossy(&piped.stderr));
+    for no_mmap in ["0", "1"] {
+        let o = bin().args(args).env("PROBELIGHT_NO_MMAP", no_mmap).stdin(std::fs::File::open(&file).unwrap()).output().unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        assert_eq!(coeffs(&o.stdout).1, coeffs(&piped.stdout).1, "PROBELIGHT_NO_MMAP={no_mmap}");
+    }
+    // a truncated last frame: the same one-line error as from a pipe, nothing written
+    std::fs::write(&file, &bytes[..bytes.len() - 100]).unwrap();
+    let out = dir.path().join("c.json");
+    let o = bin().args(args).args(["-o", out.to_str().unwrap()]).stdin(std::fs::File::open(&file).unwrap()).output().unwrap();
+    assert!(!o.status.success());
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("stdin") && err.contains("truncated") && err.contains("frame 2"), "{err}");
+    assert!(!out.exists(), "partial output left behind");
+}
+
 #[test]
 fn truncated_raw_stream_is_an_error_and_writes_nothing() {
     let dir = tempfile::tempdir().unwrap();

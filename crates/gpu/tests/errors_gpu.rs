@@ -63,7 +63,7 @@ fn validation_errors_are_typed_errors() {
         ctx.check().unwrap();
         let spec = MappingSpec::new(MappingKind::Equirect);
         let mut p = GpuProjector::new(&ctx, ProjectorConfig::new(spec, 16, 8, 2)).unwrap();
-        let img = probelight_probe::HdrImage { width: 16, height: 8, pixels: vec![[1.0; 3]; 128] };
+        let img = probelight_probe::HdrImage { width: 16, height: 8, pixels: vec![[1.0; 3]; 128].into() };
         let l00 = p.project(&ctx, &img).unwrap().coeffs()[0][0];
         assert!((l00 - 2.0 * std::f64::consts::PI.sqrt()).abs() < 1e-4, "{l00}");
     }

@@ -154,7 +154,7 @@ fn white_furnace_on(ctx: &GpuContext) {
             let mut c = ProjectorConfig::new(spec, w, h, 3);
             c.projection.frame = frame;
             c.projection.downsample = k;
-            let img = HdrImage { width: w, height: h, pixels: vec![[1.0; 3]; w * h] };
+            let img = HdrImage { width: w, height: h, pixels: vec![[1.0; 3]; w * h].into() };
             // 1 is exact in f16 and every downsampled texel is 1: no format-dependent term
             let sh = GpuProjector::new(ctx, c).unwrap().project(ctx, &img).unwrap();
             for ch in 0..3 {

@@ -1,5 +1,7 @@
 //! The in-memory HDR frame.
 
+use crate::pixels::Pixels;
+
 /// A linear-light RGB image, `f32` per channel, rows top to bottom,
 /// pixels interleaved `[r, g, b]`.
 #[derive(Debug, Clone, PartialEq)]
@@ -8,14 +10,20 @@ pub struct HdrImage {
     pub width: usize,
     /// Height in pixels.
     pub height: usize,
-    /// `width * height` pixels, row-major, row 0 on top.
-    pub pixels: Vec<[f32; 3]>,
+    /// `width * height` pixels, row-major, row 0 on top: an owned `Vec`
+    /// or a frame of a mapped raw file ([`Pixels`]; both dereference to
+    /// `[[f32; 3]]`).
+    pub pixels: Pixels,
 }
 
 impl HdrImage {
     /// A black image.
     pub fn new(width: usize, height: usize) -> Self {
-        Self { width, height, pixels: vec![[0.0; 3]; width * height] }
+        Self { width, height, pixels: vec![[0.0; 3]; width * height].into() }
+    }
+    /// An image of `pixels` (`width * height` of them, row-major).
+    pub fn from_pixels(width: usize, height: usize, pixels: impl Into<Pixels>) -> Self {
+        Self { width, height, pixels: pixels.into() }
     }
     /// Pixel at column `x`, row `y`.
     #[inline]

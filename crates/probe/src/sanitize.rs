@@ -180,7 +180,7 @@ mod tests {
         let n = 3 * CHUNK + 7;
         let pixels: Vec<[f32; 3]> =
             (0..n).map(|i| [specials[i % specials.len()], specials[(i * 7 + 3) % specials.len()], i as f32 - 5.0]).collect();
-        let mut a = HdrImage { width: n, height: 1, pixels };
+        let mut a = HdrImage { width: n, height: 1, pixels: pixels.into() };
         let mut b = a.clone();
         let sa = sanitize(&mut a);
         let sb = sanitize_reference(&mut b);
@@ -215,7 +215,7 @@ mod tests {
         let mut img = HdrImage {
             width: 2,
             height: 2,
-            pixels: vec![[f32::NAN, 1.0, 2.0], [f32::INFINITY, -0.5, 0.0], [-0.0, f32::NEG_INFINITY, f32::NAN], [3.0, 4.0, -1e-30]],
+            pixels: vec![[f32::NAN, 1.0, 2.0], [f32::INFINITY, -0.5, 0.0], [-0.0, f32::NEG_INFINITY, f32::NAN], [3.0, 4.0, -1e-30]].into(),
         };
         let s = sanitize(&mut img);
         assert_eq!(s, SanitizeStats { nan: 2, inf: 2, negative: 2 });

@@ -236,6 +236,20 @@ impl Loader for SynthLoader {
     }
 }
 
+/// Maps stdin's frames when stdin is a regular file (`< frames.raw`):
+/// zero-copy frames ([`RawReader::map_file`]); a pipe keeps being read.
+fn map_stdin<R: Read>(reader: &mut RawReader<R>) {
+    #[cfg(unix)]
+    {
+        use std::os::fd::AsFd;
+        if let Ok(fd) = std::io::stdin().as_fd().try_clone_to_owned() {
+            reader.map_file(&std::fs::File::from(fd));
+        }
+    }
+    #[cfg(not(unix))]
+    let _ = reader;
+}
+
 /// One part of a sequential chain of inputs.
 enum Part {
     Files(Vec<PathBuf>),
@@ -304,7 +318,9 @@ struct Shared {
 
 impl Shared {
     fn spare(&mut self, image: HdrImage) {
-        if self.spares.len() < MAX_SPARES {
+        // a mapped frame is a view of its own range of the file: dropping it
+        // unmaps nothing else, decoding into it would only copy pages
+        if self.spares.len() < MAX_SPARES && !image.pixels.is_mapped() {
             self.spares.push(image);
         }
     }
@@ -539,7 +555,8 @@ impl FrameSource {
                                 return Err(ProbeError::Source { what: "stdin".into(), reason: "`-` given twice".into() });
                             }
                             stdin = true;
-                            let reader = RawReader::new(Box::new(std::io::stdin()) as Box<dyn Read + Send>, "stdin", w, h, format)?;
+                            let mut reader = RawReader::new(Box::new(std::io::stdin()) as Box<dyn Read + Send>, "stdin", w, h, format)?;
+                            map_stdin(&mut reader);
                             parts.push_back(Part::Raw(reader));
                         }
                     }

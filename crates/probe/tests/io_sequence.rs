@@ -169,6 +169,61 @@ fn raw_fused_sanitize_matches_read_then_sanitize() {
     }
 }
 
+/// Frames taken from a private mapping of the file equal frames read from
+/// it, bit for bit, after the same sanitising; the sanitising never writes
+/// the file; a frame cut short at the end of the file is the same error as
+/// when reading; a position inside the file (stdin after a header someone
+/// consumed) maps from there; a pipe-like reader is never mapped.
+#[test]
+fn mapped_raw_frames_equal_read_ones_and_leave_the_file_alone() {
+    use std::io::{Seek, SeekFrom};
+    let (w, h) = (301, 7);
+    let mut frames: Vec<HdrImage> = (0..3).map(|k| image(w, h, 11 + k)).collect();
+    for (k, p) in frames[1].pixels.iter_mut().enumerate().step_by(37) {
+        p[k % 3] = [f32::NAN, f32::NEG_INFINITY, f32::INFINITY, -0.0, -2.5][k % 5];
+    }
+    let mut bytes = vec![0u8; 8]; // a header that is not ours
+    for f in &frames {
+        bytes.extend_from_slice(&encode(f, RawFormat::Rgb32f));
+    }
+    bytes.extend_from_slice(&[0u8; 40]); // a truncated fourth frame
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("frames.rgbf32le");
+    std::fs::write(&path, &bytes).unwrap();
+
+    let mut read = RawReader::new(Cursor::new(bytes[8..].to_vec()), "f", w, h, RawFormat::Rgb32f).unwrap();
+    let mut file = std::fs::File::open(&path).unwrap();
+    file.seek(SeekFrom::Start(8)).unwrap();
+    let mut mapped = RawReader::new(file.try_clone().unwrap(), "f", w, h, RawFormat::Rgb32f).unwrap();
+    assert!(mapped.map_file(&file), "a regular file at an aligned position is mapped");
+    let (mut a, mut b) = (HdrImage::new(1, 1), HdrImage::new(1, 1));
+    for k in 0..3 {
+        let sa = read.read_sanitized_into(&mut a).unwrap();
+        let sb = mapped.read_sanitized_into(&mut b).unwrap();
+        assert!(b.pixels.is_mapped() && (b.width, b.height) == (w, h));
+        assert_eq!(sa, sb, "frame {k}");
+        assert_eq!(
+            a.pixels.iter().flatten().map(|v| v.to_bits()).collect::<Vec<_>>(),
+            b.pixels.iter().flatten().map(|v| v.to_bits()).collect::<Vec<_>>(),
+            "frame {k}"
+        );
+        if k == 1 {
+            assert!(sb.unwrap().total() > 20, "frame 1 has samples to repair");
+        }
+    }
+    let (ea, eb) = (read.read_sanitized_into(&mut a).unwrap_err(), mapped.read_sanitized_into(&mut b).unwrap_err());
+    assert_eq!(ea.to_string(), eb.to_string());
+    assert!(matches!(eb, ProbeError::RawTruncated { frame: 3, got: 40, .. }), "{eb}");
+    drop(b);
+    assert_eq!(std::fs::read(&path).unwrap(), bytes, "the input file was written");
+
+    // misaligned start (a 2-byte header) and planar frames are read, not mapped
+    let mut file = std::fs::File::open(&path).unwrap();
+    file.seek(SeekFrom::Start(2)).unwrap();
+    assert!(!RawReader::new(file.try_clone().unwrap(), "f", w, h, RawFormat::Rgb32f).unwrap().map_file(&file));
+    assert!(!RawReader::new(file.try_clone().unwrap(), "f", w, h, RawFormat::Gbrpf32le).unwrap().map_file(&file));
+}
+
 /// A stream reads ahead and skips forward by reading past frames; it
 /// cannot go back, and it ends with an error, not a hang.
 #[test]

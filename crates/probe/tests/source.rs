@@ -68,7 +68,8 @@ fn try_fetch_returns_only_decoded_frames() {
 /// in any order, and refuses empty or mixed-size frame lists.
 #[test]
 fn memory_source_shares_its_frames() {
-    let frames: Vec<Arc<HdrImage>> = (0..3).map(|k| Arc::new(HdrImage { width: 2, height: 1, pixels: vec![[k as f32; 3]; 2] })).collect();
+    let frames: Vec<Arc<HdrImage>> =
+        (0..3).map(|k| Arc::new(HdrImage { width: 2, height: 1, pixels: vec![[k as f32; 3]; 2].into() })).collect();
     let mut s = FrameSource::open(SourceSpec::Memory { frames: frames.clone(), fps: 25.0, name: "test".into() }).unwrap();
     assert_eq!((s.len(), s.size(), s.seekable()), (Some(3), (2, 1), true));
     for i in [2, 0, 1, 1] {

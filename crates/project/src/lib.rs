@@ -66,6 +66,14 @@ pub enum ProjectError {
         /// Size of the image.
         got: (usize, usize),
     },
+    /// A pixel slice whose length is not the projector's `width × height`.
+    #[error("{got} pixels given, but the projector was built for {expected} (width × height)")]
+    PixelCount {
+        /// `width × height` of the projector.
+        expected: usize,
+        /// Pixels given.
+        got: usize,
+    },
     /// Output coefficients of another order than the projector's.
     #[error("output coefficients have order {got}, the projector computes order {expected}")]
     OrderMismatch {

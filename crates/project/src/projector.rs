@@ -157,11 +157,22 @@ impl Projector {
     /// No allocation.
     pub fn project_into(&mut self, image: &HdrImage, out: &mut RadianceSh) -> Result<(), ProjectError> {
         check_size(self.size, image)?;
+        self.project_pixels_into(&image.pixels, out)
+    }
+
+    /// Projects pixels that are not in an [`HdrImage`] (a memory-mapped
+    /// raw frame, a NumPy array): `width × height` pixels of this
+    /// projector's size, row-major, row 0 on top, finite and ≥ 0 (see
+    /// `probelight_probe::sanitize`). No allocation, no copy.
+    pub fn project_pixels_into(&mut self, pixels: &[[f32; 3]], out: &mut RadianceSh) -> Result<(), ProjectError> {
+        if pixels.len() != self.size.0 * self.size.1 {
+            return Err(ProjectError::PixelCount { expected: self.size.0 * self.size.1, got: pixels.len() });
+        }
         if out.order() != self.order {
             return Err(ProjectError::OrderMismatch { expected: self.order, got: out.order() });
         }
         let nc = num_coeffs(self.order);
-        let (order, isa, k, px) = (self.order, self.isa, &self.consts, &image.pixels[..]);
+        let (order, isa, k, px) = (self.order, self.isa, &self.consts, pixels);
         match &self.kind {
             Kind::General(g) => {
                 let task = |(t, part): (&std::ops::Range<usize>, &mut [[f64; 3]])| {

@@ -561,7 +561,7 @@ mod tests {
             Err(RenderError::Mapping(_))
         ));
         assert!(r.set_probe_frame(&HdrImage::new(0, 0), &eq, &Frame::Default).is_err());
-        let broken = HdrImage { width: 4, height: 2, pixels: vec![[0.0; 3]; 3] };
+        let broken = HdrImage { width: 4, height: 2, pixels: vec![[0.0; 3]; 3].into() };
         assert!(r.set_probe_frame(&broken, &eq, &Frame::Default).is_err() && r.set_plate(&broken).is_err());
         assert_eq!(r.render(&cam), before);
         assert!(r.set_specular(f32::INFINITY).is_err());

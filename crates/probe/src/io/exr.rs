@@ -991,7 +991,7 @@ mod tests {
     fn rgba_reader_defaults_alpha_to_one() {
         let d = tempfile::tempdir().unwrap();
         let p = d.path().join("rgb.exr");
-        let img = HdrImage { width: 2, height: 1, pixels: vec![[0.5, 2.0, 3.0], [-1.0, 0.0, 65504.0]] };
+        let img = HdrImage { width: 2, height: 1, pixels: vec![[0.5, 2.0, 3.0], [-1.0, 0.0, 65504.0]].into() };
         write(&p, &img, ExrWriteOptions { sample: WriteSample::Half, compression: WriteCompression::Zip }).unwrap();
         let (w, h, px) = read_rgba(&p).unwrap();
         assert_eq!((w, h), (2, 1));

@@ -11,6 +11,7 @@
 use std::io::Read;
 use std::str::FromStr;
 
+use crate::pixels::MappedFrames;
 use crate::sanitize::{sanitize_samples, SanitizeStats};
 use crate::{HdrImage, ProbeError};
 
@@ -77,6 +78,9 @@ pub struct RawReader<R> {
     frame: usize,
     frame_bytes: usize,
     buf: Vec<u8>,
+    /// Frames taken from a private mapping of the file instead of read
+    /// ([`RawReader::map_file`]).
+    mapped: Option<MappedFrames>,
 }
 
 impl<R: Read> RawReader<R> {
@@ -87,7 +91,49 @@ impl<R: Read> RawReader<R> {
             Some(b) if b > 0 && width * height <= super::MAX_PIXELS => b,
             _ => return Err(ProbeError::RawFormat { reason: format!("frame size {width}x{height} is zero or too large") }),
         };
-        Ok(RawReader { reader, name: name.into(), width, height, format, frame: 0, frame_bytes, buf: Vec::new() })
+        Ok(RawReader { reader, name: name.into(), width, height, format, frame: 0, frame_bytes, buf: Vec::new(), mapped: None })
+    }
+
+    /// Takes the frames from a private memory mapping of `file` — the file
+    /// the reader reads, from its current position — instead of reading
+    /// them: a frame is then a view of the page cache (no copy; see
+    /// [`crate::pixels`]), sanitised in place where it holds a bad sample
+    /// (copy-on-write: the file is never written). Only for interleaved
+    /// little-endian frames on a regular file; anything else (a pipe, a
+    /// terminal, a misaligned position, `PROBELIGHT_NO_MMAP=1`) keeps
+    /// reading. Returns whether the frames are mapped.
+    pub fn map_file(&mut self, file: &std::fs::File) -> bool {
+        use std::io::Seek;
+        if self.format != RawFormat::Rgb32f
+            || cfg!(target_endian = "big")
+            || std::env::var_os("PROBELIGHT_NO_MMAP").is_some_and(|v| v == "1")
+        {
+            return false;
+        }
+        let mut f = file;
+        let Ok(start) = f.stream_position() else { return false };
+        self.mapped = MappedFrames::new(file, start, self.frame_bytes);
+        self.mapped.is_some()
+    }
+
+    /// The next frame of the mapping (`Ok(None)` at its end), as
+    /// [`read_into`](Self::read_into) reports it.
+    fn next_mapped(&mut self, image: &mut HdrImage) -> Result<Option<()>, ProbeError> {
+        let Some(m) = self.mapped.as_mut() else { unreachable!("only called when mapped") };
+        match m.next_frame() {
+            Some(pixels) => {
+                *image = HdrImage::from_pixels(self.width, self.height, pixels);
+                self.frame += 1;
+                Ok(Some(()))
+            }
+            None if m.remaining() == 0 => Ok(None),
+            None => Err(ProbeError::RawTruncated {
+                stream: self.name.clone(),
+                frame: self.frame,
+                got: m.remaining(),
+                expected: self.frame_bytes,
+            }),
+        }
     }
 
     /// The stream's name as given.
@@ -109,6 +155,9 @@ impl<R: Read> RawReader<R> {
     /// a clean end of stream (no byte of a new frame);
     /// [`ProbeError::RawTruncated`] when the stream ends inside a frame.
     pub fn read_into(&mut self, image: &mut HdrImage) -> Result<bool, ProbeError> {
+        if self.mapped.is_some() {
+            return Ok(self.next_mapped(image)?.is_some());
+        }
         let n = self.width * self.height;
         if image.width != self.width || image.height != self.height || image.pixels.len() != n {
             *image = HdrImage::new(self.width, self.height);
@@ -158,6 +207,10 @@ impl<R: Read> RawReader<R> {
     /// [`read_into`](Self::read_into) followed by `sanitize` is the reference
     /// it is tested against.
     pub fn read_sanitized_into(&mut self, image: &mut HdrImage) -> Result<Option<SanitizeStats>, ProbeError> {
+        if self.mapped.is_some() {
+            // the scan is read-only; only 4 KiB blocks holding a bad sample are written
+            return Ok(self.next_mapped(image)?.map(|()| sanitize_samples(image.pixels.as_flattened_mut())));
+        }
         let n = self.width * self.height;
         if image.width != self.width || image.height != self.height || image.pixels.len() != n {
             *image = HdrImage::new(self.width, self.height);
