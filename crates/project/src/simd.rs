@@ -63,6 +63,16 @@ pub(crate) trait Simd: Copy {
     /// # Safety
     /// See [`Simd::zero`].
     unsafe fn sub(self, b: Self) -> Self;
+    /// `√self` per lane (IEEE, correctly rounded).
+    ///
+    /// # Safety
+    /// As [`Simd::zero`].
+    unsafe fn sqrt(self) -> Self;
+    /// `max(self, b)` per lane; `b` where `self` is NaN.
+    ///
+    /// # Safety
+    /// As [`Simd::zero`].
+    unsafe fn max(self, b: Self) -> Self;
     /// `self · b + c` (fused on AVX2/AVX-512).
     ///
     /// # Safety
@@ -130,6 +140,14 @@ impl Simd for P8 {
     #[inline(always)]
     unsafe fn sub(self, b: Self) -> Self {
         P8(std::array::from_fn(|i| self.0[i] - b.0[i]))
+    }
+    #[inline(always)]
+    unsafe fn sqrt(self) -> Self {
+        P8(self.0.map(f32::sqrt))
+    }
+    #[inline(always)]
+    unsafe fn max(self, b: Self) -> Self {
+        P8(std::array::from_fn(|i| if self.0[i] > b.0[i] { self.0[i] } else { b.0[i] }))
     }
     #[inline(always)]
     unsafe fn fma(self, b: Self, c: Self) -> Self {
@@ -247,6 +265,14 @@ mod x86 {
             unsafe { _mm256_sub_ps(self, b) }
         }
         #[inline(always)]
+        unsafe fn sqrt(self) -> Self {
+            unsafe { _mm256_sqrt_ps(self) }
+        }
+        #[inline(always)]
+        unsafe fn max(self, b: Self) -> Self {
+            unsafe { _mm256_max_ps(self, b) }
+        }
+        #[inline(always)]
         unsafe fn fma(self, b: Self, c: Self) -> Self {
             unsafe { _mm256_fmadd_ps(self, b, c) }
         }
@@ -341,6 +367,14 @@ mod x86 {
         #[inline(always)]
         unsafe fn sub(self, b: Self) -> Self {
             unsafe { _mm512_sub_ps(self, b) }
+        }
+        #[inline(always)]
+        unsafe fn sqrt(self) -> Self {
+            unsafe { _mm512_sqrt_ps(self) }
+        }
+        #[inline(always)]
+        unsafe fn max(self, b: Self) -> Self {
+            unsafe { _mm512_max_ps(self, b) }
         }
         #[inline(always)]
         unsafe fn fma(self, b: Self, c: Self) -> Self {

@@ -25,7 +25,7 @@ impl BallCircle {
 }
 
 /// Mirror-ball mapping (Debevec 1998 "Rendering synthetic objects into real
-/// scenes"; Miller & Hoffman 1984; the thesis' eqs 2.8–2.10), in the
+/// scenes"; Miller & Hoffman 1984; Hajisharif's (2012) eqs 2.8–2.10), in the
 /// orthographic approximation: the camera at +Z looks at the ball along −Z.
 ///
 /// Probe frame, with normalised disc coordinates
@@ -84,6 +84,14 @@ impl MirrorBall {
     /// The rotation from the probe frame (formula above) to the world.
     pub fn world_from_probe(&self) -> Mat3 {
         self.world_from_probe
+    }
+
+    /// Whether pixel `(i, j)` lies wholly inside the disc: then its
+    /// direction is the one at its centre and its solid angle is exactly
+    /// `4 / R²` (`R` the radius in pixels; see [`Mapping::solid_angle`]).
+    pub fn pixel_inside_disc(&self, i: usize, j: usize) -> bool {
+        let (x0, x1, y0, y1) = pixel_rect(&self.circle, i, j);
+        rect_inside_disc(x0, x1, y0, y1)
     }
 
     /// Reference solid angle by the generic radial boundary integral
@@ -203,6 +211,10 @@ impl Mapping for MirrorBall {
     /// solid-angle-weighted mean direction (see [`Mapping::pixel_direction`]).
     fn pixel_direction(&self, i: usize, j: usize) -> Option<[f64; 3]> {
         disc_pixel_direction(self, &self.circle, i, j, |_| 1.0)
+    }
+
+    fn as_mirror_ball(&self) -> Option<&MirrorBall> {
+        Some(self)
     }
 
     fn solid_angle(&self, i: usize, j: usize) -> f64 {

@@ -107,6 +107,13 @@ pub trait Mapping: Send + Sync {
         self.direction(i as f64 + 0.5, j as f64 + 0.5)
     }
 
+    /// This mapping as a [`MirrorBall`], for projectors that compute its
+    /// directions in closed form instead of storing a table
+    /// (`probelight_project`'s general path); `None` for any other mapping.
+    fn as_mirror_ball(&self) -> Option<&MirrorBall> {
+        None
+    }
+
     /// All solid angles, row-major (`j * width + i`), computed in parallel
     /// rows. Compute once per image size and reuse: this is the weight table
     /// of the SH projection.

@@ -171,7 +171,10 @@ pub(crate) fn disc_rect_area(x0: f64, x1: f64, y0: f64, y1: f64) -> f64 {
 
 /// Whether the rectangle lies entirely inside the unit disc.
 pub(crate) fn rect_inside_disc(x0: f64, x1: f64, y0: f64, y1: f64) -> bool {
-    x0.abs().max(x1.abs()).hypot(y0.abs().max(y1.abs())) <= 1.0
+    // the farthest corner; x² + y² (not `hypot`, a libm call: this runs for
+    // every pixel of a disc mapping when its weights are built)
+    let (x, y) = (x0.abs().max(x1.abs()), y0.abs().max(y1.abs()));
+    x * x + y * y <= 1.0
 }
 
 /// Solid-angle-weighted mean direction of `[x0, x1] × [y0, y1] ∩ disc`
@@ -194,7 +197,8 @@ pub(crate) fn rim_pixel_direction(
             let x = x0 + (x1 - x0) * (a as f64 + 0.5) / N as f64;
             let y = y0 + (y1 - y0) * (b as f64 + 0.5) / N as f64;
             if let Some(d) = dir(x, y) {
-                let w = rho(x.hypot(y));
+                // `sqrt` inlines (and vanishes when `rho` ignores r); `hypot` is a libm call
+                let w = rho((x * x + y * y).sqrt());
                 for k in 0..3 {
                     acc[k] += w * d[k];
                 }
