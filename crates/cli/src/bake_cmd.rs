@@ -11,7 +11,8 @@ use clap::{Args, Subcommand, ValueEnum};
 use probelight_transfer::export::{ExportFormat, GltfContainer};
 use probelight_transfer::prt::write_atomic;
 use probelight_transfer::{
-    bake::MAX_TRANSFER_ORDER, Backend, BakeError, BakeOptions, GroundPlane, Mesh, Progress, PrtScene, SamplePattern, Scene, TransferKind,
+    bake::MAX_TRANSFER_ORDER, Backend, BakeError, BakeOptions, GroundPlane, Mesh, MeshLimits, Progress, PrtScene, SamplePattern, Scene,
+    TransferKind,
 };
 
 /// Transfer kind on the command line.
@@ -183,7 +184,14 @@ pub fn bake(a: BakeArgs) -> anyhow::Result<()> {
     };
 
     let t0 = Instant::now();
-    let meshes = a.meshes.iter().map(|p| Mesh::load(p)).collect::<Result<Vec<_>, _>>()?;
+    let mut meshes = Vec::with_capacity(a.meshes.len());
+    for path in &a.meshes {
+        let (mesh, report) = Mesh::load_report(path, &MeshLimits::default())?;
+        if report.dropped_triangles > 0 && !a.quiet {
+            eprintln!("{}: dropped {} degenerate triangles (a corner repeated)", path.display(), report.dropped_triangles);
+        }
+        meshes.push(mesh);
+    }
     let ground = a.ground_plane.then(|| GroundPlane { cells: a.ground_cells.max(1), ..GroundPlane::default() });
     let scene = Scene::build(&meshes, albedo, DEFAULT_ALBEDO, ground);
     let t_load = t0.elapsed();

@@ -13,7 +13,7 @@ use std::path::Path;
 use base64::Engine as _;
 use gltf::mesh::Mode;
 
-use super::{Mesh, MeshErrorKind};
+use super::{check_count, read_regular_file, Mesh, MeshErrorKind, MeshLimits};
 
 fn syntax(m: impl Into<String>) -> MeshErrorKind {
     MeshErrorKind::Syntax(m.into())
@@ -31,8 +31,97 @@ fn mul(a: &Mat4, b: &Mat4) -> Mat4 {
     r
 }
 
-pub(super) fn parse(bytes: &[u8], dir: &Path) -> Result<Mesh, MeshErrorKind> {
-    let doc = gltf::Gltf::from_slice(bytes).map_err(|e| syntax(format!("glTF: {e}")))?;
+/// Node visits allowed in one walk of the hierarchy (nodes shared by
+/// several parents are visited once per parent: a file whose nodes reference
+/// each other repeatedly would otherwise instantiate exponentially many).
+const MAX_NODE_VISITS: usize = 1 << 20;
+
+/// Checks an accessor against its buffer view and buffer before the
+/// `gltf` reader slices them (it indexes without checking).
+fn check_accessor(a: &gltf::Accessor, buffers: &[Vec<u8>]) -> Result<(), MeshErrorKind> {
+    let what = format!("accessor {}", a.index());
+    if a.sparse().is_some() {
+        return Err(syntax(format!("{what}: sparse accessors are not supported")));
+    }
+    let view = a.view().ok_or_else(|| syntax(format!("{what} has no buffer view")))?;
+    let elem = a.size() as u128;
+    let stride = view.stride().map_or(elem, |s| s as u128);
+    if stride < elem {
+        return Err(syntax(format!("{what}: byte stride {stride} is smaller than an element ({elem} bytes)")));
+    }
+    let count = a.count() as u128;
+    if count == 0 {
+        // (glTF 2.0 requires ≥ 1; the reader computes `count − 1`)
+        return Err(syntax(format!("{what} has count 0")));
+    }
+    let need = a.offset() as u128 + stride * (count - 1) + elem;
+    if need > view.length() as u128 {
+        return Err(MeshErrorKind::Truncated(format!(
+            "{what} needs {need} bytes of buffer view {}, which has {}",
+            view.index(),
+            view.length()
+        )));
+    }
+    let have = buffers.get(view.buffer().index()).map_or(0, |b| b.len()) as u128;
+    if view.offset() as u128 + view.length() as u128 > have {
+        return Err(MeshErrorKind::Truncated(format!(
+            "buffer view {} ends at byte {}, its buffer holds {have}",
+            view.index(),
+            view.offset() + view.length()
+        )));
+    }
+    Ok(())
+}
+
+/// Parses and validates the document. `gltf-json` 1.4's own validation
+/// indexes `accessors` by a primitive's POSITION index before checking it
+/// (`primitive_validate_hook`): those indices are checked first.
+fn validated(bytes: &[u8]) -> Result<gltf::Gltf, MeshErrorKind> {
+    let raw = gltf::Gltf::from_slice_without_validation(bytes).map_err(|e| syntax(format!("glTF: {e}")))?;
+    let json = raw.document.into_json();
+    for (m, mesh) in json.meshes.iter().enumerate() {
+        for (p, prim) in mesh.primitives.iter().enumerate() {
+            if let Some(bad) = prim.attributes.values().find(|a| a.value() >= json.accessors.len()) {
+                return Err(syntax(format!(
+                    "mesh {m} primitive {p}: accessor {} does not exist ({} accessors)",
+                    bad.value(),
+                    json.accessors.len()
+                )));
+            }
+        }
+    }
+    let document = gltf::Document::from_json(json).map_err(|e| syntax(format!("glTF: {e}")))?;
+    Ok(gltf::Gltf { document, blob: raw.blob })
+}
+
+/// Checks the component type and dimensions the `gltf` reader assumes for
+/// the accessors read here (glTF 2.0 §3.7.2.1: POSITION and NORMAL `VEC3`
+/// float, COLOR_0 `VEC3`/`VEC4` float or normalised u8/u16, indices
+/// `SCALAR` u8/u16/u32); the reader has `unreachable!()` for the others.
+/// Other attributes are not read.
+fn check_layout(a: &gltf::Accessor, semantic: Option<&gltf::Semantic>) -> Result<(), MeshErrorKind> {
+    use gltf::accessor::{DataType as T, Dimensions as D};
+    let ok = match semantic {
+        None => a.dimensions() == D::Scalar && matches!(a.data_type(), T::U8 | T::U16 | T::U32),
+        Some(gltf::Semantic::Positions | gltf::Semantic::Normals) => a.dimensions() == D::Vec3 && a.data_type() == T::F32,
+        Some(gltf::Semantic::Colors(_)) => matches!(a.dimensions(), D::Vec3 | D::Vec4) && matches!(a.data_type(), T::F32 | T::U8 | T::U16),
+        Some(_) => true,
+    };
+    if ok {
+        Ok(())
+    } else {
+        let what = semantic.map_or("indices".to_string(), |s| format!("{s:?}"));
+        Err(syntax(format!(
+            "accessor {} ({what}): {:?} {:?} is not a layout glTF 2.0 allows there",
+            a.index(),
+            a.dimensions(),
+            a.data_type()
+        )))
+    }
+}
+
+pub(super) fn parse(bytes: &[u8], dir: &Path, limits: &MeshLimits) -> Result<Mesh, MeshErrorKind> {
+    let doc = validated(bytes)?;
     let mut buffers: Vec<Vec<u8>> = Vec::new();
     for b in doc.buffers() {
         let data = match b.source() {
@@ -43,7 +132,7 @@ pub(super) fn parse(bytes: &[u8], dir: &Path) -> Result<Mesh, MeshErrorKind> {
                     base64::engine::general_purpose::STANDARD.decode(b64).map_err(|e| syntax(format!("buffer data URI: {e}")))?
                 } else {
                     let p = dir.join(uri);
-                    std::fs::read(&p).map_err(|e| syntax(format!("buffer \"{}\": {e}", p.display())))?
+                    read_regular_file(&p, limits.max_file_bytes).map_err(|e| syntax(format!("buffer \"{}\": {e}", p.display())))?
                 }
             }
         };
@@ -69,13 +158,36 @@ pub(super) fn parse(bytes: &[u8], dir: &Path) -> Result<Mesh, MeshErrorKind> {
     let mut any_normals = false;
     let mut any_colors = false;
     let mut stack: Vec<(gltf::Node, Mat4, usize)> = roots.into_iter().rev().map(|n| (n, identity, 0)).collect();
+    let mut visits = 0usize;
     while let Some((node, parent, depth)) = stack.pop() {
         if depth > 256 {
             return Err(syntax("node hierarchy deeper than 256 (a cycle?)"));
         }
+        visits += 1;
+        if visits > MAX_NODE_VISITS {
+            return Err(MeshErrorKind::TooLarge {
+                what: "the node hierarchy (nodes shared by many parents)".into(),
+                limit: MAX_NODE_VISITS as u64,
+            });
+        }
         let world = mul(&parent, &node.transform().matrix());
         if let Some(m) = node.mesh() {
             for prim in m.primitives() {
+                if !matches!(prim.mode(), Mode::Triangles | Mode::TriangleStrip | Mode::TriangleFan) {
+                    continue;
+                }
+                for (semantic, a) in prim.attributes() {
+                    check_accessor(&a, &buffers)?;
+                    check_layout(&a, Some(&semantic))?;
+                }
+                if let Some(a) = prim.indices() {
+                    check_accessor(&a, &buffers)?;
+                    check_layout(&a, None)?;
+                }
+                let verts = prim.get(&gltf::Semantic::Positions).map_or(0, |a| a.count());
+                let corners = prim.indices().map_or(verts, |a| a.count());
+                check_count("vertices (after instancing)", mesh.positions.len().saturating_add(verts), limits.max_vertices)?;
+                check_count("triangles (after instancing)", mesh.triangles.len().saturating_add(corners), limits.max_triangles)?;
                 let (n, c) = append_primitive(&mut mesh, &prim, &world, &buffers)?;
                 any_normals |= n;
                 any_colors |= c;

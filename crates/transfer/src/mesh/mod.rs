@@ -21,6 +21,20 @@
 //! (`uchar red, green, blue`) are read as sRGB and linearised (IEC 61966-2-1);
 //! PLY float colours, OBJ `v x y z r g b` colours and glTF `COLOR_0` (linear
 //! by the glTF spec) are taken as linear.
+//!
+//! # Hostile files
+//! Every reader checks before it allocates or indexes ([`MeshLimits`]): the
+//! file must be a regular file no larger than `max_file_bytes`; element
+//! counts declared by a header must fit in the bytes that follow; glTF
+//! accessors must lie inside their buffer views and buffers, and node
+//! instancing may not produce more than `max_vertices`/`max_triangles`.
+//! After loading, [`Mesh::validate`] rejects non-finite positions, normals
+//! and colours and coordinates beyond ±[`MAX_COORDINATE`] (ray casting
+//! squares coordinates, and Embree asserts on ray origins past ~1.8·10¹⁸),
+//! naming the vertex. Triangles with a repeated vertex index carry no area
+//! and are dropped, counted in [`LoadReport`]. As a last line,
+//! a panic inside a reader or a dependency (`gltf`) becomes
+//! [`MeshErrorKind::Malformed`], naming the file, never an abort.
 
 mod gltf;
 mod obj;
@@ -41,6 +55,36 @@ pub struct Mesh {
     pub colors: Option<Vec<[f32; 3]>>,
     /// Counter-clockwise triangles (indices into `positions`).
     pub triangles: Vec<[u32; 3]>,
+}
+
+/// What [`Mesh::load_report`] noticed while loading.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct LoadReport {
+    /// Triangles of the file dropped because two of their corners are the
+    /// same vertex (no area, nothing to shade).
+    pub dropped_triangles: usize,
+}
+
+/// The largest accepted absolute vertex coordinate, in scene units (module
+/// docs, "Hostile files").
+pub const MAX_COORDINATE: f32 = 1e12;
+
+/// Resource limits of the mesh readers: a file asking for more is refused
+/// before anything is allocated.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct MeshLimits {
+    /// Largest mesh file (and glTF external buffer), bytes. Default 4 GiB.
+    pub max_file_bytes: u64,
+    /// Most vertices of one loaded mesh (after glTF instancing). Default 100 M.
+    pub max_vertices: usize,
+    /// Most triangles of one loaded mesh. Default 200 M.
+    pub max_triangles: usize,
+}
+
+impl Default for MeshLimits {
+    fn default() -> Self {
+        Self { max_file_bytes: 4 << 30, max_vertices: 100_000_000, max_triangles: 200_000_000 }
+    }
 }
 
 /// What is wrong with a mesh file.
@@ -70,6 +114,22 @@ pub enum MeshErrorKind {
     /// A face with fewer than 3 vertices (polygons with more are fan-triangulated).
     #[error("face {face} has {count} vertices; faces need at least 3")]
     DegenerateFace { face: usize, count: usize },
+    /// A normal or colour that is NaN or infinite.
+    #[error("vertex {vertex} has a non-finite {what} {value:?}")]
+    NonFiniteAttribute { vertex: usize, what: &'static str, value: [f32; 3] },
+    /// A coordinate beyond ±[`MAX_COORDINATE`].
+    #[error("vertex {vertex} has a coordinate beyond ±1e12 ({value:?}): rescale the mesh")]
+    CoordinateTooLarge { vertex: usize, value: [f32; 3] },
+    /// More than a [`MeshLimits`] allows.
+    #[error("{what} exceeds the limit of {limit}")]
+    TooLarge { what: String, limit: u64 },
+    /// Not a regular file (a directory, a device such as /dev/zero, a pipe).
+    #[error("not a regular file")]
+    NotAFile,
+    /// Content that made a reader fail in a way it does not check for (a
+    /// bug in probelight or a dependency, caught instead of aborting).
+    #[error("malformed {format} content the reader cannot handle")]
+    Malformed { format: &'static str },
 }
 
 /// A mesh file that could not be loaded: which file, and what is wrong.
@@ -90,18 +150,49 @@ impl Mesh {
     /// Polygons with more than three vertices are fan-triangulated (exact for
     /// convex polygons, which is what PLY/OBJ exporters write).
     pub fn load(path: &Path) -> Result<Mesh, MeshError> {
+        Self::load_report(path, &MeshLimits::default()).map(|(m, _)| m)
+    }
+
+    /// [`load`](Mesh::load) under explicit resource limits, with what was
+    /// dropped on the way.
+    pub fn load_report(path: &Path, limits: &MeshLimits) -> Result<(Mesh, LoadReport), MeshError> {
         let err = |kind| MeshError { file: path.to_path_buf(), kind };
         let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("").to_ascii_lowercase();
-        let bytes = std::fs::read(path).map_err(|e| err(MeshErrorKind::Io(e)))?;
-        let mesh = match ext.as_str() {
-            "ply" => ply::parse(&bytes),
-            "obj" => obj::parse(&bytes),
-            "gltf" | "glb" => gltf::parse(&bytes, path.parent().unwrap_or(Path::new("."))),
-            _ => Err(MeshErrorKind::UnknownFormat),
-        }
-        .map_err(err)?;
+        let format = match ext.as_str() {
+            "ply" => "PLY",
+            "obj" => "OBJ",
+            "gltf" | "glb" => "glTF",
+            _ => return Err(err(MeshErrorKind::UnknownFormat)),
+        };
+        let bytes = read_regular_file(path, limits.max_file_bytes).map_err(err)?;
+        let dir = path.parent().unwrap_or(Path::new("."));
+        // the last line against a reader (or a dependency) indexing out of bounds
+        let parsed = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| match format {
+            "PLY" => ply::parse(&bytes, limits),
+            "OBJ" => obj::parse(&bytes),
+            _ => gltf::parse(&bytes, dir, limits),
+        }));
+        let mut mesh = parsed.unwrap_or(Err(MeshErrorKind::Malformed { format })).map_err(err)?;
+        mesh.check_limits(limits).map_err(err)?;
         mesh.validate().map_err(err)?;
-        Ok(mesh)
+        let report = LoadReport { dropped_triangles: mesh.drop_degenerate() };
+        if mesh.triangles.is_empty() {
+            return Err(err(MeshErrorKind::Empty { vertices: mesh.positions.len(), triangles: 0 }));
+        }
+        Ok((mesh, report))
+    }
+
+    /// Refuses more vertices or triangles than `limits` allow.
+    fn check_limits(&self, limits: &MeshLimits) -> Result<(), MeshErrorKind> {
+        check_count("vertices", self.positions.len(), limits.max_vertices)?;
+        check_count("triangles", self.triangles.len(), limits.max_triangles)
+    }
+
+    /// Drops the triangles with a repeated corner; returns how many.
+    fn drop_degenerate(&mut self) -> usize {
+        let before = self.triangles.len();
+        self.triangles.retain(|t| t[0] != t[1] && t[1] != t[2] && t[0] != t[2]);
+        before - self.triangles.len()
     }
 
     /// Checks what the baker relies on: at least one vertex and one triangle,
@@ -115,6 +206,16 @@ impl Mesh {
         for (i, p) in self.positions.iter().enumerate() {
             if !p.iter().all(|c| c.is_finite()) {
                 return Err(MeshErrorKind::NonFinite { vertex: i, value: *p });
+            }
+            if p.iter().any(|c| c.abs() > MAX_COORDINATE) {
+                return Err(MeshErrorKind::CoordinateTooLarge { vertex: i, value: *p });
+            }
+        }
+        for (what, attr) in [("normal", &self.normals), ("colour", &self.colors)] {
+            // (glTF primitives without normals hold NaN placeholders until normals are computed)
+            let placeholder = |v: &[f32; 3]| what == "normal" && v.iter().all(|c| c.is_nan());
+            if let Some((i, v)) = attr.iter().flatten().enumerate().find(|(_, v)| !v.iter().all(|c| c.is_finite()) && !placeholder(v)) {
+                return Err(MeshErrorKind::NonFiniteAttribute { vertex: i, what, value: *v });
             }
         }
         for (f, t) in self.triangles.iter().enumerate() {
@@ -131,6 +232,27 @@ impl Mesh {
         }
         Ok(())
     }
+}
+
+/// `count` against `limit`.
+pub(crate) fn check_count(what: &str, count: usize, limit: usize) -> Result<(), MeshErrorKind> {
+    if count > limit {
+        return Err(MeshErrorKind::TooLarge { what: format!("{count} {what}"), limit: limit as u64 });
+    }
+    Ok(())
+}
+
+/// The bytes of a regular file of at most `max` bytes (a device such as
+/// `/dev/zero`, a directory or a pipe is refused before reading).
+pub(crate) fn read_regular_file(path: &Path, max: u64) -> Result<Vec<u8>, MeshErrorKind> {
+    let meta = std::fs::metadata(path).map_err(MeshErrorKind::Io)?;
+    if !meta.is_file() {
+        return Err(MeshErrorKind::NotAFile);
+    }
+    if meta.len() > max {
+        return Err(MeshErrorKind::TooLarge { what: format!("a file of {} bytes", meta.len()), limit: max });
+    }
+    std::fs::read(path).map_err(MeshErrorKind::Io)
 }
 
 /// Pushes the fan triangulation `(v0, vi, vi+1)` of one polygon face.

@@ -3,7 +3,7 @@
 //! optional `red green blue`; any other property is skipped) and `face`
 //! (`vertex_indices` or `vertex_index` list); other elements are skipped.
 
-use super::{push_polygon, srgb_to_linear, Mesh, MeshErrorKind};
+use super::{check_count, push_polygon, srgb_to_linear, Mesh, MeshErrorKind, MeshLimits};
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum Scalar {
@@ -117,7 +117,7 @@ impl Values for Binary<'_> {
 }
 
 /// Parses a whole PLY file.
-pub(super) fn parse(bytes: &[u8]) -> Result<Mesh, MeshErrorKind> {
+pub(super) fn parse(bytes: &[u8], limits: &MeshLimits) -> Result<Mesh, MeshErrorKind> {
     // the header is ASCII and ends with a line "end_header"
     let marker = b"end_header";
     let end = bytes.windows(marker.len()).position(|w| w == marker).ok_or_else(|| syntax("no 'end_header' line: not a PLY file"))?;
@@ -169,6 +169,7 @@ pub(super) fn parse(bytes: &[u8]) -> Result<Mesh, MeshErrorKind> {
     }
     let format = format.ok_or_else(|| syntax("no 'format' line"))?;
     let data = &bytes[body..];
+    check_counts(&elements, format, data.len(), limits)?;
     match format {
         Format::Ascii => {
             let text = std::str::from_utf8(data).map_err(|_| syntax("ASCII body is not text"))?;
@@ -176,6 +177,39 @@ pub(super) fn parse(bytes: &[u8]) -> Result<Mesh, MeshErrorKind> {
         }
         Format::Le | Format::Be => read_body(&elements, &mut Binary { data, pos: 0, big: format == Format::Be }),
     }
+}
+
+/// Refuses element counts the body cannot hold, before anything is
+/// allocated: every element needs at least its fixed-size properties'
+/// bytes (a list at least its count) in a binary body, and at least one
+/// character and one separator per property in an ASCII one; and the
+/// vertex and face counts must be within `limits`.
+fn check_counts(elements: &[Element], format: Format, body: usize, limits: &MeshLimits) -> Result<(), MeshErrorKind> {
+    let mut need = 0u128;
+    for e in elements {
+        let per: u128 = match format {
+            Format::Ascii => 2 * e.props.len() as u128,
+            _ => e.props.iter().map(|p| p.list.unwrap_or(p.ty).size() as u128).sum(),
+        };
+        need += per * e.count as u128;
+        if per == 0 && e.count > body {
+            return Err(syntax(format!("element '{}' declares {} entries with no properties", e.name, e.count)));
+        }
+        match e.name.as_str() {
+            "vertex" => check_count("vertices", e.count, limits.max_vertices)?,
+            "face" => check_count("faces", e.count, limits.max_triangles)?,
+            _ => {}
+        }
+    }
+    // (an ASCII body may lack the separator after its last value)
+    if need > body as u128 + 1 {
+        let counts: Vec<String> = elements.iter().map(|e| format!("{} {}", e.count, e.name)).collect();
+        return Err(MeshErrorKind::Truncated(format!(
+            "the header declares {} (at least {need} bytes), the body has {body}",
+            counts.join(", ")
+        )));
+    }
+    Ok(())
 }
 
 fn read_body(elements: &[Element], src: &mut dyn Values) -> Result<Mesh, MeshErrorKind> {
@@ -305,7 +339,7 @@ mod tests {
     #[test]
     fn both_endiannesses_and_quads() {
         for big in [false, true] {
-            let m = parse(&binary(big)).unwrap();
+            let m = parse(&binary(big), &MeshLimits::default()).unwrap();
             assert_eq!(m.positions[2], [1.0, 1.0, 0.0]);
             assert_eq!(m.triangles, vec![[0, 1, 2], [0, 2, 3]]);
             let c = m.colors.unwrap();
@@ -317,7 +351,7 @@ mod tests {
     #[test]
     fn truncated_binary_is_an_error() {
         let b = binary(false);
-        let e = parse(&b[..b.len() - 3]).unwrap_err();
+        let e = parse(&b[..b.len() - 3], &MeshLimits::default()).unwrap_err();
         assert!(matches!(e, MeshErrorKind::Truncated(_)), "{e}");
         assert!(e.to_string().contains("face 0"), "{e}");
     }
@@ -327,10 +361,10 @@ mod tests {
         let t = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n\
                  property float intensity\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n\
                  0 0 0 1\n1 0 0 1\n0 1 0 1\n3 0 1 2\n";
-        let m = parse(t.as_bytes()).unwrap();
+        let m = parse(t.as_bytes(), &MeshLimits::default()).unwrap();
         assert_eq!(m.positions.len(), 3);
         assert_eq!(m.triangles, vec![[0, 1, 2]]);
         let bad = t.replace("3 0 1 2", "3 0 1 7");
-        assert!(matches!(parse(bad.as_bytes()), Err(MeshErrorKind::IndexOutOfRange { index: 7, .. })));
+        assert!(matches!(parse(bad.as_bytes(), &MeshLimits::default()), Err(MeshErrorKind::IndexOutOfRange { index: 7, .. })));
     }
 }
