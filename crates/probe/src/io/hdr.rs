@@ -252,3 +252,97 @@ fn read_flat<'a>(mut src: &'a [u8], out: &mut [u8]) -> Result<&'a [u8], LineErro
     }
     Ok(src)
 }
+
+/// The RGBE bytes of one linear RGB value (Radiance `color.c`, `setcolr`):
+/// with `v = max(r, g, b)` and `v = m · 2^e`, `m ∈ [0.5, 1)`, the mantissas
+/// are `⌊c · 256 · m / v⌋` and the exponent byte `e + 128`; `v < 1e-32` (or
+/// not finite and positive) is black `(0, 0, 0, 0)`. [`decode`] returns the
+/// centre of that bin, so a value comes back within one part in 256 of `v`.
+pub fn rgbe_of(c: [f32; 3]) -> [u8; 4] {
+    let c = c.map(|x| if x.is_finite() { x.max(0.0) as f64 } else { 0.0 });
+    let v = c[0].max(c[1]).max(c[2]);
+    if v.is_nan() || v < 1e-32 {
+        return [0; 4];
+    }
+    // frexp: v = m · 2^e with m in [0.5, 1)
+    let mut e = v.log2().floor() as i32 + 1;
+    let mut m = v / (e as f64).exp2();
+    if m >= 1.0 {
+        m *= 0.5;
+        e += 1;
+    } else if m < 0.5 {
+        m *= 2.0;
+        e -= 1;
+    }
+    if e > 127 {
+        return [255, 255, 255, 255];
+    }
+    let scale = m * 256.0 / v;
+    let q = |x: f64| ((x * scale) as i64).clamp(0, 255) as u8;
+    [q(c[0]), q(c[1]), q(c[2]), (e + 128).clamp(0, 255) as u8]
+}
+
+/// Encodes `image` as a Radiance RGBE file: the `#?RADIANCE` header with
+/// `FORMAT=32-bit_rle_rgbe`, the standard resolution line `-Y H +X W`, and
+/// each scan line run-length encoded per component (the "new" RLE of
+/// Radiance `color.c`, `fwritecolrs`: `2 2 hi lo`, then per component runs
+/// `128 + n, value` for `n ≥ 4` equal bytes and literal blocks `n, bytes…`,
+/// `n ≤ 127`); widths outside `8 ..= 32767`, which that RLE cannot carry,
+/// are written flat.
+pub fn encode(image: &HdrImage) -> Vec<u8> {
+    let (w, h) = (image.width, image.height);
+    let mut out = format!("#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y {h} +X {w}\n").into_bytes();
+    out.reserve(4 * w * h);
+    let rle = (8..=0x7fff).contains(&w);
+    let mut comp = vec![0u8; w];
+    for row in image.pixels.chunks_exact(w.max(1)).take(h) {
+        let rgbe: Vec<[u8; 4]> = row.iter().map(|&p| rgbe_of(p)).collect();
+        if !rle {
+            out.extend(rgbe.iter().flatten());
+            continue;
+        }
+        out.extend_from_slice(&[2, 2, (w >> 8) as u8, (w & 0xff) as u8]);
+        for k in 0..4 {
+            for (c, p) in comp.iter_mut().zip(&rgbe) {
+                *c = p[k];
+            }
+            write_rle_component(&comp, &mut out);
+        }
+    }
+    out
+}
+
+/// One component of a scan line in Radiance's run-length code (see [`encode`]).
+fn write_rle_component(data: &[u8], out: &mut Vec<u8>) {
+    const MIN_RUN: usize = 4;
+    let mut i = 0;
+    while i < data.len() {
+        // the next run of at least MIN_RUN equal bytes, from i
+        let mut run_start = i;
+        let mut run_len = 0;
+        while run_start < data.len() {
+            run_len = 1;
+            while run_start + run_len < data.len() && run_len < 127 && data[run_start + run_len] == data[run_start] {
+                run_len += 1;
+            }
+            if run_len >= MIN_RUN {
+                break;
+            }
+            run_start += run_len;
+        }
+        if run_len < MIN_RUN {
+            run_start = data.len();
+        }
+        // literal bytes before the run
+        while i < run_start {
+            let n = (run_start - i).min(127);
+            out.push(n as u8);
+            out.extend_from_slice(&data[i..i + n]);
+            i += n;
+        }
+        if run_start < data.len() {
+            out.extend_from_slice(&[128 + run_len as u8, data[run_start]]);
+            i = run_start + run_len;
+        }
+    }
+}
