@@ -1,0 +1,454 @@
+//! The stream protocol, version 1 (`crates/server/PROTOCOL.md`, the
+//! specification): the binary frame message, the JSON description / hello,
+//! and the client's control messages.
+//!
+//! Binary frame message, little-endian (PROTOCOL.md, "Binary frame message"):
+//!
+//! ```text
+//! offset  size  field
+//!  0      4     magic "PLSH"
+//!  4      2     u16 version = 1
+//!  6      2     u16 flags (bit 0: lighting reused)
+//!  8      8     u64 frame index
+//! 16      8     u64 capture time, ns since the Unix epoch
+//! 24      8     u64 publish time, ns since the Unix epoch
+//! 32      1     u8 order n          33  1  u8 convention code
+//! 34      1     u8 kind code        35  1  u8 channels = 3
+//! 36      4     u32 count = n²
+//! 40      12n²  f32 coefficients c[3i + channel], i = l(l+1)+m
+//! ```
+//!
+//! The decoder is the encoder's reference (every field read back at its
+//! documented offset); the unit tests build the expected bytes by hand from
+//! the table, independently of both.
+
+use probelight_sh::convention::{Convention, Kind};
+use serde::{Deserialize, Serialize};
+
+/// `PLSH`.
+pub const MAGIC: [u8; 4] = *b"PLSH";
+/// Protocol version of this module.
+pub const VERSION: u16 = 1;
+/// Bytes before the coefficients.
+pub const HEADER_LEN: usize = 40;
+/// Flag bit 0: the change detector skipped the projection (lighting reused).
+pub const FLAG_REUSED: u16 = 1;
+/// Largest client → server message accepted (bytes).
+pub const MAX_CLIENT_MESSAGE: usize = 1024;
+
+/// Errors decoding a message (a peer's bytes: never a panic).
+#[derive(Debug, thiserror::Error, PartialEq)]
+pub enum ProtocolError {
+    /// Fewer bytes than the header or than `count` coefficients need.
+    #[error("frame message of {got} bytes: expected {expected}")]
+    Length {
+        /// Bytes the header and `count` call for.
+        expected: usize,
+        /// Bytes received.
+        got: usize,
+    },
+    /// The first 4 bytes are not `PLSH`.
+    #[error("bad magic {0:02x?}: not a probelight frame message")]
+    Magic([u8; 4]),
+    /// Another protocol version.
+    #[error("protocol version {0}, this decoder reads version 1")]
+    Version(u16),
+    /// A field out of its range (channels ≠ 3, count ≠ n², unknown code).
+    #[error("{0}")]
+    Field(String),
+    /// A client message that is not one of the control messages.
+    #[error("bad client message: {0}")]
+    Client(String),
+}
+
+/// The wire code of a convention (PROTOCOL.md byte 33).
+pub fn convention_code(c: Convention) -> u8 {
+    match c {
+        Convention::Probelight => 0,
+        Convention::ThreeJs => 1,
+        Convention::Unity => 2,
+        Convention::WebXr => 3,
+        Convention::Filament => 4,
+        Convention::Rh => 5,
+    }
+}
+
+/// The convention of a wire code.
+pub fn convention_from_code(code: u8) -> Option<Convention> {
+    Convention::ALL.into_iter().find(|&c| convention_code(c) == code)
+}
+
+/// The wire code of a kind (PROTOCOL.md byte 34).
+pub fn kind_code(k: Kind) -> u8 {
+    match k {
+        Kind::Radiance => 0,
+        Kind::Irradiance => 1,
+    }
+}
+
+/// The kind of a wire code.
+pub fn kind_from_code(code: u8) -> Option<Kind> {
+    [Kind::Radiance, Kind::Irradiance].into_iter().find(|&k| kind_code(k) == code)
+}
+
+/// One frame's lighting as sent (the decoded binary message).
+#[derive(Debug, Clone, PartialEq)]
+pub struct FrameMessage {
+    /// Flag bits (bit 0 [`FLAG_REUSED`]).
+    pub flags: u16,
+    /// Frame index, from 0, growing across loops of a finite sequence.
+    pub index: u64,
+    /// When the source delivered the frame, ns since the Unix epoch.
+    pub capture_ns: u64,
+    /// When the server published its lighting, ns since the Unix epoch.
+    pub publish_ns: u64,
+    /// SH order n (bands).
+    pub order: u8,
+    /// The coefficients' convention.
+    pub convention: Convention,
+    /// Radiance or irradiance.
+    pub kind: Kind,
+    /// `n²` RGB coefficients, index `l(l+1)+m`.
+    pub coefficients: Vec<[f32; 3]>,
+}
+
+/// Size of the frame message of order `n`: `40 + 12 n²` bytes.
+pub fn frame_len(order: usize) -> usize {
+    HEADER_LEN + 12 * order * order
+}
+
+/// Encodes a frame message (PROTOCOL.md table). `coefficients.len()` must
+/// be `order²` (the server's own data: checked in debug builds).
+pub fn encode_frame(m: &FrameMessage) -> Vec<u8> {
+    let n = m.order as usize;
+    debug_assert_eq!(m.coefficients.len(), n * n, "order {n} needs n² coefficients");
+    let mut b = Vec::with_capacity(frame_len(n));
+    b.extend_from_slice(&MAGIC);
+    b.extend_from_slice(&VERSION.to_le_bytes());
+    b.extend_from_slice(&m.flags.to_le_bytes());
+    b.extend_from_slice(&m.index.to_le_bytes());
+    b.extend_from_slice(&m.capture_ns.to_le_bytes());
+    b.extend_from_slice(&m.publish_ns.to_le_bytes());
+    b.extend_from_slice(&[m.order, convention_code(m.convention), kind_code(m.kind), 3]);
+    b.extend_from_slice(&(m.coefficients.len() as u32).to_le_bytes());
+    for c in &m.coefficients {
+        for v in c {
+            b.extend_from_slice(&v.to_le_bytes());
+        }
+    }
+    b
+}
+
+fn u16_at(b: &[u8], at: usize) -> u16 {
+    u16::from_le_bytes([b[at], b[at + 1]])
+}
+
+fn u32_at(b: &[u8], at: usize) -> u32 {
+    u32::from_le_bytes(b[at..at + 4].try_into().expect("4 bytes"))
+}
+
+fn u64_at(b: &[u8], at: usize) -> u64 {
+    u64::from_le_bytes(b[at..at + 8].try_into().expect("8 bytes"))
+}
+
+/// Decodes a frame message, rejecting a wrong magic, version, channel
+/// count, `count ≠ n²`, unknown convention/kind codes or a length other
+/// than `40 + 12·count`; unknown flag bits are kept (and ignored).
+pub fn decode_frame(b: &[u8]) -> Result<FrameMessage, ProtocolError> {
+    if b.len() < HEADER_LEN {
+        return Err(ProtocolError::Length { expected: HEADER_LEN, got: b.len() });
+    }
+    let magic: [u8; 4] = b[0..4].try_into().expect("4 bytes");
+    if magic != MAGIC {
+        return Err(ProtocolError::Magic(magic));
+    }
+    let version = u16_at(b, 4);
+    if version != VERSION {
+        return Err(ProtocolError::Version(version));
+    }
+    let (order, conv, kind, channels) = (b[32], b[33], b[34], b[35]);
+    if channels != 3 {
+        return Err(ProtocolError::Field(format!("{channels} channels, expected 3")));
+    }
+    let count = u32_at(b, 36) as usize;
+    if count != order as usize * order as usize {
+        return Err(ProtocolError::Field(format!("count {count} is not order² = {}", order as usize * order as usize)));
+    }
+    let expected = HEADER_LEN + 12 * count;
+    if b.len() != expected {
+        return Err(ProtocolError::Length { expected, got: b.len() });
+    }
+    let convention = convention_from_code(conv).ok_or_else(|| ProtocolError::Field(format!("unknown convention code {conv}")))?;
+    let kind = kind_from_code(kind).ok_or_else(|| ProtocolError::Field(format!("unknown kind code {kind}")))?;
+    let f = |at: usize| f32::from_le_bytes(b[at..at + 4].try_into().expect("4 bytes"));
+    let coefficients = (0..count).map(|i| [0, 1, 2].map(|c| f(HEADER_LEN + 4 * (3 * i + c)))).collect();
+    Ok(FrameMessage {
+        flags: u16_at(b, 6),
+        index: u64_at(b, 8),
+        capture_ns: u64_at(b, 16),
+        publish_ns: u64_at(b, 24),
+        order,
+        convention,
+        kind,
+        coefficients,
+    })
+}
+
+/// Scene bounds (world units, +Y up).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Bounds {
+    /// Smallest x, y, z.
+    pub min: [f32; 3],
+    /// Largest x, y, z.
+    pub max: [f32; 3],
+}
+
+/// The baked transfer of the scene.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TransferInfo {
+    /// SH order of the transfer.
+    pub order: usize,
+    /// 1 or 3 channels.
+    pub channels: usize,
+    /// `unshadowed`, `shadowed` or `interreflected`.
+    pub kind: String,
+    /// Vertex count.
+    pub vertices: usize,
+}
+
+/// The `/probe` image.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ProbeInfo {
+    /// Width (pixels).
+    pub width: usize,
+    /// Height (pixels).
+    pub height: usize,
+    /// `rgbe` (Radiance `.hdr`).
+    pub format: String,
+    /// Refreshes per second.
+    pub refresh_hz: f64,
+}
+
+/// The description (`/scene.json`, and the hello message with `"type": "hello"`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Description {
+    /// Protocol version (1).
+    pub protocol: u16,
+    /// SH order of the published default.
+    pub order: usize,
+    /// The published default convention (its CLI name).
+    pub convention: String,
+    /// The published default kind.
+    pub kind: String,
+    /// Source frame rate.
+    pub fps: f64,
+    /// What the source reads.
+    pub source: String,
+    /// The probe mapping's name.
+    pub mapping: String,
+    /// Scene bounds.
+    pub bounds: Bounds,
+    /// The scene's transfer.
+    pub transfer: TransferInfo,
+    /// The `/probe` image.
+    pub probe: ProbeInfo,
+}
+
+/// The hello message: the description with `"type": "hello"`; for a
+/// client that subscribed, `order`, `convention` and `kind` are its own.
+pub fn hello_json(d: &Description) -> String {
+    let mut v = serde_json::to_value(d).expect("a description serialises");
+    v.as_object_mut().expect("an object").insert("type".into(), "hello".into());
+    v.to_string()
+}
+
+/// A client → server control message (PROTOCOL.md, "Client → server").
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ClientMessage {
+    /// Coefficients in this convention and kind from the next frame on.
+    Subscribe {
+        /// Convention.
+        convention: Convention,
+        /// Kind (default radiance).
+        kind: Kind,
+    },
+    /// Stop frame messages.
+    Pause,
+    /// Restart frame messages.
+    Resume,
+}
+
+/// Parses a client's text message: exactly one of the control messages,
+/// conventions and kinds by their exact names (`probelight`, `threejs`,
+/// `unity`, `webxr`, `filament`, `rh`; `radiance`, `irradiance`), no other
+/// fields. Longer than [`MAX_CLIENT_MESSAGE`] bytes is an error as well.
+pub fn parse_client(text: &str) -> Result<ClientMessage, ProtocolError> {
+    let bad = |why: String| ProtocolError::Client(why);
+    if text.len() > MAX_CLIENT_MESSAGE {
+        return Err(bad(format!("{} bytes, at most {MAX_CLIENT_MESSAGE}", text.len())));
+    }
+    let v: serde_json::Value = serde_json::from_str(text).map_err(|e| bad(e.to_string()))?;
+    let obj = v.as_object().ok_or_else(|| bad("not a JSON object".into()))?;
+    let field = |k: &str| -> Result<Option<&str>, ProtocolError> {
+        match obj.get(k) {
+            None => Ok(None),
+            Some(serde_json::Value::String(s)) => Ok(Some(s.as_str())),
+            Some(_) => Err(bad(format!("\"{k}\" must be a string"))),
+        }
+    };
+    let ty = field("type")?.ok_or_else(|| bad("no \"type\"".into()))?;
+    let allowed: &[&str] = match ty {
+        "subscribe" => &["type", "convention", "kind"],
+        "pause" | "resume" => &["type"],
+        t => return Err(bad(format!("unknown type {t:?}"))),
+    };
+    if let Some(k) = obj.keys().find(|k| !allowed.contains(&k.as_str())) {
+        return Err(bad(format!("unknown field {k:?} in a {ty} message")));
+    }
+    Ok(match ty {
+        "subscribe" => {
+            let name = field("convention")?.ok_or_else(|| bad("subscribe needs \"convention\"".into()))?;
+            let convention =
+                Convention::ALL.into_iter().find(|c| c.name() == name).ok_or_else(|| bad(format!("unknown convention {name:?}")))?;
+            let kind = match field("kind")? {
+                None | Some("radiance") => Kind::Radiance,
+                Some("irradiance") => Kind::Irradiance,
+                Some(k) => return Err(bad(format!("unknown kind {k:?}"))),
+            };
+            ClientMessage::Subscribe { convention, kind }
+        }
+        "pause" => ClientMessage::Pause,
+        _ => ClientMessage::Resume,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sample(order: u8, convention: Convention, kind: Kind, flags: u16) -> FrameMessage {
+        let n = order as usize * order as usize;
+        FrameMessage {
+            flags,
+            index: 0x0102_0304_0506_0708,
+            capture_ns: 1_766_000_000_123_456_789,
+            publish_ns: 1_766_000_000_125_000_000,
+            order,
+            convention,
+            kind,
+            coefficients: (0..n).map(|i| [0, 1, 2].map(|c| (3 * i + c) as f32 * 0.125 - 1.0)).collect(),
+        }
+    }
+
+    /// The header written out by hand from PROTOCOL.md's table (literal
+    /// bytes, not through the encoder's code): order 3, threejs, irradiance,
+    /// reused.
+    #[test]
+    fn header_bytes_match_the_table() {
+        let m = sample(3, Convention::ThreeJs, Kind::Irradiance, FLAG_REUSED);
+        let b = encode_frame(&m);
+        #[rustfmt::skip]
+        let header: [u8; 40] = [
+            0x50, 0x4C, 0x53, 0x48,                         // "PLSH"
+            0x01, 0x00,                                     // version 1
+            0x01, 0x00,                                     // flags: reused
+            0x08, 0x07, 0x06, 0x05, 0x04, 0x03, 0x02, 0x01, // index 0x0102030405060708
+            0x15, 0xCD, 0xB2, 0xB8, 0xA4, 0x17, 0x82, 0x18, // capture 1766000000123456789 = 0x188217A4B8B2CD15
+            0x40, 0x59, 0xCA, 0xB8, 0xA4, 0x17, 0x82, 0x18, // publish 1766000000125000000 = 0x188217A4B8CA5940
+            0x03, 0x01, 0x01, 0x03,                         // order 3, threejs, irradiance, 3 channels
+            0x09, 0x00, 0x00, 0x00,                         // count 9
+        ];
+        assert_eq!(&b[..40], &header[..]);
+        assert_eq!(b.len(), 148, "40 + 12·9");
+        // c[3i + channel] = (3i + channel)/8 − 1: c[0] = −1.0 = 0xBF800000, c[1] = −0.875 = 0xBF600000
+        assert_eq!(&b[40..48], &[0x00, 0x00, 0x80, 0xBF, 0x00, 0x00, 0x60, 0xBF]);
+        // the last float, index 26: 26/8 − 1 = 2.25 = 0x40100000
+        assert_eq!(&b[144..148], &[0x00, 0x00, 0x10, 0x40]);
+    }
+
+    #[test]
+    fn sizes_are_40_plus_12_n_squared() {
+        assert_eq!(frame_len(3), 148);
+        assert_eq!(frame_len(4), 232);
+        for n in 1..=8u8 {
+            assert_eq!(encode_frame(&sample(n, Convention::Probelight, Kind::Radiance, 0)).len(), frame_len(n as usize));
+        }
+    }
+
+    #[test]
+    fn decode_inverts_encode_for_every_code() {
+        for c in Convention::ALL {
+            for k in [Kind::Radiance, Kind::Irradiance] {
+                let m = sample(4, c, k, 0);
+                assert_eq!(decode_frame(&encode_frame(&m)).unwrap(), m);
+            }
+        }
+    }
+
+    #[test]
+    fn decoder_rejects_what_the_spec_says() {
+        let good = encode_frame(&sample(3, Convention::Probelight, Kind::Radiance, 0));
+        let mut bad = good.clone();
+        bad[0] = b'X';
+        assert!(matches!(decode_frame(&bad), Err(ProtocolError::Magic(_))));
+        let mut bad = good.clone();
+        bad[4] = 2;
+        assert_eq!(decode_frame(&bad), Err(ProtocolError::Version(2)));
+        let mut bad = good.clone();
+        bad[35] = 1;
+        assert!(matches!(decode_frame(&bad), Err(ProtocolError::Field(_))));
+        let mut bad = good.clone();
+        bad[36] = 16;
+        assert!(matches!(decode_frame(&bad), Err(ProtocolError::Field(_))));
+        assert_eq!(decode_frame(&good[..147]), Err(ProtocolError::Length { expected: 148, got: 147 }));
+        assert_eq!(decode_frame(&good[..10]), Err(ProtocolError::Length { expected: 40, got: 10 }));
+        let mut long = good.clone();
+        long.push(0);
+        assert!(matches!(decode_frame(&long), Err(ProtocolError::Length { .. })));
+        let mut bad = good.clone();
+        bad[33] = 6;
+        assert!(matches!(decode_frame(&bad), Err(ProtocolError::Field(_))));
+        // unknown flag bits are ignored
+        let mut flags = good;
+        flags[7] = 0x80;
+        assert_eq!(decode_frame(&flags).unwrap().flags, 0x8000);
+    }
+
+    #[test]
+    fn client_messages() {
+        assert_eq!(
+            parse_client(r#"{"type": "subscribe", "convention": "threejs"}"#),
+            Ok(ClientMessage::Subscribe { convention: Convention::ThreeJs, kind: Kind::Radiance })
+        );
+        assert_eq!(
+            parse_client(r#"{"type":"subscribe","convention":"webxr","kind":"irradiance"}"#),
+            Ok(ClientMessage::Subscribe { convention: Convention::WebXr, kind: Kind::Irradiance })
+        );
+        assert_eq!(parse_client(r#"{"type":"pause"}"#), Ok(ClientMessage::Pause));
+        assert_eq!(parse_client(r#"{"type":"resume"}"#), Ok(ClientMessage::Resume));
+        for bad in [
+            "",
+            "not json",
+            r#"{"type":"dance"}"#,
+            r#"{"type":"subscribe","convention":"three"}"#,
+            r#"{"type":"subscribe","convention":"threejs","kind":"x"}"#,
+            r#"{"type":"pause","extra":1}"#,
+            "[1,2]",
+        ] {
+            assert!(parse_client(bad).is_err(), "{bad:?}");
+        }
+        let big = format!(r#"{{"type":"pause","pad":"{}"}}"#, "x".repeat(1100));
+        assert!(parse_client(&big).unwrap_err().to_string().contains("at most 1024"));
+    }
+
+    #[test]
+    fn hello_is_the_description_plus_type() {
+        let d = crate::vectors::sample_description();
+        let v: serde_json::Value = serde_json::from_str(&hello_json(&d)).unwrap();
+        assert_eq!(v["type"], "hello");
+        assert_eq!(v["protocol"], 1);
+        assert_eq!(v["probe"]["format"], "rgbe");
+        let back: Description = serde_json::from_value(v).unwrap();
+        assert_eq!(back, d);
+    }
+}
