@@ -47,7 +47,7 @@ impl ProbeImageConfig {
 
     /// Checks the ranges: width even, `8 ..= 4096`; refresh rate in `(0, 240]`.
     pub fn check(&self) -> Result<(), ServerError> {
-        if !(8..=4096).contains(&self.width) || self.width % 2 != 0 {
+        if !(8..=4096).contains(&self.width) || !self.width.is_multiple_of(2) {
             return Err(ServerError::Config(format!("probe image width {} must be even and within 8..=4096", self.width)));
         }
         if !(self.refresh_hz.is_finite() && self.refresh_hz > 0.0 && self.refresh_hz <= 240.0) {

@@ -368,7 +368,7 @@ impl Run {
     fn error(&self, errors: &mut u64, what: &str) {
         *errors += 1;
         self.metrics.pipeline_error();
-        if *errors <= 3 || *errors % 100 == 0 {
+        if *errors <= 3 || errors.is_multiple_of(100) {
             eprintln!("warning: {what} (error {errors}; the pipeline goes on)");
         }
     }

@@ -1,0 +1,34 @@
+//! The web client, embedded at build time from `web/dist/` (`build.rs`):
+//! `/` is `index.html`, `/<path>` the file at that path. Without a built
+//! bundle every path answers `503` with a line saying so.
+
+use axum::http::{header, StatusCode, Uri};
+use axum::response::{IntoResponse, Response};
+
+mod bundle {
+    include!(concat!(env!("OUT_DIR"), "/web_bundle.rs"));
+}
+
+/// Why there is no web client (`None`: embedded).
+pub fn missing() -> Option<&'static str> {
+    bundle::MISSING
+}
+
+/// The embedded file at URL path `path` (`/` → `/index.html`): content type and bytes.
+pub fn file(path: &str) -> Option<(&'static str, &'static [u8])> {
+    let path = if path == "/" { "/index.html" } else { path };
+    bundle::FILES.iter().find(|(p, _, _)| *p == path).map(|&(_, ct, bytes)| (ct, bytes))
+}
+
+/// The fallback handler: a file of the bundle, or 404 / 503.
+pub async fn serve(uri: Uri) -> Response {
+    if let Some(why) = missing() {
+        let body = format!("web client bundle not built: {why}\nthe stream itself works: /ws, /scene.glb, /scene.json, /probe\n");
+        return (StatusCode::SERVICE_UNAVAILABLE, [(header::CONTENT_TYPE, "text/plain; charset=utf-8")], body).into_response();
+    }
+    match file(uri.path()) {
+        Some((ct, bytes)) => ([(header::CONTENT_TYPE, ct)], bytes).into_response(),
+        None => (StatusCode::NOT_FOUND, [(header::CONTENT_TYPE, "text/plain; charset=utf-8")], format!("404: no {}\n", uri.path()))
+            .into_response(),
+    }
+}
