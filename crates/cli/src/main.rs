@@ -15,6 +15,7 @@ mod gpu_choice;
 mod probe_cmd;
 mod project_cmd;
 mod render_cmd;
+mod serve_cmd;
 mod source;
 mod util;
 mod view_cmd;
@@ -47,6 +48,8 @@ enum Command {
     /// Inspect .prt files.
     #[command(subcommand)]
     Prt(bake_cmd::PrtCommand),
+    /// Stream the live lighting to browsers and remote clients (HTTP + WebSocket; the demo scene by default).
+    Serve(serve_cmd::ServeArgs),
 }
 
 fn main() -> std::process::ExitCode {
@@ -60,6 +63,7 @@ fn main() -> std::process::ExitCode {
         Command::Bake(a) => bake_cmd::bake(a),
         Command::Export(a) => bake_cmd::export(a),
         Command::Prt(c) => bake_cmd::prt(c),
+        Command::Serve(a) => serve_cmd::serve(a),
     };
     match result {
         Ok(()) => std::process::ExitCode::SUCCESS,
