@@ -33,6 +33,13 @@ use crate::server::{AppState, ClientSlot};
 /// whole and refused with a clean close 1009 by the client task.
 const TRANSPORT_MAX: usize = 64 * 1024;
 
+/// Read chunk of a client's WebSocket (bytes). tungstenite zero-fills
+/// this much of its input buffer before every read attempt
+/// (`FrameCodec::read_in`), and a client task attempts one after every
+/// frame it sends: at the default 128 KiB that memset was half the server's
+/// CPU at 1000 clients (perf, BENCHMARKS.md §8). Client messages are ≤ 1 KiB.
+const READ_BUFFER: usize = 4 * 1024;
+
 /// The router on `state`.
 pub fn router(state: Arc<AppState>) -> Router {
     let guarded = Router::new()
@@ -108,6 +115,7 @@ async fn ws(State(state): State<Arc<AppState>>, headers: HeaderMap, upgrade: Web
         return text(StatusCode::SERVICE_UNAVAILABLE, format!("503: {} clients connected, the maximum\n", state.limits.max_clients));
     };
     upgrade
+        .read_buffer_size(READ_BUFFER)
         .max_message_size(TRANSPORT_MAX)
         .max_frame_size(TRANSPORT_MAX)
         .on_failed_upgrade(|_| ())

@@ -192,6 +192,12 @@ impl Server {
             signal.await;
             let _ = shutdown.send(true);
         };
+        // TCP_NODELAY: a frame message is one small write that must leave at once; with Nagle's
+        // algorithm it could wait for the ACK of the previous one (RFC 896; up to the peer's
+        // delayed-ACK time, 40 ms on Linux)
+        let listener = axum::serve::ListenerExt::tap_io(listener, |tcp| {
+            let _ = tcp.set_nodelay(true);
+        });
         let served = axum::serve(listener, app).with_graceful_shutdown(graceful).await;
         // client tasks were told (the shutdown channel) and send their close frames: give them a moment
         let t0 = std::time::Instant::now();
