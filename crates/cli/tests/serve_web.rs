@@ -1,0 +1,280 @@
+//! The web client (`web/`) from `cargo test`:
+//!
+//! * `web_unit_tests`: the Node unit tests of `web/test/*.test.ts` (the
+//!   protocol decoder against messages built from `crates/server/PROTOCOL.md`'s
+//!   table and against the server's test vectors `crates/server/tests/vectors/`,
+//!   the WebXR layout, the backoff, the RGBE decoding, the PRT formula);
+//! * `dist_is_a_fresh_build`: the committed `web/dist/` (what `probelight
+//!   serve` embeds) is byte for byte what `npm run build` makes now, and
+//!   the sources type-check;
+//! * `browser_renders_the_streamed_lighting_and_survives_a_restart`: the real
+//!   `probelight serve` on the synthetic sequence, the page in headless
+//!   Chromium (SwiftShader WebGL, driven by `web/test/browser.mjs` through
+//!   playwright-core): the object is lit, turns warmer when the synthetic
+//!   lamp switches on, and the page reconnects and shows fresh frames after
+//!   the server is restarted on the same port.
+//!
+//! Needs `node`, `web/node_modules` (`web/setup.sh`) and, for the browser
+//! test, Debian's `/usr/bin/chromium`; each test skips visibly without them
+//! (`probelight_testkit::skip`), and fails under `CI=true`.
+//!
+//! `PROBELIGHT_UPDATE_SCREENSHOT=1` copies the browser test's screenshot to
+//! `docs/serve.png` (the README's).
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use probelight_probe::synth::SynthParams;
+
+fn repo() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..").canonicalize().expect("the repository root")
+}
+
+fn web() -> PathBuf {
+    repo().join("web")
+}
+
+/// Whether node and the web client's npm packages are installed (else a visible skip).
+fn node_ready() -> bool {
+    if Command::new("node").arg("--version").output().map(|o| !o.status.success()).unwrap_or(true) {
+        probelight_testkit::skip("node", "install Node.js (>= 20) and run web/setup.sh");
+        return false;
+    }
+    for pkg in ["esbuild", "three", "typescript", "playwright-core"] {
+        if !web().join("node_modules").join(pkg).join("package.json").is_file() {
+            probelight_testkit::skip("the web client's npm packages", &format!("web/node_modules/{pkg} is missing: run web/setup.sh"));
+            return false;
+        }
+    }
+    true
+}
+
+/// Runs `node ARGS` in `web/`, returning stdout; panics with both streams on failure.
+fn node(args: &[&str], env: &[(&str, &Path)]) -> String {
+    let mut c = Command::new("node");
+    c.args(args).current_dir(web()).env("PROBELIGHT_REPO", repo());
+    for (k, v) in env {
+        c.env(k, v);
+    }
+    let out = c.output().expect("node runs");
+    let (so, se) = (String::from_utf8_lossy(&out.stdout).into_owned(), String::from_utf8_lossy(&out.stderr).into_owned());
+    assert!(out.status.success(), "node {args:?} failed\n--- stdout\n{so}\n--- stderr\n{se}");
+    so
+}
+
+#[test]
+fn web_unit_tests() {
+    if !node_ready() {
+        return;
+    }
+    let vectors = repo().join("crates/server/tests/vectors");
+    let have_vectors = vectors.join("frame_o3_probelight.bin").is_file();
+    if !have_vectors {
+        probelight_testkit::skip(
+            "the server's protocol test vectors",
+            &format!("{} has none (the server crate writes them)", vectors.display()),
+        );
+    }
+    node(&["build.mjs", "--tests"], &[]);
+    let mut files: Vec<String> = std::fs::read_dir(web().join(".test-build"))
+        .expect("the bundled tests")
+        .filter_map(|e| e.ok().map(|e| e.file_name().to_string_lossy().into_owned()))
+        .filter(|f| f.ends_with(".test.mjs"))
+        .map(|f| format!(".test-build/{f}"))
+        .collect();
+    files.sort();
+    assert!(files.len() >= 2, "bundled tests: {files:?}");
+    let mut args = vec!["--test".to_string()];
+    args.extend(files);
+    let args: Vec<&str> = args.iter().map(String::as_str).collect();
+    let env: Vec<(&str, &Path)> = if have_vectors { vec![("PROBELIGHT_VECTORS", vectors.as_path())] } else { vec![] };
+    let out = node(&args, &env);
+    // node's TAP summary: every test ran, none failed, and the vector test ran when there are vectors
+    let count = |key: &str| -> usize {
+        out.lines().find_map(|l| l.strip_prefix(&format!("# {key} "))).and_then(|n| n.trim().parse().ok()).unwrap_or(usize::MAX)
+    };
+    assert_eq!(count("fail"), 0, "{out}");
+    assert!(count("pass") >= 15 && count("pass") != usize::MAX, "{out}");
+    assert_eq!(count("skipped"), if have_vectors { 0 } else { 1 }, "{out}");
+}
+
+#[test]
+fn dist_is_a_fresh_build() {
+    if !node_ready() {
+        return;
+    }
+    node(&["node_modules/typescript/bin/tsc", "--noEmit", "-p", "."], &[]);
+    let tmp = tempfile::tempdir().unwrap();
+    node(&["build.mjs", "--outdir", tmp.path().to_str().unwrap()], &[]);
+    let list = |d: &Path| {
+        let mut v: Vec<String> = std::fs::read_dir(d).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
+        v.sort();
+        v
+    };
+    let (fresh, committed) = (list(tmp.path()), list(&web().join("dist")));
+    assert_eq!(fresh, committed, "web/dist has other files than a fresh build: run `npm run build` in web/ and commit dist/");
+    for f in &fresh {
+        let (a, b) = (std::fs::read(tmp.path().join(f)).unwrap(), std::fs::read(web().join("dist").join(f)).unwrap());
+        assert!(
+            a == b,
+            "web/dist/{f} differs from a fresh build ({} vs {} bytes): run `npm run build` in web/ and commit dist/",
+            b.len(),
+            a.len()
+        );
+    }
+}
+
+/// A UV sphere of radius 1 around (0, 1, 0), `n` segments around, `n/2` from pole to pole.
+fn sphere_obj(n: usize) -> String {
+    let m = n / 2;
+    let mut s = String::new();
+    for j in 0..=m {
+        let phi = std::f64::consts::PI * j as f64 / m as f64;
+        for i in 0..n {
+            let th = 2.0 * std::f64::consts::PI * i as f64 / n as f64;
+            s += &format!("v {} {} {}\n", phi.sin() * th.cos(), 1.0 + phi.cos(), -phi.sin() * th.sin());
+        }
+    }
+    for j in 0..m {
+        for i in 0..n {
+            let (a, b) = (j * n + i + 1, j * n + (i + 1) % n + 1);
+            let (c, d) = (a + n, b + n);
+            // counter-clockwise seen from outside (normals outwards)
+            s += &format!("f {a} {c} {d} {b}\n");
+        }
+    }
+    s
+}
+
+/// The numbers of the browser script's `RESULT key v…` lines.
+fn results(stdout: &str) -> std::collections::HashMap<String, Vec<f64>> {
+    stdout
+        .lines()
+        .filter_map(|l| l.strip_prefix("RESULT "))
+        .map(|l| {
+            let mut it = l.split_whitespace();
+            let k = it.next().unwrap_or_default().to_string();
+            (k, it.map(|x| x.parse().expect("a number")).collect())
+        })
+        .collect()
+}
+
+/// Frames of the synthetic sequence whose lamp state is `on` at them and at
+/// the `margin` frames either side (so that the probe image, refreshed at
+/// 5 Hz, and the coefficients of a measured frame agree on the lamp).
+fn lamp_frames(p: &SynthParams, on: bool, margin: usize) -> Vec<usize> {
+    let state = |k: isize| p.lamp_on(k.clamp(0, p.frames as isize - 1) as f64 / p.fps);
+    (0..p.frames).filter(|&k| (-(margin as isize)..=margin as isize).all(|d| state(k as isize + d) == on)).collect()
+}
+
+fn list(v: &[usize]) -> String {
+    v.iter().map(|k| k.to_string()).collect::<Vec<_>>().join(",")
+}
+
+/// Whether the binary has the `serve` command (the server crate).
+fn serve_available() -> bool {
+    let ok = Command::new(env!("CARGO_BIN_EXE_probelight")).args(["serve", "--help"]).output().map(|o| o.status.success()).unwrap_or(false);
+    if !ok {
+        probelight_testkit::skip("probelight serve", "this build has no `serve` command (crates/server)");
+    }
+    ok
+}
+
+#[test]
+fn browser_renders_the_streamed_lighting_and_survives_a_restart() {
+    if !node_ready() || !serve_available() {
+        return;
+    }
+    if !Path::new("/usr/bin/chromium").is_file() {
+        probelight_testkit::skip("chromium", "install Debian's chromium (apt-get install chromium)");
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let obj = dir.path().join("sphere.obj");
+    std::fs::write(&obj, sphere_obj(48)).unwrap();
+    let prt = dir.path().join("sphere.prt");
+    let bake = Command::new(env!("CARGO_BIN_EXE_probelight"))
+        .args([
+            "bake",
+            obj.to_str().unwrap(),
+            "-q",
+            "--transfer",
+            "unshadowed",
+            "--order",
+            "3",
+            "--albedo",
+            "0.8",
+            "-o",
+            prt.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    assert!(bake.status.success(), "bake: {}", String::from_utf8_lossy(&bake.stderr));
+
+    // 80 frames at 4 fps: a 20 s loop; the lamp is on for τ ∈ [0.15, 0.45) ∪ [0.6, 0.85)
+    // (probelight_probe::synth), i.e. frames 12–35 and 48–67
+    let synth = SynthParams { frames: 80, fps: 4.0, ..SynthParams::default() };
+    let (on, off) = (lamp_frames(&synth, true, 2), lamp_frames(&synth, false, 2));
+    assert!(!on.is_empty() && !off.is_empty());
+    let screenshot = dir.path().join("serve.png");
+    let user = dir.path().join("chromium-profile");
+    let serve_args = ["--fps", "4", "--synth-frames", "80", "--synth-size", "128x64", "--projection", "cpu"];
+    let q = |s: &str| format!("{s:?}");
+    let cfg = format!(
+        "{{\"bin\":{},\"prt\":{},\"serveArgs\":[{}],\"onFrames\":[{}],\"offFrames\":[{}],\"len\":{},\"screenshot\":{},\"userDataDir\":{},\"timeoutMs\":120000}}",
+        q(env!("CARGO_BIN_EXE_probelight")),
+        q(prt.to_str().unwrap()),
+        serve_args.map(q).join(","),
+        list(&on),
+        list(&off),
+        synth.frames,
+        q(screenshot.to_str().unwrap()),
+        q(user.to_str().unwrap()),
+    );
+    let out = node(&["test/browser.mjs", &cfg], &[]);
+    let r = results(&out);
+    let get = |k: &str| r.get(k).unwrap_or_else(|| panic!("no {k} in the script's output:\n{out}")).clone();
+    eprintln!("{out}");
+
+    // coverage: the sphere fills a good part of the 480×360 view, as the camera frames its bounds
+    for k in ["on_pixels", "off_pixels", "after_pixels"] {
+        let p = get(k);
+        assert!(p[0] > 0.05 * p[1], "{k}: the object covers {} of {} pixels", p[0], p[1]);
+    }
+    // lit: sRGB bytes of the object's mean well above black (a 0.8-albedo sphere under a sky of
+    // radiance ~1 lands near mid grey), and different from the backdrop
+    let (on_obj, on_bg, off_obj) = (get("on_object"), get("on_background"), get("off_object"));
+    for (what, o) in [("lamp on", &on_obj), ("lamp off", &off_obj)] {
+        assert!(o.iter().sum::<f64>() / 3.0 > 40.0, "{what}: object mean {o:?} is near black");
+    }
+    let diff: f64 = (0..3).map(|c| (on_obj[c] - on_bg[c]).abs()).sum();
+    assert!(diff > 15.0, "object {on_obj:?} indistinguishable from the backdrop {on_bg:?}");
+    // the lamp (radiance (20, 9, 2), probelight_probe::synth) warms the object: its red/blue ratio
+    // rises by MARGIN at least with the lamp on (the moving white sun changes it far less)
+    const MARGIN: f64 = 1.05;
+    let ratio = |o: &[f64]| o[0] / o[2].max(1.0);
+    assert!(
+        ratio(&on_obj) > MARGIN * ratio(&off_obj),
+        "lamp on {on_obj:?} (R/B {:.3}) is not warmer than lamp off {off_obj:?} (R/B {:.3}) by {MARGIN}",
+        ratio(&on_obj),
+        ratio(&off_obj)
+    );
+    // recovery: reconnected, frames restart from the new server's sequence and advance
+    assert!(get("reconnects")[0] >= 1.0);
+    let (before, first, later) = (get("frame_before_restart")[0], get("first_frame_after_restart")[0], get("later_frame_after_restart")[0]);
+    assert!(first < before && later >= first + 2.0, "frames before {before}, after the restart {first} then {later}");
+    let after = get("after_object");
+    assert!(after.iter().sum::<f64>() / 3.0 > 40.0, "after the restart the object is {after:?}");
+
+    let png = std::fs::read(&screenshot).expect("the screenshot");
+    assert_eq!(&png[1..4], b"PNG");
+    if std::env::var_os("PROBELIGHT_UPDATE_SCREENSHOT").is_some() {
+        std::fs::create_dir_all(repo().join("docs")).unwrap();
+        std::fs::write(repo().join("docs/serve.png"), &png).unwrap();
+    }
+    let committed = repo().join("docs/serve.png");
+    if committed.is_file() {
+        let n = std::fs::metadata(&committed).unwrap().len();
+        assert!(n <= 200_000, "docs/serve.png is {n} bytes (at most 200 KB)");
+    }
+}

@@ -1,0 +1,242 @@
+// The shaders of the web client: probelight's renderer
+// (crates/render/shaders/render.wgsl, CPU specification
+// crates/render/src/scene.rs and reference.rs) for the object, in GLSL for
+// three.js, and the probe backdrop.
+//
+// Object, per vertex v (render.wgsl `vs_scene`, `transfer_dot`):
+//
+//   shade_c = albedo_c / π · Σ_j L_j[c] · T_v[c'][j],   c' = c if the transfer has 3 channels, else 0
+//
+// with L the streamed probelight-radiance SH (PROTOCOL.md: `c[3j + channel]`)
+// and T the transfer of the glTF (crates/transfer/src/export.rs: attributes
+// `_PRT_k`, lower-cased `_prt_k` by three's GLTFLoader, holding flat
+// coefficients 4k … 4k+3 of the `[c][j]` row, zero-padded). Per fragment
+// (`fs_scene`, the thesis' eq. 3.1):
+//
+//   C = shade + k_s · probe(reflect(−v, normalize(n)))
+//
+// Display transform (crates/render/src/tonemap.rs, what the viewer and the
+// headless demo write): sRGB_OETF(ACES_Narkowicz(2^EV · C)).
+//
+// The probe lookup is probelight's lat-long (crates/probe/src/mapping/equirect.rs):
+// `u_n = (1 + atan2(d_x, −d_z)/π)/2`, `v_n = acos(d_y)/π`, top row +Y, centre
+// column −Z, bilinear, wrapping in longitude and clamped at the poles.
+
+import * as THREE from "three";
+
+/** WebGL 2 guarantees 16 vertex attributes; POSITION, NORMAL and COLOR_0 take 3. */
+export const MAX_TRANSFER_ATTRIBUTES = 13;
+
+/** Number of `_prt_k` vec4 attributes of a transfer of `order` bands and `channels` channels. */
+export function transferAttributeCount(order: number, channels: number): number {
+  return Math.ceil((channels * order * order) / 4);
+}
+
+/**
+ * The same per-vertex diffuse on the CPU (the reference of the shader, and
+ * of render.wgsl's `vs_scene`): `albedo/π · Σ_j L_j[c] T[c'][j]` for c = 0..2.
+ * `transfer` is the vertex's flat `[c][j]` row (`channels · order²`), `lighting`
+ * `3·m²` floats coefficient-major; bands beyond the shorter of the two are 0.
+ */
+export function prtDiffuse(
+  transfer: ArrayLike<number>,
+  order: number,
+  channels: number,
+  lighting: ArrayLike<number>,
+  albedo: [number, number, number],
+): [number, number, number] {
+  const n = order * order;
+  const m = Math.min(n, lighting.length / 3);
+  const out: [number, number, number] = [0, 0, 0];
+  for (let c = 0; c < 3; c++) {
+    const cc = channels === 3 ? c : 0;
+    let s = 0;
+    for (let j = 0; j < m; j++) s += lighting[3 * j + c] * transfer[cc * n + j];
+    out[c] = (albedo[c] / Math.PI) * s;
+  }
+  return out;
+}
+
+const PI_GLSL = "#define PL_PI 3.14159265358979\n";
+
+const PROBE_GLSL = PI_GLSL + /* glsl */ `
+uniform sampler2D uProbe;
+uniform float uExposure;
+
+// probelight lat-long: centre column -Z, top row +Y (equirect.rs coords);
+// the texture holds row 0 (the top) at t = 0 (uploaded without flip)
+vec3 probeRadiance(vec3 d) {
+  d = normalize(d);
+  float u = 0.5 * (1.0 + atan(d.x, -d.z) / PL_PI);
+  float v = acos(clamp(d.y, -1.0, 1.0)) / PL_PI;
+  return texture2D(uProbe, vec2(u, v)).rgb;
+}
+
+// tonemap.rs: Narkowicz's ACES fit, then the sRGB OETF (IEC 61966-2-1)
+vec3 displayTransform(vec3 c) {
+  vec3 x = max(c * exp2(uExposure), 0.0);
+  x = (x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14);
+  x = clamp(x, 0.0, 1.0);
+  vec3 lo = 12.92 * x;
+  vec3 hi = 1.055 * pow(x, vec3(1.0 / 2.4)) - 0.055;
+  return mix(hi, lo, vec3(lessThanEqual(x, vec3(0.0031308))));
+}
+`;
+
+/** Settings of the object material. */
+export interface PrtMaterialConfig {
+  /** Transfer order (bands) of the scene. */
+  order: number;
+  /** Transfer channels, 1 or 3. */
+  channels: number;
+  /** The probe image (see probeImage.ts), or null until the first one arrives (black). */
+  probe: THREE.Texture | null;
+  /** Specular weight k_s ≥ 0 (the demo's default is 0.15). */
+  specular: number;
+  /** Exposure, stops. */
+  exposure: number;
+}
+
+function vertexShader(order: number, channels: number): string {
+  const n = order * order;
+  const attrs = transferAttributeCount(order, channels);
+  const decl = Array.from({ length: attrs }, (_, k) => `attribute vec4 _prt_${k};`).join("\n");
+  const fill = Array.from(
+    { length: attrs },
+    (_, k) => `t[${4 * k}] = _prt_${k}.x; t[${4 * k + 1}] = _prt_${k}.y; t[${4 * k + 2}] = _prt_${k}.z; t[${4 * k + 3}] = _prt_${k}.w;`,
+  ).join("\n  ");
+  return /* glsl */ `
+#define PL_N ${n}
+#define PL_CHANNELS ${channels}
+${decl}
+uniform vec3 uLight[PL_N];
+varying vec3 vShade;
+varying vec3 vWorld;
+varying vec3 vNormal;
+
+void main() {
+  float t[${4 * attrs}];
+  ${fill}
+  vec3 e = vec3(0.0);
+  for (int j = 0; j < PL_N; j++) {
+#if PL_CHANNELS == 3
+    e += uLight[j] * vec3(t[j], t[PL_N + j], t[2 * PL_N + j]);
+#else
+    e += uLight[j] * t[j];
+#endif
+  }
+  vShade = color * (1.0 / PL_PI) * e;
+  vec4 world = modelMatrix * vec4(position, 1.0);
+  vWorld = world.xyz;
+  vNormal = mat3(modelMatrix) * normal;
+  gl_Position = projectionMatrix * viewMatrix * world;
+}
+`;
+}
+
+const FRAGMENT = /* glsl */ `
+uniform float uSpecular;
+varying vec3 vShade;
+varying vec3 vWorld;
+varying vec3 vNormal;
+
+void main() {
+  vec3 n = normalize(vNormal);
+  vec3 v = normalize(cameraPosition - vWorld);
+  vec3 c = vShade;
+  if (uSpecular != 0.0) {
+    c += uSpecular * probeRadiance(reflect(-v, n));
+  }
+  gl_FragColor = vec4(displayTransform(c), 1.0);
+}
+`;
+
+/** A black 1×1 texture standing in for the probe until it is loaded. */
+function blackTexture(): THREE.DataTexture {
+  const t = new THREE.DataTexture(new Uint8Array([0, 0, 0, 255]), 1, 1);
+  t.needsUpdate = true;
+  return t;
+}
+
+/** The object's material (formulas in the module header). */
+export function createPrtMaterial(config: PrtMaterialConfig): THREE.ShaderMaterial {
+  const { order, channels } = config;
+  if (channels !== 1 && channels !== 3) {
+    throw new Error(`the scene's transfer has ${channels} channels (1 or 3 expected)`);
+  }
+  const attrs = transferAttributeCount(order, channels);
+  if (attrs > MAX_TRANSFER_ATTRIBUTES) {
+    throw new Error(
+      `order ${order} ${channels}-channel transfer needs ${attrs} vertex attributes, WebGL allows ${MAX_TRANSFER_ATTRIBUTES} besides position, normal and colour: bake at a lower order`,
+    );
+  }
+  return new THREE.ShaderMaterial({
+    uniforms: {
+      uLight: { value: Array.from({ length: order * order }, () => new THREE.Vector3()) },
+      uProbe: { value: config.probe ?? blackTexture() },
+      uSpecular: { value: config.specular },
+      uExposure: { value: config.exposure },
+    },
+    vertexShader: PI_GLSL + vertexShader(order, channels),
+    fragmentShader: PROBE_GLSL + FRAGMENT,
+    vertexColors: true,
+    toneMapped: false,
+  });
+}
+
+/**
+ * Sets the lighting of a material made by `createPrtMaterial` (or the
+ * backdrop's: ignored there): `coefficients` are `3·m²` probelight-radiance
+ * floats, coefficient-major; bands the scene has but the stream lacks are 0,
+ * bands the stream has beyond the scene's are dropped.
+ */
+export function setLighting(material: THREE.ShaderMaterial, coefficients: Float32Array): void {
+  const light = material.uniforms.uLight?.value as THREE.Vector3[] | undefined;
+  if (light === undefined) return;
+  const m = coefficients.length / 3;
+  light.forEach((l, j) => {
+    if (j < m) l.set(coefficients[3 * j], coefficients[3 * j + 1], coefficients[3 * j + 2]);
+    else l.set(0, 0, 0);
+  });
+}
+
+/** Sets the probe texture of the object or backdrop material. */
+export function setProbe(material: THREE.ShaderMaterial, probe: THREE.Texture): void {
+  material.uniforms.uProbe.value = probe;
+}
+
+/**
+ * The backdrop: a unit sphere around the camera, drawn first without depth,
+ * showing the probe in the view direction (render.wgsl `fs_backdrop`,
+ * `BACKDROP_ENVIRONMENT`). Add the returned mesh to the scene; it follows the
+ * camera through its shader (only the view rotation is applied).
+ */
+export function createBackdrop(probe: THREE.Texture | null, exposure: number): THREE.Mesh {
+  const material = new THREE.ShaderMaterial({
+    uniforms: { uProbe: { value: probe ?? blackTexture() }, uExposure: { value: exposure } },
+    vertexShader: /* glsl */ `
+varying vec3 vDir;
+void main() {
+  vDir = position;
+  vec4 p = projectionMatrix * vec4(mat3(viewMatrix) * position, 1.0);
+  gl_Position = p.xyww;
+}
+`,
+    fragmentShader:
+      PROBE_GLSL +
+      /* glsl */ `
+varying vec3 vDir;
+void main() {
+  gl_FragColor = vec4(displayTransform(probeRadiance(vDir)), 1.0);
+}
+`,
+    side: THREE.BackSide,
+    depthWrite: false,
+    depthTest: false,
+    toneMapped: false,
+  });
+  const mesh = new THREE.Mesh(new THREE.SphereGeometry(1, 64, 32), material);
+  mesh.frustumCulled = false;
+  mesh.renderOrder = -1;
+  return mesh;
+}

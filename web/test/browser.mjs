@@ -1,0 +1,166 @@
+// Browser check of the web client against the real server, driven by
+// crates/cli/tests/serve_web.rs (which states and asserts the margins).
+//
+// 1. starts `probelight serve SCENE.prt --port 0 …`, reads its
+//    `listening on http://ADDR:PORT/` line;
+// 2. opens the page in Debian's chromium (playwright-core, SwiftShader WebGL)
+//    and measures, from the rendered pixels (`window.probelight.measure()`:
+//    the canvas read back, and the object's coverage from a flat-white
+//    render of the same view), the object's and the backdrop's mean colour
+//    at a frame with the synthetic lamp on and one with it off;
+// 3. saves a screenshot (lamp on);
+// 4. stops the server (SIGTERM), starts it again on the same port, and waits
+//    for the page to reconnect and for frames to flow again.
+//
+// Input: one JSON argument {bin, prt, serveArgs, onFrames, offFrames, len,
+// screenshot, userDataDir, timeoutMs}; frame k of the sequence is index % len.
+// Output: lines `RESULT key numbers…` on stdout; exit 1 with a message on failure.
+
+import { spawn } from "node:child_process";
+import { chromium } from "playwright-core";
+
+const cfg = JSON.parse(process.argv[2]);
+const deadline = Date.now() + cfg.timeoutMs;
+const log = (...a) => console.error("[browser]", ...a);
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+
+function remaining(what) {
+  const left = deadline - Date.now();
+  if (left <= 0) throw new Error(`timed out ${what}`);
+  return left;
+}
+
+/** Starts the server; resolves with {child, url} once it prints its URL. */
+function startServer(port) {
+  const args = ["serve", cfg.prt, "--port", String(port), ...cfg.serveArgs];
+  log("starting", cfg.bin, args.join(" "));
+  const child = spawn(cfg.bin, args, { stdio: ["ignore", "pipe", "pipe"] });
+  return new Promise((resolve, reject) => {
+    let out = "";
+    const timer = setTimeout(() => reject(new Error(`server printed no URL in 60 s:\n${out}`)), Math.min(60000, remaining("starting the server")));
+    const onData = (d) => {
+      out += d.toString();
+      const m = /listening on (http:\/\/[^\s/]+)\//.exec(out);
+      if (m) {
+        clearTimeout(timer);
+        resolve({ child, url: `${m[1]}/` });
+      }
+    };
+    child.stdout.on("data", onData);
+    child.stderr.on("data", onData);
+    child.on("exit", (code) => {
+      clearTimeout(timer);
+      reject(new Error(`server exited (${code}) before listening:\n${out}`));
+    });
+  });
+}
+
+function stopServer(child) {
+  return new Promise((resolve) => {
+    if (child.exitCode !== null) return resolve(child.exitCode);
+    child.once("exit", (code, signal) => resolve(code ?? signal));
+    child.kill("SIGTERM");
+    setTimeout(() => child.kill("SIGKILL"), 10000).unref();
+  });
+}
+
+const panel = (page) =>
+  page.evaluate(() => {
+    const el = document.getElementById("panel");
+    return el ? { ...el.dataset, text: el.textContent } : null;
+  });
+
+async function waitFor(page, what, pred, intervalMs = 100) {
+  for (;;) {
+    const p = await panel(page);
+    if (p && pred(p)) return p;
+    remaining(`waiting for ${what} (panel: ${JSON.stringify(p)})`);
+    await sleep(intervalMs);
+  }
+}
+
+/** Measures until the rendered frame's sequence position is in `frames`. */
+async function measureAt(page, frames, what) {
+  for (;;) {
+    const m = await page.evaluate(() => window.probelight.measure());
+    if (m.frameIndex !== null && frames.includes(m.frameIndex % cfg.len)) return m;
+    remaining(`waiting for a ${what} frame (last ${m.frameIndex})`);
+    await sleep(50);
+  }
+}
+
+let server = null;
+let context = null;
+try {
+  server = await startServer(0);
+  const port = Number(new URL(server.url).port);
+  context = await chromium.launchPersistentContext(cfg.userDataDir, {
+    executablePath: "/usr/bin/chromium",
+    headless: true,
+    viewport: { width: 480, height: 360 },
+    args: [
+      "--headless",
+      "--no-sandbox",
+      "--use-angle=swiftshader",
+      "--enable-unsafe-swiftshader",
+      "--disable-gpu",
+      "--no-first-run",
+      "--disable-background-networking",
+      "--disable-component-update",
+      "--disable-sync",
+    ],
+  });
+  const page = context.pages()[0] ?? (await context.newPage());
+  const consoleLines = [];
+  page.on("console", (m) => consoleLines.push(`${m.type()}: ${m.text()}`));
+  page.on("pageerror", (e) => consoleLines.push(`pageerror: ${e.message}`));
+  await page.goto(server.url, { timeout: remaining("loading the page") });
+  await waitFor(page, "the first frame", (p) => p.state === "open" && p.frame !== "");
+  // the scene and the first probe image are in once the object covers pixels and the backdrop is not black
+  for (;;) {
+    const m = await page.evaluate(() => window.probelight.measure());
+    if (m.objectPixels > 0 && m.background.some((x) => x > 0)) break;
+    remaining(`waiting for the scene and the probe image (${JSON.stringify(m)}; console: ${consoleLines.join(" | ")})`);
+    await sleep(100);
+  }
+  const on = await measureAt(page, cfg.onFrames, "lamp-on");
+  await page.screenshot({ path: cfg.screenshot });
+  const off = await measureAt(page, cfg.offFrames, "lamp-off");
+  const beforeRestart = await panel(page);
+  log("lamp on", JSON.stringify(on), "off", JSON.stringify(off));
+
+  await stopServer(server.child);
+  server = null;
+  const down = await waitFor(page, "the page to notice the server is gone", (p) => p.state !== "open");
+  server = await startServer(port);
+  const back = await waitFor(page, "a reconnect", (p) => p.state === "open" && Number(p.reconnects) >= 1 && p.frame !== "");
+  const firstAfter = Number((await waitFor(page, "a fresh frame", (p) => p.frame !== "" && Number(p.frame) < Number(beforeRestart.frame))).frame);
+  const later = await waitFor(page, "frames to advance after the restart", (p) => Number(p.frame) >= firstAfter + 2);
+  const afterRestart = await page.evaluate(() => window.probelight.measure());
+  log("down:", down.state, "back:", back.state, "panel:", JSON.stringify(later.text), "console:", consoleLines.join(" | "));
+  const result = {
+    on_frame: [on.frameIndex],
+    on_object: on.object,
+    on_background: on.background,
+    on_pixels: [on.objectPixels, on.totalPixels],
+    off_frame: [off.frameIndex],
+    off_object: off.object,
+    off_background: off.background,
+    off_pixels: [off.objectPixels, off.totalPixels],
+    frame_before_restart: [Number(beforeRestart.frame)],
+    reconnects: [Number(later.reconnects)],
+    first_frame_after_restart: [firstAfter],
+    later_frame_after_restart: [Number(later.frame)],
+    after_object: afterRestart.object,
+    after_pixels: [afterRestart.objectPixels, afterRestart.totalPixels],
+    latency_ms: [Number(later.latency)],
+  };
+  // one `RESULT key v1 v2 …` line per value (read by serve_web.rs without a JSON parser)
+  for (const [k, v] of Object.entries(result)) console.log(`RESULT ${k} ${v.join(" ")}`);
+} catch (e) {
+  console.error(`browser check failed: ${e.stack ?? e}`);
+  process.exitCode = 1;
+} finally {
+  await context?.close().catch(() => undefined);
+  if (server) await stopServer(server.child);
+}
