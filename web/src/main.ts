@@ -1,7 +1,9 @@
 // The web client of `probelight serve`: wires the connection, the scene, the
 // PRT material, the probe image and the panel. Page parameters: `token` (the
 // server's), `ks` (specular weight k_s, default 0.15 as `probelight demo`),
-// `exposure` (stops, default 0).
+// `exposure` (stops, default 0), and a fixed view instead of the framing of
+// the bounds: `eye=X,Y,Z`, `target=X,Y,Z`, `fov=DEG` (vertical; the same as
+// `probelight render --camera eye=X,Y,Z:target=X,Y,Z:fov=DEG`).
 
 import * as THREE from "three";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
@@ -30,6 +32,11 @@ function numberParam(page: URL, name: string, fallback: number): number {
   return Number.isFinite(x) ? x : fallback;
 }
 
+function vec3Param(page: URL, name: string): THREE.Vector3 | null {
+  const v = page.searchParams.get(name)?.split(",").map(Number);
+  return v !== undefined && v.length === 3 && v.every(Number.isFinite) ? new THREE.Vector3(v[0], v[1], v[2]) : null;
+}
+
 function start(): void {
   const page = new URL(window.location.href);
   const specular = Math.max(0, numberParam(page, "ks", 0.15));
@@ -39,7 +46,9 @@ function start(): void {
   renderer.setPixelRatio(window.devicePixelRatio);
   renderer.setSize(window.innerWidth, window.innerHeight);
   document.body.appendChild(renderer.domElement);
-  const camera = new THREE.PerspectiveCamera(45, window.innerWidth / window.innerHeight, 0.01, 100);
+  const camera = new THREE.PerspectiveCamera(numberParam(page, "fov", 45), window.innerWidth / window.innerHeight, 0.01, 100);
+  const eye = vec3Param(page, "eye");
+  const target = vec3Param(page, "target") ?? new THREE.Vector3();
   const controls = new OrbitControls(camera, renderer.domElement);
   const scene3 = new THREE.Scene();
   const backdrop = createBackdrop(null, exposure);
@@ -85,6 +94,14 @@ function start(): void {
       material = m;
       if (shown !== null) setLighting(m, shown.coefficients);
       frameBounds(s.description.bounds, camera, controls);
+      if (eye !== null) {
+        camera.near = 0.01;
+        camera.far = 1000;
+        camera.updateProjectionMatrix();
+        camera.position.copy(eye);
+        controls.target.copy(target);
+        controls.update();
+      }
       poller.start(s.description.probe?.refreshHz ?? 5);
       error = null;
     } catch (e) {

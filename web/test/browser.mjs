@@ -9,11 +9,15 @@
 //    render of the same view), the object's and the backdrop's mean colour
 //    at a frame with the synthetic lamp on and one with it off;
 // 3. saves a screenshot (lamp on);
-// 4. stops the server (SIGTERM), starts it again on the same port, and waits
+// 4. when `referenceQuery` is given, opens a second page with those page
+//    parameters (a fixed camera, k_s = 0) and measures one lamp-on frame, for
+//    the comparison with probelight's own renderer;
+// 5. stops the server (SIGTERM), starts it again on the same port, and waits
 //    for the page to reconnect and for frames to flow again.
 //
 // Input: one JSON argument {bin, prt, serveArgs, onFrames, offFrames, len,
-// screenshot, userDataDir, timeoutMs}; frame k of the sequence is index % len.
+// screenshot, userDataDir, timeoutMs, query?, referenceQuery?} (query: the
+// main page's parameters); frame k of the sequence is index % len.
 // Output: lines `RESULT key numbers…` on stdout; exit 1 with a message on failure.
 
 import { spawn } from "node:child_process";
@@ -70,6 +74,17 @@ const panel = (page) =>
     return el ? { ...el.dataset, text: el.textContent } : null;
   });
 
+/** Waits until the page shows a frame with the scene and the probe image loaded. */
+async function waitForScene(page, consoleLines) {
+  await waitFor(page, "the first frame", (p) => p.state === "open" && p.frame !== "");
+  for (;;) {
+    const m = await page.evaluate(() => window.probelight.measure());
+    if (m.objectPixels > 0 && m.background.some((x) => x > 0)) return;
+    remaining(`waiting for the scene and the probe image (${JSON.stringify(m)}; console: ${consoleLines.join(" | ")})`);
+    await sleep(100);
+  }
+}
+
 async function waitFor(page, what, pred, intervalMs = 100) {
   for (;;) {
     const p = await panel(page);
@@ -114,18 +129,20 @@ try {
   const consoleLines = [];
   page.on("console", (m) => consoleLines.push(`${m.type()}: ${m.text()}`));
   page.on("pageerror", (e) => consoleLines.push(`pageerror: ${e.message}`));
-  await page.goto(server.url, { timeout: remaining("loading the page") });
-  await waitFor(page, "the first frame", (p) => p.state === "open" && p.frame !== "");
+  await page.goto(`${server.url}${cfg.query ? `?${cfg.query}` : ""}`, { timeout: remaining("loading the page") });
   // the scene and the first probe image are in once the object covers pixels and the backdrop is not black
-  for (;;) {
-    const m = await page.evaluate(() => window.probelight.measure());
-    if (m.objectPixels > 0 && m.background.some((x) => x > 0)) break;
-    remaining(`waiting for the scene and the probe image (${JSON.stringify(m)}; console: ${consoleLines.join(" | ")})`);
-    await sleep(100);
-  }
+  await waitForScene(page, consoleLines);
   const on = await measureAt(page, cfg.onFrames, "lamp-on");
   await page.screenshot({ path: cfg.screenshot });
   const off = await measureAt(page, cfg.offFrames, "lamp-off");
+  let reference = null;
+  if (cfg.referenceQuery) {
+    const p2 = await context.newPage();
+    await p2.goto(`${server.url}?${cfg.referenceQuery}`, { timeout: remaining("loading the reference view") });
+    await waitForScene(p2, consoleLines);
+    reference = await measureAt(p2, cfg.onFrames, "lamp-on (reference view)");
+    await p2.close();
+  }
   const beforeRestart = await panel(page);
   log("lamp on", JSON.stringify(on), "off", JSON.stringify(off));
 
@@ -155,6 +172,11 @@ try {
     after_pixels: [afterRestart.objectPixels, afterRestart.totalPixels],
     latency_ms: [Number(later.latency)],
   };
+  if (reference) {
+    result.reference_frame = [reference.frameIndex];
+    result.reference_object = reference.object;
+    result.reference_pixels = [reference.objectPixels, reference.totalPixels];
+  }
   // one `RESULT key v1 v2 …` line per value (read by serve_web.rs without a JSON parser)
   for (const [k, v] of Object.entries(result)) console.log(`RESULT ${k} ${v.join(" ")}`);
 } catch (e) {

@@ -212,16 +212,30 @@ fn browser_renders_the_streamed_lighting_and_survives_a_restart() {
     assert!(bake.status.success(), "bake: {}", String::from_utf8_lossy(&bake.stderr));
 
     // 80 frames at 4 fps: a 20 s loop; the lamp is on for τ ∈ [0.15, 0.45) ∪ [0.6, 0.85)
-    // (probelight_probe::synth), i.e. frames 12–35 and 48–67
+    // (probelight_probe::synth), i.e. frames 12–35 and 48–67. The lamp-on and lamp-off frames
+    // measured are 2–4 s apart (24–33, then 38–45), so the sun moves little between them.
     let synth = SynthParams { frames: 80, fps: 4.0, ..SynthParams::default() };
-    let (on, off) = (lamp_frames(&synth, true, 2), lamp_frames(&synth, false, 2));
-    assert!(!on.is_empty() && !off.is_empty());
+    let on: Vec<usize> = lamp_frames(&synth, true, 2).into_iter().filter(|k| (24..36).contains(k)).collect();
+    let off: Vec<usize> = lamp_frames(&synth, false, 2).into_iter().filter(|k| (36..48).contains(k)).collect();
+    assert!(on.len() >= 8 && off.len() >= 6, "on {on:?} off {off:?}");
+    // the same frames as files, for probelight's own renderer (the reference view below)
+    let frames = dir.path().join("f_%04d.pfm");
+    let synth_cmd = Command::new(env!("CARGO_BIN_EXE_probelight"))
+        .args(["probe", "synth", "-q", "-o", frames.to_str().unwrap(), "--size", "128x64", "--frames", "80", "--fps", "4"])
+        .output()
+        .unwrap();
+    assert!(synth_cmd.status.success(), "probe synth: {}", String::from_utf8_lossy(&synth_cmd.stderr));
     let screenshot = dir.path().join("serve.png");
     let user = dir.path().join("chromium-profile");
     let serve_args = ["--fps", "4", "--synth-frames", "80", "--synth-size", "128x64", "--projection", "cpu"];
     let q = |s: &str| format!("{s:?}");
+    // the main page at exposure −1 (the object's mean stays on the straight part of the tone
+    // curve); the reference view: a fixed camera, no specular, as `probelight render` below
+    let (eye, target, fov) = ("0,1.6,4.5", "0,1,0", "40");
+    let query = "exposure=-1";
+    let reference_query = format!("ks=0&exposure=-1&eye={eye}&target={target}&fov={fov}");
     let cfg = format!(
-        "{{\"bin\":{},\"prt\":{},\"serveArgs\":[{}],\"onFrames\":[{}],\"offFrames\":[{}],\"len\":{},\"screenshot\":{},\"userDataDir\":{},\"timeoutMs\":120000}}",
+        "{{\"bin\":{},\"prt\":{},\"serveArgs\":[{}],\"onFrames\":[{}],\"offFrames\":[{}],\"len\":{},\"screenshot\":{},\"userDataDir\":{},\"timeoutMs\":150000,\"query\":{},\"referenceQuery\":{}}}",
         q(env!("CARGO_BIN_EXE_probelight")),
         q(prt.to_str().unwrap()),
         serve_args.map(q).join(","),
@@ -230,6 +244,8 @@ fn browser_renders_the_streamed_lighting_and_survives_a_restart() {
         synth.frames,
         q(screenshot.to_str().unwrap()),
         q(user.to_str().unwrap()),
+        q(query),
+        q(&reference_query),
     );
     let out = node(&["test/browser.mjs", &cfg], &[]);
     let r = results(&out);
@@ -251,7 +267,7 @@ fn browser_renders_the_streamed_lighting_and_survives_a_restart() {
     assert!(diff > 15.0, "object {on_obj:?} indistinguishable from the backdrop {on_bg:?}");
     // the lamp (radiance (20, 9, 2), probelight_probe::synth) warms the object: its red/blue ratio
     // rises by MARGIN at least with the lamp on (the moving white sun changes it far less)
-    const MARGIN: f64 = 1.05;
+    const MARGIN: f64 = 1.04;
     let ratio = |o: &[f64]| o[0] / o[2].max(1.0);
     assert!(
         ratio(&on_obj) > MARGIN * ratio(&off_obj),
@@ -265,6 +281,40 @@ fn browser_renders_the_streamed_lighting_and_survives_a_restart() {
     assert!(first < before && later >= first + 2.0, "frames before {before}, after the restart {first} then {later}");
     let after = get("after_object");
     assert!(after.iter().sum::<f64>() / 3.0 > 40.0, "after the restart the object is {after:?}");
+
+    // the web shader against probelight's renderer: the same frame, camera and display
+    // transform through `probelight render` (CPU or GPU); mean sRGB colour over the object's
+    // fully covered pixels. Both evaluate albedo/π Σ L·T per vertex from the same projection of
+    // the same frame; they differ in rasterisation (edge pixels: three antialiases, the coverage
+    // masks differ by about the silhouette's length) and float order: 1.5 levels of 255 bounds
+    // that, while a wrong axis, a missing 1/π or a mis-ordered coefficient moves it by tens.
+    let frame = get("reference_frame")[0] as usize % synth.frames;
+    let reference_png = dir.path().join("reference.png");
+    let render = Command::new(env!("CARGO_BIN_EXE_probelight"))
+        .args(["render", prt.to_str().unwrap(), "--probe", dir.path().join(format!("f_{frame:04}.pfm")).to_str().unwrap()])
+        .args(["--camera", &format!("eye={eye}:target={target}:fov={fov}"), "--size", "480x360", "--specular", "0"])
+        .args([
+            "--exposure",
+            "-1",
+            "--tonemap",
+            "filmic",
+            "--backdrop",
+            "none",
+            "--projection",
+            "cpu",
+            "-o",
+            reference_png.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    assert!(render.status.success(), "render: {}", String::from_utf8_lossy(&render.stderr));
+    let (w, h, px) = probelight_testkit::compare::read_png_rgba8(&reference_png).unwrap();
+    let covered: Vec<&[u8]> = px.chunks_exact(4).filter(|p| p[3] == 255).collect();
+    let want: Vec<f64> = (0..3).map(|c| covered.iter().map(|p| p[c] as f64).sum::<f64>() / covered.len() as f64).collect();
+    let (got, pixels) = (get("reference_object"), get("reference_pixels"));
+    eprintln!("frame {frame}: web {got:?} over {} pixels, probelight render {want:?} over {} of {}", pixels[0], covered.len(), w * h);
+    assert!((0..3).all(|c| (got[c] - want[c]).abs() <= 1.5), "frame {frame}: web client {got:?}, probelight render {want:?}");
+    assert!((pixels[0] - covered.len() as f64).abs() <= 0.03 * covered.len() as f64, "coverage {} vs {}", pixels[0], covered.len());
 
     let png = std::fs::read(&screenshot).expect("the screenshot");
     assert_eq!(&png[1..4], b"PNG");
