@@ -104,6 +104,58 @@ async function measureAt(page, frames, what) {
   }
 }
 
+/**
+ * In the page: `dist/webxr.js`'s `streamXRLighting` (convention webxr) beside a
+ * plain WebSocket subscribed to probelight radiance, decoded here with its own
+ * DataView reads (offsets of PROTOCOL.md). For every frame index both saw,
+ * WebXR's C_i must be (−1)^m L_i (probelight_sh::convention `webxr`) at
+ * `[3i + c]`. Returns the number of matched frames and the largest relative error.
+ */
+async function webxrCheck(budgetMs) {
+  const { streamXRLighting } = await import(new URL("webxr.js", location.href).href);
+  const xr = new Map();
+  const pl = new Map();
+  const stream = streamXRLighting({ server: location.href, onLighting: (sh, f) => xr.set(f.frameIndex, Array.from(sh)) });
+  const ws = new WebSocket(new URL("/ws", location.href).href.replace(/^http/, "ws"));
+  ws.binaryType = "arraybuffer";
+  ws.onmessage = (ev) => {
+    if (typeof ev.data === "string") {
+      if (JSON.parse(ev.data).type === "hello") ws.send(JSON.stringify({ type: "subscribe", convention: "probelight", kind: "radiance" }));
+      return;
+    }
+    const v = new DataView(ev.data);
+    if (v.getUint8(33) !== 0) return;
+    const n = v.getUint32(36, true);
+    pl.set(Number(v.getBigUint64(8, true)), Array.from({ length: 3 * n }, (_, k) => v.getFloat32(40 + 4 * k, true)));
+  };
+  const end = Date.now() + Math.min(budgetMs, 20000);
+  let matched = 0;
+  let maxError = 0;
+  let floats = 0;
+  while (Date.now() < end && matched < 4) {
+    await new Promise((r) => setTimeout(r, 100));
+    matched = 0;
+    maxError = 0;
+    for (const [k, a] of xr) {
+      const b = pl.get(k);
+      if (!b) continue;
+      matched++;
+      floats = a.length;
+      for (let i = 0; i < 9; i++) {
+        const m = i - Math.floor(Math.sqrt(i)) * (Math.floor(Math.sqrt(i)) + 1);
+        const sign = m % 2 === 0 ? 1 : -1;
+        for (let c = 0; c < 3; c++) {
+          const want = sign * b[3 * i + c];
+          maxError = Math.max(maxError, Math.abs(a[3 * i + c] - want) / Math.max(1e-6, Math.abs(b[0 + c])));
+        }
+      }
+    }
+  }
+  stream.close();
+  ws.close();
+  return { matched, maxError, floats };
+}
+
 let server = null;
 let context = null;
 try {
@@ -136,11 +188,13 @@ try {
   await page.screenshot({ path: cfg.screenshot });
   const off = await measureAt(page, cfg.offFrames, "lamp-off");
   let reference = null;
+  let webxr = null;
   if (cfg.referenceQuery) {
     const p2 = await context.newPage();
     await p2.goto(`${server.url}?${cfg.referenceQuery}`, { timeout: remaining("loading the reference view") });
     await waitForScene(p2, consoleLines);
     reference = await measureAt(p2, cfg.onFrames, "lamp-on (reference view)");
+    webxr = await p2.evaluate(webxrCheck, remaining("the WebXR check"));
     await p2.close();
   }
   const beforeRestart = await panel(page);
@@ -172,6 +226,11 @@ try {
     after_pixels: [afterRestart.objectPixels, afterRestart.totalPixels],
     latency_ms: [Number(later.latency)],
   };
+  if (webxr) {
+    result.webxr_matched_frames = [webxr.matched];
+    result.webxr_max_error = [webxr.maxError];
+    result.webxr_floats = [webxr.floats];
+  }
   if (reference) {
     result.reference_frame = [reference.frameIndex];
     result.reference_object = reference.object;

@@ -316,6 +316,14 @@ fn browser_renders_the_streamed_lighting_and_survives_a_restart() {
     assert!((0..3).all(|c| (got[c] - want[c]).abs() <= 1.5), "frame {frame}: web client {got:?}, probelight render {want:?}");
     assert!((pixels[0] - covered.len() as f64).abs() <= 0.03 * covered.len() as f64, "coverage {} vs {}", pixels[0], covered.len());
 
+    // the WebXR path: dist/webxr.js subscribed to `webxr` against a plain probelight-radiance
+    // subscription of the same frames: 27 floats, C_i = (−1)^m L_i at [3i + c]
+    // (probelight_sh::convention `webxr`); both are the server's f32 values, so only a sign
+    // flip separates them (1e-6 of L00 allows a conversion through f64)
+    assert!(get("webxr_matched_frames")[0] >= 2.0, "WebXR and probelight streams shared {:?} frames", get("webxr_matched_frames"));
+    assert_eq!(get("webxr_floats")[0], 27.0);
+    assert!(get("webxr_max_error")[0] <= 1e-6, "WebXR coefficients off by {:?} of L00", get("webxr_max_error"));
+
     let png = std::fs::read(&screenshot).expect("the screenshot");
     assert_eq!(&png[1..4], b"PNG");
     if std::env::var_os("PROBELIGHT_UPDATE_SCREENSHOT").is_some() {
