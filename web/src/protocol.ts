@@ -38,7 +38,9 @@ export class ProtocolError extends Error {
 export interface FrameMessage {
   /** Flag bit 0 (`FLAG_REUSED`). */
   reused: boolean;
-  /** The source's frame number, from 0. */
+  /** The frame index (the source's frame number from 0, continued across loops), exact. */
+  frame: bigint;
+  /** `frame` as a number: exact below 2⁵³ (at 240 fps, 1.2 million years of frames). */
   frameIndex: number;
   /** Capture time, ns since the Unix epoch. */
   captureNs: bigint;
@@ -62,8 +64,7 @@ export interface FrameMessage {
  * ```
  *
  * @throws ProtocolError on a wrong magic, version, channel count, count ≠ n²,
- *   length ≠ 40 + 12·count, order 0, an unknown convention or kind code, or a
- *   frame index above 2⁵³ (not exact as a JS number).
+ *   length ≠ 40 + 12·count, order 0, or an unknown convention or kind code.
  */
 export function decodeFrame(data: ArrayBuffer | ArrayBufferView): FrameMessage {
   const view =
@@ -82,9 +83,6 @@ export function decodeFrame(data: ArrayBuffer | ArrayBufferView): FrameMessage {
   }
   const flags = view.getUint16(6, true);
   const frame = view.getBigUint64(8, true);
-  if (frame > BigInt(Number.MAX_SAFE_INTEGER)) {
-    throw new ProtocolError(`frame index ${frame} is above 2^53`);
-  }
   const order = view.getUint8(32);
   const conventionCode = view.getUint8(33);
   const kindCode = view.getUint8(34);
@@ -117,6 +115,7 @@ export function decodeFrame(data: ArrayBuffer | ArrayBufferView): FrameMessage {
   }
   return {
     reused: (flags & FLAG_REUSED) !== 0,
+    frame,
     frameIndex: Number(frame),
     captureNs: view.getBigUint64(16, true),
     publishNs: view.getBigUint64(24, true),

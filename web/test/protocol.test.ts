@@ -95,6 +95,12 @@ test("flag bit 0 is 'lighting reused'; unknown flag bits are ignored", () => {
   assert.equal(decodeFrame(encode({ ...sample(3), flags: 0xffff })).reused, true);
 });
 
+test("a frame index above 2^53 is kept exact as a bigint", () => {
+  const m = decodeFrame(encode({ ...sample(3), frame: (1n << 63n) + 1n }));
+  assert.equal(m.frame, (1n << 63n) + 1n);
+  assert.equal(m.frameIndex, 2 ** 63);
+});
+
 test("a view into a larger buffer at an odd offset decodes", () => {
   const b = new Uint8Array(encode(sample(3)));
   const big = new Uint8Array(b.length + 3);
@@ -116,7 +122,6 @@ test("bad magic, version, channels, count, length, order 0 and unknown codes are
     ["order 0", encode({ ...sample(0) }), /order 0/],
     ["convention 6", encode({ ...sample(3), convention: 6 }), /convention code 6/],
     ["kind 2", encode({ ...sample(3), kind: 2 }), /kind code 2/],
-    ["frame index 2^63", encode({ ...sample(3), frame: 1n << 63n }), /2\^53/],
   ];
   for (const [what, msg, re] of bad) {
     assert.throws(() => decodeFrame(msg), (e: unknown) => e instanceof ProtocolError && re.test((e as Error).message), what);
@@ -196,7 +201,7 @@ function checkVectors(dir: string): void {
     assert.equal(spec.valid, true, `${bin} sidecar`);
     assert.equal(bytes.length, spec.bytes, `${bin} bytes`);
     const m = decodeFrame(bytes);
-    assert.equal(BigInt(m.frameIndex), BigInt(spec.index), `${bin} index`);
+    assert.equal(m.frame, BigInt(spec.index), `${bin} index`);
     assert.equal(m.reused, (spec.flags & 1) !== 0, `${bin} flags`);
     assert.equal(m.order, spec.order, `${bin} order`);
     assert.equal(m.convention, spec.convention, `${bin} convention`);
