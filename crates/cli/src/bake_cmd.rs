@@ -8,6 +8,8 @@ use std::time::{Duration, Instant};
 
 use anyhow::{bail, Context};
 use clap::{Args, Subcommand, ValueEnum};
+
+use crate::args::Shard;
 use probelight_transfer::export::{ExportFormat, GltfContainer};
 use probelight_transfer::prt::write_atomic;
 use probelight_transfer::{
@@ -48,8 +50,18 @@ pub enum BackendArg {
 pub struct BakeArgs {
     /// Mesh files (.ply, .obj, .gltf, .glb). All of them form one scene and shadow each other;
     /// vertices are kept in input order, files in the order given.
-    #[arg(required = true)]
+    #[arg(required_unless_present = "batch")]
     pub meshes: Vec<PathBuf>,
+    /// Bake many scenes: LIST is a text file with one scene per line (its mesh files separated
+    /// by white space, relative to LIST's directory; blank lines and lines starting with # are
+    /// skipped); each is baked with the same options into OUTPUT/<first mesh's stem>.prt
+    /// (OUTPUT is a directory). Each file is the one `bake MESHES -o FILE` writes.
+    #[arg(long, value_name = "LIST", conflicts_with = "meshes")]
+    pub batch: Option<PathBuf>,
+    /// With --batch: bake only part I of N of the list's scenes (1-based, contiguous); the N
+    /// parts together write exactly the files of one run.
+    #[arg(long, value_name = "I/N", requires = "batch")]
+    pub shard: Option<Shard>,
     /// Add a ground plane under the scene's bounding box (baked too; its vertices come last).
     #[arg(long)]
     pub ground_plane: bool,
@@ -88,9 +100,47 @@ pub struct BakeArgs {
     /// No progress bar or summary.
     #[arg(long, short)]
     pub quiet: bool,
-    /// Output .prt file (written atomically).
+    /// Output .prt file (written atomically); with --batch, the output directory.
     #[arg(short, long)]
     pub output: PathBuf,
+}
+
+/// One scene of a `--batch` list: its mesh files and output.
+#[derive(Debug, Clone, PartialEq)]
+struct BatchScene {
+    meshes: Vec<PathBuf>,
+    output: PathBuf,
+}
+
+/// Parses a `--batch` list (syntax in [`BakeArgs::batch`]) into scenes written to `out_dir`.
+fn read_batch(list: &std::path::Path, out_dir: &std::path::Path) -> anyhow::Result<Vec<BatchScene>> {
+    let text = std::fs::read_to_string(list).with_context(|| format!("reading the batch list \"{}\"", list.display()))?;
+    let base = list.parent().unwrap_or(std::path::Path::new(""));
+    let mut scenes: Vec<BatchScene> = Vec::new();
+    for (n, line) in text.lines().enumerate() {
+        let line = line.trim();
+        if line.is_empty() || line.starts_with('#') {
+            continue;
+        }
+        let meshes: Vec<PathBuf> = line.split_whitespace().map(|m| base.join(m)).collect();
+        let stem = meshes[0].file_stem().and_then(|s| s.to_str()).filter(|s| !s.is_empty());
+        let Some(stem) = stem else {
+            bail!("\"{}\" line {}: {:?} has no file name to name the output after", list.display(), n + 1, meshes[0])
+        };
+        let output = out_dir.join(format!("{stem}.prt"));
+        if let Some(other) = scenes.iter().find(|s| s.output == output) {
+            bail!(
+                "\"{}\" line {}: {} would overwrite the output of the scene of {}: rename one mesh",
+                list.display(),
+                n + 1,
+                output.display(),
+                other.meshes[0].display()
+            );
+        }
+        scenes.push(BatchScene { meshes, output });
+    }
+    anyhow::ensure!(!scenes.is_empty(), "the batch list \"{}\" names no scenes", list.display());
+    Ok(scenes)
 }
 
 /// Export formats (`--format`; the output's extension decides, this only
@@ -146,8 +196,37 @@ fn parse_albedo(s: &str) -> anyhow::Result<[f32; 3]> {
     Ok(a)
 }
 
-/// Runs `probelight bake`.
+/// Runs `probelight bake`: one scene, or each scene of a `--batch` list (of a `--shard`).
 pub fn bake(a: BakeArgs) -> anyhow::Result<()> {
+    let interrupted = Arc::new(std::sync::atomic::AtomicBool::new(false));
+    {
+        let flag = interrupted.clone();
+        // a second Ctrl-C while we wind down falls through to the default (exit)
+        let _ = ctrlc::set_handler(move || flag.store(true, Ordering::Relaxed));
+    }
+    let Some(list) = &a.batch else { return bake_scene(&a, &a.meshes, &a.output, &interrupted) };
+    let scenes = read_batch(list, &a.output)?;
+    let mine = match a.shard {
+        Some(s) => {
+            anyhow::ensure!(scenes.len() >= s.count, "--shard {s}: the batch has only {} scenes", scenes.len());
+            s.range(scenes.len())
+        }
+        None => 0..scenes.len(),
+    };
+    std::fs::create_dir_all(&a.output).with_context(|| format!("creating the output directory \"{}\"", a.output.display()))?;
+    for scene in &scenes[mine] {
+        bake_scene(&a, &scene.meshes, &scene.output, &interrupted)?;
+    }
+    Ok(())
+}
+
+/// Bakes the scene of `meshes` into `output` with `a`'s options.
+fn bake_scene(
+    a: &BakeArgs,
+    meshes: &[PathBuf],
+    output: &std::path::Path,
+    interrupted: &std::sync::atomic::AtomicBool,
+) -> anyhow::Result<()> {
     // check everything cheap before loading anything
     if !(1..=MAX_TRANSFER_ORDER).contains(&a.order) {
         bail!("--order {} is out of range: 1..={MAX_TRANSFER_ORDER} bands", a.order);
@@ -183,9 +262,9 @@ pub fn bake(a: BakeArgs) -> anyhow::Result<()> {
     };
 
     let t0 = Instant::now();
-    let meshes = a.meshes.iter().map(|p| Mesh::load(p)).collect::<Result<Vec<_>, _>>()?;
+    let loaded = meshes.iter().map(|p| Mesh::load(p)).collect::<Result<Vec<_>, _>>()?;
     let ground = a.ground_plane.then(|| GroundPlane { cells: a.ground_cells.max(1), ..GroundPlane::default() });
-    let scene = Scene::build(&meshes, albedo, DEFAULT_ALBEDO, ground);
+    let scene = Scene::build(&loaded, albedo, DEFAULT_ALBEDO, ground);
     let t_load = t0.elapsed();
 
     let pool = rayon::ThreadPoolBuilder::new().num_threads(a.threads.unwrap_or(0)).build().context("creating the worker threads")?;
@@ -194,11 +273,6 @@ pub fn bake(a: BakeArgs) -> anyhow::Result<()> {
     let t_bvh = t1.elapsed();
 
     let progress = Arc::new(Progress::default());
-    {
-        let p = progress.clone();
-        // a second Ctrl-C while we wind down falls through to the default (exit)
-        let _ = ctrlc::set_handler(move || p.cancel());
-    }
     let bar = if a.quiet { indicatif::ProgressBar::hidden() } else { indicatif::ProgressBar::new(scene.num_vertices() as u64) };
     bar.set_style(
         indicatif::ProgressStyle::with_template("{msg:<16} [{bar:30}] {pos}/{len} vertices  {prefix}  ETA {eta}")
@@ -212,6 +286,9 @@ pub fn bake(a: BakeArgs) -> anyhow::Result<()> {
         let job = s.spawn(|| pool.install(|| probelight_transfer::bake(&scene, caster.as_deref(), &opts, &progress)));
         while !job.is_finished() {
             std::thread::sleep(Duration::from_millis(50));
+            if interrupted.load(Ordering::Relaxed) {
+                progress.cancel();
+            }
             let pass = progress.pass.load(Ordering::Relaxed);
             if pass > 0 && t_direct.is_none() {
                 t_direct = Some(t2.elapsed());
@@ -226,13 +303,13 @@ pub fn bake(a: BakeArgs) -> anyhow::Result<()> {
     bar.finish_and_clear();
     let t_bake = t2.elapsed();
     let transfer = match result {
-        Err(BakeError::Cancelled) => bail!("interrupted: nothing written to \"{}\"", a.output.display()),
+        Err(BakeError::Cancelled) => bail!("interrupted: nothing written to \"{}\"", output.display()),
         r => r?,
     };
     let rays = progress.rays_cast.load(Ordering::Relaxed);
     let meta = serde_json::json!({
         "tool": concat!("probelight ", env!("CARGO_PKG_VERSION")),
-        "inputs": a.meshes.iter().map(|p| p.display().to_string()).collect::<Vec<_>>(),
+        "inputs": meshes.iter().map(|p| p.display().to_string()).collect::<Vec<_>>(),
         "backend": caster.as_ref().map(|c| c.name()),
         "albedo": albedo,
         "default_albedo": DEFAULT_ALBEDO,
@@ -241,9 +318,9 @@ pub fn bake(a: BakeArgs) -> anyhow::Result<()> {
     });
     let prt = PrtScene::new(&scene, transfer, meta.to_string());
     if progress.is_cancelled() {
-        bail!("interrupted: nothing written to \"{}\"", a.output.display());
+        bail!("interrupted: nothing written to \"{}\"", output.display());
     }
-    prt.write(&a.output).with_context(|| format!("writing \"{}\"", a.output.display()))?;
+    prt.write(output).with_context(|| format!("writing \"{}\"", output.display()))?;
     if !a.quiet {
         let secs = t_bake.as_secs_f64();
         eprintln!(
@@ -270,7 +347,7 @@ pub fn bake(a: BakeArgs) -> anyhow::Result<()> {
             caster.as_ref().map_or("no rays", |c| c.name()),
             t_load.as_secs_f64(),
             t_bvh.as_secs_f64(),
-            a.output.display()
+            output.display()
         );
     }
     Ok(())

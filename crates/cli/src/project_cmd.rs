@@ -12,7 +12,7 @@ use probelight_probe::mapping::MappingKind;
 use probelight_sh::window::Window;
 use probelight_temporal::FilterSpec;
 
-use crate::args::{LightingArgs, ProbeArgs, ProjectionArg};
+use crate::args::{LightingArgs, ProbeArgs, ProjectionArg, Shard};
 use crate::convention_args::ConventionArgs;
 use crate::util::{progress_bar, set_threads, write_output};
 
@@ -39,6 +39,58 @@ pub struct ProjectArgs {
     /// No progress bar or summary.
     #[arg(long, short = 'q')]
     pub quiet: bool,
+    /// Project only part I of N of the frames (1-based, contiguous):
+    /// concatenating the N parts' outputs in order (`cat`) gives one run's
+    /// file byte for byte, so each part writes a fragment of it (the header
+    /// in part 1, the JSON trailer in part N). Frames before (and, for the
+    /// offline Gaussian, after) the part are projected as warm-up of the
+    /// temporal filter, exactly as far as the filter reaches: none 0,
+    /// linear 1 frame, gaussian:SIGMA 4·SIGMA·fps frames on each side.
+    /// EMA and One-Euro depend on every earlier frame and are refused, as is
+    /// --skip-threshold.
+    #[arg(long, value_name = "I/N")]
+    pub shard: Option<Shard>,
+}
+
+/// The frames a shard reads and the ones it writes.
+struct ShardPlan {
+    shard: Shard,
+    /// Frames of the whole sequence.
+    total: usize,
+    /// The frames written (global indices).
+    write: std::ops::Range<usize>,
+    /// The frames projected: `write` plus the filter's warm-up.
+    read: std::ops::Range<usize>,
+}
+
+impl ShardPlan {
+    /// Plans part `shard` of `total` frames for `config`'s temporal filter.
+    fn new(shard: Shard, total: usize, config: &probelight_lighting::LightingConfig, fps: f64) -> Result<Self> {
+        if config.skip_threshold.is_some() {
+            anyhow::bail!("--shard with --skip-threshold: a reused projection depends on every earlier frame, so no part can start exactly; drop one of them");
+        }
+        // frames each side the filter's output depends on
+        let (before, after) = match config.filter {
+            FilterSpec::None => (0, 0),
+            // y_k = (x_{k-1} + x_k) / 2
+            FilterSpec::Linear => (1, 0),
+            // the window reaches 4σ (with the slack of probelight_temporal's
+            // gaussian_offline); one frame more covers the rounding of t = k/fps
+            FilterSpec::Gaussian { sigma } => {
+                let reach = probelight_temporal::GAUSSIAN_TRUNCATION_SIGMAS * sigma * (1.0 + 1e-9) * fps;
+                let w = reach.ceil() as usize + 1;
+                (w, w)
+            }
+            FilterSpec::Ema { .. } | FilterSpec::OneEuro { .. } => anyhow::bail!(
+                "--shard with --filter {}: this filter's state depends on every earlier frame, so no warm-up makes a part exact; use none, linear or gaussian:SIGMA, or run unsharded",
+                filter_name(&config.filter)
+            ),
+        };
+        anyhow::ensure!(total >= shard.count, "--shard {shard}: the sequence has only {total} frames");
+        let write = shard.range(total);
+        let read = write.start.saturating_sub(before)..(write.end + after).min(total);
+        Ok(ShardPlan { shard, total, write, read })
+    }
 }
 
 pub fn run(mut args: ProjectArgs) -> Result<()> {
@@ -63,19 +115,34 @@ pub fn run(mut args: ProjectArgs) -> Result<()> {
         }
         ProjectionArg::Cpu | ProjectionArg::Auto => None,
     };
+    let plan = match args.shard {
+        Some(shard) => {
+            let total = source.len().context("--shard needs a sequence of known length (files, a pattern, a directory)")?;
+            Some(ShardPlan::new(shard, total, &config, fps)?)
+        }
+        None => None,
+    };
     let (w, h) = source.size();
     let mut stage = LightingStage::new(config.clone(), (w, h), gpu).with_context(|| format!("probe {}", source.description()))?;
 
-    let bar = progress_bar(source.len(), args.quiet, "projecting");
+    let bar = progress_bar(plan.as_ref().map_or(source.len(), |p| Some(p.read.len())), args.quiet, "projecting");
     let started = Instant::now();
     let mut frames: Vec<FrameCoeffs> = Vec::new();
     let mut repaired = RepairCounts::default();
     let mut reused = 0usize;
     let mut synth_error: f64 = 0.0;
     let check_synth = matches!(config.window, Window::None) && matches!(config.filter, FilterSpec::None) && config.downsample == 1;
-    while let Some(f) = source.next_frame() {
+    let first = plan.as_ref().map_or(0, |p| p.read.start);
+    loop {
+        // a shard reads its frames (warm-up included) by index; a whole run in order
+        let f = match &plan {
+            Some(p) if first + frames.len() >= p.read.end => None,
+            Some(_) => Some(source.fetch(first + frames.len(), false)),
+            None => source.next_frame(),
+        };
+        let Some(f) = f else { break };
         let f = f.map_err(anyhow::Error::new)?;
-        let index = frames.len();
+        let index = first + frames.len();
         let t = index as f64 / fps;
         let out = stage.process(&f.image, t).with_context(|| format!("projecting frame {index} ({})", f.name))?;
         let counts = RepairCounts { nan: f.stats.nan, inf: f.stats.inf, negative: f.stats.negative };
@@ -115,6 +182,10 @@ pub fn run(mut args: ProjectArgs) -> Result<()> {
             f.coefficients = c;
         }
     }
+    if let Some(p) = &plan {
+        // drop the warm-up frames: they belong to the neighbouring parts
+        frames.retain(|f| p.write.contains(&f.index));
+    }
     let elapsed = started.elapsed().as_secs_f64();
     let n = frames.len();
     let mut file = CoeffsFile {
@@ -128,7 +199,11 @@ pub fn run(mut args: ProjectArgs) -> Result<()> {
         frames,
     };
     args.conv.apply(&mut file, format, args.quiet)?;
-    write_output(args.output.as_deref(), &file.to_bytes(format))?;
+    let bytes = match &plan {
+        Some(p) => file.part_bytes(format, p.write.start, p.total),
+        None => file.to_bytes(format),
+    };
+    write_output(args.output.as_deref(), &bytes)?;
 
     if !args.quiet {
         eprintln!(
@@ -146,6 +221,12 @@ pub fn run(mut args: ProjectArgs) -> Result<()> {
         );
         if synth && synth_error > 0.0 {
             eprintln!("  synthetic sequence: max |L_lm - reference| / L00 = {synth_error:.2e}");
+        }
+        if let Some(p) = &plan {
+            eprintln!(
+                "  part {} of the {} frames: frames {}..{} written, {}..{} projected (warm-up of the filter)",
+                p.shard, p.total, p.write.start, p.write.end, p.read.start, p.read.end
+            );
         }
         if let Some(p) = &args.output {
             eprintln!("  wrote {}", p.display());

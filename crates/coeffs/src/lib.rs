@@ -193,6 +193,9 @@ impl Format {
     }
 }
 
+/// The end of the JSON file, after the last frame.
+const JSON_TAIL: &str = "\n  ]\n}\n";
+
 /// The JSON object as stored (names as in the [crate docs](crate)).
 #[derive(Deserialize)]
 struct JsonFile {
@@ -273,8 +276,18 @@ impl CoeffsFile {
 
     /// JSON with one line per frame (readable, diffable, still compact).
     fn to_json(&self) -> String {
+        let mut s = self.json_head();
+        for (i, f) in self.frames.iter().enumerate() {
+            Self::push_json_frame(&mut s, i, f);
+        }
+        s.push_str(JSON_TAIL);
+        s
+    }
+
+    /// Everything before the first frame of the JSON file.
+    fn json_head(&self) -> String {
         use serde_json::Value;
-        let head: [(&str, Value); 9] = [
+        let head: [(&str, Value); 8] = [
             ("order", self.order.into()),
             ("convention", self.convention.name().into()),
             ("kind", self.kind.name().into()),
@@ -283,19 +296,66 @@ impl CoeffsFile {
             ("window", self.window.as_str().into()),
             ("filter", self.filter.as_str().into()),
             ("fps", self.fps.into()),
-            ("frames", Value::Null),
         ];
         let mut s = String::from("{\n");
-        for (k, v) in &head[..8] {
+        for (k, v) in &head {
             s.push_str(&format!("  \"{k}\": {v},\n"));
         }
         s.push_str("  \"frames\": [");
-        for (i, f) in self.frames.iter().enumerate() {
-            s.push_str(if i == 0 { "\n    " } else { ",\n    " });
-            s.push_str(&serde_json::to_string(f).expect("frame serialises"));
-        }
-        s.push_str("\n  ]\n}\n");
         s
+    }
+
+    /// Frame `f`, the `position`-th of the file's frames (from 0), as its JSON line.
+    fn push_json_frame(s: &mut String, position: usize, f: &FrameCoeffs) {
+        s.push_str(if position == 0 { "\n    " } else { ",\n    " });
+        s.push_str(&serde_json::to_string(f).expect("frame serialises"));
+    }
+
+    /// The bytes of this file's frames as one *part* of a file of `total`
+    /// frames whose frames `start .. start + self.frames.len()` they are
+    /// (a shard of `probelight project --shard`): the part of
+    /// [`to_bytes`](Self::to_bytes) of the whole file that holds them, the
+    /// header only in the non-empty part with `start = 0`, the JSON trailer
+    /// only in the non-empty one that ends at `total` (an empty part is empty). Concatenating the parts of consecutive
+    /// ranges that cover `0 .. total`, in order, gives the whole file's
+    /// bytes exactly (`cat part_* > all.json`); a part alone is not a valid
+    /// file (except the one part of `start = 0, len = total`).
+    ///
+    /// Every other field (order, convention, …) must be the whole file's.
+    pub fn part_bytes(&self, format: Format, start: usize, total: usize) -> Vec<u8> {
+        let end = start + self.frames.len();
+        assert!(end <= total, "frames {start}..{end} of a file of {total} frames");
+        // an empty part writes nothing: the header goes with the frames after it
+        let (head, tail) = match (self.frames.is_empty(), total) {
+            (_, 0) => (true, true),
+            (true, _) => (false, false),
+            (false, _) => (start == 0, end == total),
+        };
+        match format {
+            Format::Json => {
+                let mut s = if head { self.json_head() } else { String::new() };
+                for (i, f) in self.frames.iter().enumerate() {
+                    Self::push_json_frame(&mut s, start + i, f);
+                }
+                if tail {
+                    s.push_str(JSON_TAIL);
+                }
+                s.into_bytes()
+            }
+            Format::Csv => {
+                let mut s = if head { self.csv_header() } else { String::new() };
+                self.push_csv_rows(&mut s);
+                s.into_bytes()
+            }
+            Format::Npy => {
+                let n = self.order * self.order;
+                let mut out = if head { npy_header(&[total, n, 3]) } else { Vec::new() };
+                out.extend(
+                    self.frames.iter().flat_map(|f| f.coefficients.iter().flat_map(|c| c.iter().flat_map(|&v| (v as f32).to_le_bytes()))),
+                );
+                out
+            }
+        }
     }
 
     fn from_json(bytes: &[u8]) -> Result<Self, CoeffsError> {
@@ -317,6 +377,13 @@ impl CoeffsFile {
     }
 
     fn to_csv(&self) -> String {
+        let mut s = self.csv_header();
+        self.push_csv_rows(&mut s);
+        s
+    }
+
+    /// The CSV header row.
+    fn csv_header(&self) -> String {
         use std::fmt::Write;
         let n = self.order * self.order;
         let mut s = String::from("index,time,source");
@@ -327,6 +394,12 @@ impl CoeffsFile {
             }
         }
         s.push('\n');
+        s
+    }
+
+    /// One CSV row per frame.
+    fn push_csv_rows(&self, s: &mut String) {
+        use std::fmt::Write;
         for f in &self.frames {
             let _ = write!(s, "{},{},{}", f.index, f.time, csv_field(&f.source));
             for c in &f.coefficients {
@@ -336,7 +409,6 @@ impl CoeffsFile {
             }
             s.push('\n');
         }
-        s
     }
 
     fn from_csv(bytes: &[u8]) -> Result<Self, CoeffsError> {
@@ -531,6 +603,17 @@ fn csv_records(text: &str) -> Result<Vec<(usize, Vec<String>)>, CoeffsError> {
 /// starts at a multiple of 64 bytes (NumPy's `format.py` rule).
 pub fn npy_f32(shape: &[usize], data: &[f32]) -> Vec<u8> {
     debug_assert_eq!(shape.iter().product::<usize>(), data.len());
+    let mut out = npy_header(shape);
+    out.reserve(data.len() * 4);
+    for v in data {
+        out.extend_from_slice(&v.to_le_bytes());
+    }
+    out
+}
+
+/// The `.npy` (format 1.0) header of a little-endian `float32` array of
+/// `shape` in C order: what [`npy_f32`] writes before the data.
+fn npy_header(shape: &[usize]) -> Vec<u8> {
     let dims: Vec<String> = shape.iter().map(|d| d.to_string()).collect();
     let shape_str = if dims.len() == 1 { format!("({},)", dims[0]) } else { format!("({})", dims.join(", ")) };
     let mut header = format!("{{'descr': '<f4', 'fortran_order': False, 'shape': {shape_str}, }}");
@@ -538,13 +621,10 @@ pub fn npy_f32(shape: &[usize], data: &[f32]) -> Vec<u8> {
     let total = 10 + header.len() + 1;
     header.push_str(&" ".repeat((64 - total % 64) % 64));
     header.push('\n');
-    let mut out = Vec::with_capacity(10 + header.len() + data.len() * 4);
+    let mut out = Vec::with_capacity(10 + header.len());
     out.extend_from_slice(b"\x93NUMPY\x01\x00");
     out.extend_from_slice(&(header.len() as u16).to_le_bytes());
     out.extend_from_slice(header.as_bytes());
-    for v in data {
-        out.extend_from_slice(&v.to_le_bytes());
-    }
     out
 }
 
@@ -574,6 +654,26 @@ mod tests {
                     reused: i == 2,
                 })
                 .collect(),
+        }
+    }
+
+    #[test]
+    fn parts_concatenate_to_the_whole_file() {
+        let whole = sample(3, Convention::ThreeJs, Kind::Radiance);
+        let n = whole.frames.len();
+        // every split of the frames into consecutive parts, empty parts included
+        for format in [Format::Json, Format::Csv, Format::Npy] {
+            let expected = whole.to_bytes(format);
+            for cut1 in 0..=n {
+                for cut2 in cut1..=n {
+                    let mut cat = Vec::new();
+                    for (a, b) in [(0, cut1), (cut1, cut2), (cut2, n)] {
+                        let part = CoeffsFile { frames: whole.frames[a..b].to_vec(), ..whole.clone() };
+                        cat.extend(part.part_bytes(format, a, n));
+                    }
+                    assert!(cat == expected, "{format:?} cut at {cut1}, {cut2}:\n{}", String::from_utf8_lossy(&cat));
+                }
+            }
         }
     }
 

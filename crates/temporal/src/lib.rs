@@ -41,7 +41,7 @@ mod spec;
 
 pub use change::{ChangeDecision, ChangeDetector};
 pub use filters::{Ema, Linear, OneEuro, Passthrough, TemporalFilter};
-pub use offline::{filter_offline, gaussian_offline};
+pub use offline::{filter_offline, gaussian_offline, GAUSSIAN_TRUNCATION_SIGMAS};
 pub use spec::FilterSpec;
 
 /// Errors of the temporal crate (invalid user-supplied specs or sequences).
