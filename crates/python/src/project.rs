@@ -1,0 +1,436 @@
+//! Projection of probe frames onto SH lighting through the one lighting
+//! stage ([`probelight_lighting::LightingStage`], CPU backend: the stage
+//! `probelight project` uses), then the convention adapter
+//! ([`probelight_sh::convention::convert`]).
+
+use std::collections::VecDeque;
+use std::sync::{Mutex, MutexGuard};
+
+use numpy::{AllowTypeChange, PyArray2, PyArrayLike3};
+use probelight_lighting::{Backend, LightingConfig, LightingError, LightingStage};
+use probelight_probe::source::{FrameSource, SourceSpec};
+use probelight_probe::HdrImage;
+use probelight_sh::convention::{convert, Convention, Kind};
+use probelight_sh::RadianceSh;
+use pyo3::prelude::*;
+
+use crate::convert::{self as cv, image_from_array, rows_to_array};
+use crate::errors::{config, raise, ErrorClass};
+
+/// The settings of a projection, parsed from Python's keyword arguments.
+#[derive(Clone)]
+struct Settings {
+    lighting: LightingConfig,
+    convention: Convention,
+    kind: Kind,
+    fps: f64,
+}
+
+#[allow(clippy::too_many_arguments)]
+fn settings(
+    mapping: Option<&str>,
+    order: usize,
+    window: &str,
+    ball: Option<(f64, f64, f64)>,
+    frame: &str,
+    filter: &str,
+    downsample: usize,
+    convention: &str,
+    kind: &str,
+    fps: f64,
+) -> PyResult<Settings> {
+    if !(fps.is_finite() && fps > 0.0) {
+        return Err(config(format!("fps must be a positive number, got {fps}")));
+    }
+    let lighting = LightingConfig {
+        mapping: cv::mapping(mapping, ball)?,
+        frame: cv::frame(frame)?,
+        order,
+        downsample,
+        window: cv::window(window)?,
+        filter: cv::filter(filter)?,
+        backend: Backend::Cpu,
+        ..LightingConfig::default()
+    };
+    lighting.check().map_err(config)?;
+    let (convention, kind) = cv::convention(convention, kind)?;
+    Ok(Settings { lighting, convention, kind, fps })
+}
+
+/// A lighting stage built for the first frame's size and rebuilt when the
+/// size changes (its tables depend on it).
+struct Core {
+    settings: Settings,
+    stage: Option<LightingStage>,
+}
+
+impl Core {
+    fn stage_for(&mut self, w: usize, h: usize) -> Result<&mut LightingStage, LightingError> {
+        if self.stage.as_ref().is_some_and(|s| s.size() != (w, h)) {
+            self.stage = None;
+        }
+        if self.stage.is_none() {
+            self.stage = Some(LightingStage::new(self.settings.lighting.clone(), (w, h), None)?);
+        }
+        Ok(self.stage.as_mut().expect("just built"))
+    }
+
+    fn process(&mut self, image: &HdrImage, t: f64) -> Result<probelight_lighting::FrameLighting, LightingError> {
+        self.stage_for(image.width, image.height)?.process(image, t)
+    }
+
+    fn reset(&mut self) -> Result<(), LightingError> {
+        match &mut self.stage {
+            Some(s) => s.reset(),
+            None => Ok(()),
+        }
+    }
+
+    fn output(&self, sh: &RadianceSh) -> Vec<[f64; 3]> {
+        convert(sh, self.settings.convention, self.settings.kind)
+    }
+}
+
+/// One projected frame of a sequence.
+#[pyclass(module = "probelight._native", frozen, get_all)]
+pub struct SequenceFrame {
+    /// 0-based frame index in the sequence.
+    index: usize,
+    /// Where the frame came from (the file name).
+    source: String,
+    /// Time stamp in seconds: ``index / fps``.
+    time: f64,
+    /// ``(n², 3)`` float64 coefficients in the requested convention and kind.
+    coefficients: Py<PyArray2<f64>>,
+    /// Channel values repaired by the NaN/Inf/negative pixel policy: ``{"nan", "inf", "negative"}``.
+    repaired: Py<pyo3::types::PyDict>,
+    /// Whether re-projection was skipped (never, unless a skip threshold is set).
+    reused: bool,
+}
+
+#[pymethods]
+impl SequenceFrame {
+    fn __repr__(&self) -> String {
+        format!("SequenceFrame(index={}, source={:?}, time={})", self.index, self.source, self.time)
+    }
+}
+
+/// A frame before conversion to Python.
+struct Item {
+    index: usize,
+    source: String,
+    time: f64,
+    coefficients: Vec<[f64; 3]>,
+    repaired: probelight_probe::sanitize::SanitizeStats,
+    reused: bool,
+}
+
+impl Item {
+    fn into_py(self, py: Python<'_>) -> PyResult<SequenceFrame> {
+        let d = pyo3::types::PyDict::new(py);
+        d.set_item("nan", self.repaired.nan)?;
+        d.set_item("inf", self.repaired.inf)?;
+        d.set_item("negative", self.repaired.negative)?;
+        Ok(SequenceFrame {
+            index: self.index,
+            source: self.source,
+            time: self.time,
+            coefficients: rows_to_array(py, self.coefficients).unbind(),
+            repaired: d.unbind(),
+            reused: self.reused,
+        })
+    }
+}
+
+/// The loop of `probelight project` over a frame source, one frame per
+/// step; an offline filter (zero-phase Gaussian) reads the whole sequence
+/// at the first step and filters it like the CLI.
+struct Run {
+    source: FrameSource,
+    next_index: usize,
+    buffered: Option<VecDeque<Item>>,
+}
+
+impl Run {
+    fn open(inputs: Vec<String>, fps: f64) -> PyResult<Run> {
+        if inputs.is_empty() {
+            return Err(config("no probe frames given"));
+        }
+        let source = FrameSource::open(SourceSpec::Inputs { inputs, raw: None, fps }).map_err(|e| raise(ErrorClass::Probe, e))?;
+        Ok(Run { source, next_index: 0, buffered: None })
+    }
+
+    /// The next frame, projected (and filtered), or `None` at the end.
+    fn step(&mut self, core: &mut Core) -> Result<Option<Item>, (ErrorClass, String)> {
+        if !core.settings.lighting.filter.is_streaming() {
+            if self.buffered.is_none() {
+                let mut all = Vec::new();
+                while let Some(item) = self.project_next(core)? {
+                    all.push(item);
+                }
+                let times: Vec<f64> = all.iter().map(|f| f.time).collect();
+                let data: Vec<&[[f64; 3]]> = all.iter().map(|f| f.coefficients.as_slice()).collect();
+                let filtered = probelight_temporal::filter_offline(&core.settings.lighting.filter, &times, &data)
+                    .map_err(|e| (ErrorClass::Projection, e.to_string()))?;
+                for (f, c) in all.iter_mut().zip(filtered) {
+                    f.coefficients = c;
+                }
+                self.buffered = Some(all.into());
+            }
+            let item = self.buffered.as_mut().and_then(|b| b.pop_front());
+            return Ok(item.map(|mut f| {
+                f.coefficients = core.output(&RadianceSh::from_vec(std::mem::take(&mut f.coefficients)).expect("n² coefficients"));
+                f
+            }));
+        }
+        Ok(self.project_next(core)?.map(|mut f| {
+            f.coefficients = core.output(&RadianceSh::from_vec(std::mem::take(&mut f.coefficients)).expect("n² coefficients"));
+            f
+        }))
+    }
+
+    /// The next frame through the stage (probelight radiance, before an
+    /// offline filter and the convention).
+    fn project_next(&mut self, core: &mut Core) -> Result<Option<Item>, (ErrorClass, String)> {
+        let Some(f) = self.source.next_frame() else { return Ok(None) };
+        let f = f.map_err(|e| (ErrorClass::Probe, e.to_string()))?;
+        let index = self.next_index;
+        let time = index as f64 / core.settings.fps;
+        let out =
+            core.process(&f.image, time).map_err(|e| (ErrorClass::Projection, format!("projecting frame {index} ({}): {e}", f.name)))?;
+        self.next_index += 1;
+        let item =
+            Item { index, source: f.name.clone(), time, coefficients: out.lighting.into_vec(), repaired: f.stats, reused: out.reused };
+        self.source.recycle(f);
+        Ok(Some(item))
+    }
+}
+
+/// Projects probe frames onto SH lighting, reusing its tables (mapping
+/// directions, exact solid angles, basis) across frames of one size.
+///
+/// Each call ``projector(image, t=None)`` runs the frame through the
+/// lighting stage of ``probelight project``: optional area-exact
+/// downsampling, ``L_lm = Σ_p L_p Y_lm(ω_p) Ω_p`` with the exact solid angle
+/// ``Ω_p`` (sr) of each pixel, the SH window, the temporal filter at media
+/// time ``t`` (seconds; default ``frames_seen / fps``), then the conversion
+/// to ``convention`` and ``kind``. Returns ``(n², 3)`` float64, RGB per
+/// coefficient ``i = l(l+1)+m`` (see :mod:`probelight` for the conventions).
+/// The GIL is released while a frame is projected.
+#[pyclass(module = "probelight._native")]
+pub struct Projector {
+    inner: Mutex<ProjectorState>,
+}
+
+/// The mutable part of a [`Projector`] (pyo3 classes must be `Sync`).
+struct ProjectorState {
+    core: Core,
+    frames: usize,
+}
+
+impl Projector {
+    fn state(&self) -> MutexGuard<'_, ProjectorState> {
+        self.inner.lock().unwrap_or_else(|e| e.into_inner())
+    }
+}
+
+#[pymethods]
+impl Projector {
+    #[new]
+    #[pyo3(signature = (*, mapping=None, order=4, window="none", ball=None, frame="default", filter="none", downsample=1, convention="probelight", kind="radiance", fps=30.0))]
+    #[allow(clippy::too_many_arguments)]
+    fn new(
+        mapping: Option<&str>,
+        order: usize,
+        window: &str,
+        ball: Option<(f64, f64, f64)>,
+        frame: &str,
+        filter: &str,
+        downsample: usize,
+        convention: &str,
+        kind: &str,
+        fps: f64,
+    ) -> PyResult<Self> {
+        let s = settings(mapping, order, window, ball, frame, filter, downsample, convention, kind, fps)?;
+        if !s.lighting.filter.is_streaming() {
+            return Err(config(format!(
+                "filter {}: a zero-phase filter needs the whole sequence: use project_sequence() or Projector.sequence()",
+                s.lighting.filter
+            )));
+        }
+        Ok(Projector { inner: Mutex::new(ProjectorState { core: Core { settings: s, stage: None }, frames: 0 }) })
+    }
+
+    #[pyo3(signature = (image, t=None))]
+    fn __call__<'py>(
+        &self,
+        py: Python<'py>,
+        image: PyArrayLike3<'py, f32, AllowTypeChange>,
+        t: Option<f64>,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let img = image_from_array(&image, "image")?;
+        drop(image);
+        let mut state = self.state();
+        let t = t.unwrap_or(state.frames as f64 / state.core.settings.fps);
+        if !t.is_finite() {
+            return Err(config(format!("t must be a finite time in seconds, got {t}")));
+        }
+        let core = &mut state.core;
+        let out = py.detach(|| core.process(&img, t).map(|o| core.output(&o.lighting))).map_err(|e| raise(ErrorClass::Projection, e))?;
+        state.frames += 1;
+        Ok(rows_to_array(py, out))
+    }
+
+    /// Forgets the temporal filter's state (the next frame starts a new sequence); keeps the tables.
+    fn reset(&self) -> PyResult<()> {
+        let mut state = self.state();
+        state.frames = 0;
+        state.core.reset().map_err(|e| raise(ErrorClass::Projection, e))
+    }
+
+    /// Projects a whole sequence (files, a printf pattern such as
+    /// ``frame_%04d.exr``, or a directory) with this projector's settings and
+    /// tables, after :meth:`reset`; returns the frames in order. The GIL is
+    /// released for the whole sequence.
+    fn sequence(&self, py: Python<'_>, inputs: Inputs) -> PyResult<Vec<SequenceFrame>> {
+        self.reset()?;
+        let mut state = self.state();
+        let mut run = Run::open(inputs.0, state.core.settings.fps)?;
+        let core = &mut state.core;
+        let items = py.detach(|| {
+            let mut items = Vec::new();
+            while let Some(item) = run.step(core)? {
+                items.push(item);
+            }
+            Ok::<_, (ErrorClass, String)>(items)
+        });
+        let items = items.map_err(|(c, m)| raise(c, m))?;
+        if items.is_empty() {
+            return Err(raise(ErrorClass::Probe, "the probe sequence holds no frames"));
+        }
+        state.frames = items.len();
+        drop(state);
+        items.into_iter().map(|i| i.into_py(py)).collect()
+    }
+
+    /// SH order (bands) of the projection (before the convention's own band count).
+    #[getter]
+    fn order(&self) -> usize {
+        self.state().core.settings.lighting.order
+    }
+
+    /// The mapping of the frames seen so far (``None`` before the first frame when guessed).
+    #[getter]
+    fn mapping(&self) -> Option<String> {
+        let state = self.state();
+        state.core.stage.as_ref().map(|s| s.mapping().kind.to_string()).or(state.core.settings.lighting.mapping.map(|m| m.kind.to_string()))
+    }
+
+    fn __repr__(&self) -> String {
+        let state = self.state();
+        format!("Projector(order={}, frames_seen={})", state.core.settings.lighting.order, state.frames)
+    }
+}
+
+/// Probe inputs: one string (file, pattern, directory) or a list of them.
+pub struct Inputs(Vec<String>);
+
+impl<'py> FromPyObject<'_, 'py> for Inputs {
+    type Error = PyErr;
+    fn extract(ob: pyo3::Borrowed<'_, 'py, PyAny>) -> PyResult<Self> {
+        let as_str = |o: &Bound<'py, PyAny>| -> PyResult<String> {
+            let os = ob.py().import("os")?;
+            os.call_method1("fspath", (o,))?.extract::<String>()
+        };
+        let ob = ob.to_owned();
+        if let Ok(s) = as_str(&ob) {
+            return Ok(Inputs(vec![s]));
+        }
+        let mut v = Vec::new();
+        for o in ob.try_iter().map_err(|_| config("inputs must be a path or a list of paths"))? {
+            v.push(as_str(&o?).map_err(|_| config("inputs must be a path or a list of paths"))?);
+        }
+        Ok(Inputs(v))
+    }
+}
+
+/// Projects one probe image onto SH lighting (no temporal filter); the
+/// ``Projector`` docs give the formula and units. ``image`` is ``(H, W, 3)``
+/// linear radiance (converted to float32). Returns ``(n², 3)`` float64.
+#[pyfunction]
+#[pyo3(signature = (image, *, mapping=None, order=4, window="none", ball=None, frame="default", downsample=1, convention="probelight", kind="radiance"))]
+#[allow(clippy::too_many_arguments)]
+pub fn project<'py>(
+    py: Python<'py>,
+    image: PyArrayLike3<'py, f32, AllowTypeChange>,
+    mapping: Option<&str>,
+    order: usize,
+    window: &str,
+    ball: Option<(f64, f64, f64)>,
+    frame: &str,
+    downsample: usize,
+    convention: &str,
+    kind: &str,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let s = settings(mapping, order, window, ball, frame, "none", downsample, convention, kind, 30.0)?;
+    let img = image_from_array(&image, "image")?;
+    drop(image);
+    let mut core = Core { settings: s, stage: None };
+    let out = py.detach(|| core.process(&img, 0.0).map(|o| core.output(&o.lighting))).map_err(|e| raise(ErrorClass::Projection, e))?;
+    Ok(rows_to_array(py, out))
+}
+
+/// The frames of a probe sequence, projected and filtered in time, one per
+/// iteration (see ``probelight.project_sequence``).
+#[pyclass(module = "probelight._native")]
+pub struct SequenceIter {
+    inner: Mutex<(Core, Run)>,
+}
+
+#[pymethods]
+impl SequenceIter {
+    fn __iter__(slf: PyRef<'_, Self>) -> PyRef<'_, Self> {
+        slf
+    }
+
+    fn __next__(&self, py: Python<'_>) -> PyResult<Option<SequenceFrame>> {
+        let mut inner = self.inner.lock().unwrap_or_else(|e| e.into_inner());
+        let (core, run) = &mut *inner;
+        match py.detach(|| run.step(core)) {
+            Ok(Some(item)) => Ok(Some(item.into_py(py)?)),
+            Ok(None) if run.next_index == 0 => Err(raise(ErrorClass::Probe, "the probe sequence holds no frames")),
+            Ok(None) => Ok(None),
+            Err((c, m)) => Err(raise(c, m)),
+        }
+    }
+
+    /// Number of frames, when the source knows it.
+    fn __len__(&self) -> PyResult<usize> {
+        self.inner.lock().unwrap_or_else(|e| e.into_inner()).1.source.len().ok_or_else(|| config("this source does not know its length"))
+    }
+}
+
+/// Iterates over the frames of a probe sequence (files, a printf pattern,
+/// a directory), projected through the lighting stage with the temporal
+/// filter at times ``index / fps``: the numbers ``probelight project``
+/// writes for the same inputs and options.
+#[pyfunction]
+#[pyo3(signature = (inputs, *, mapping=None, order=4, window="none", ball=None, frame="default", filter="none", fps=30.0, downsample=1, convention="probelight", kind="radiance"))]
+#[allow(clippy::too_many_arguments)]
+pub fn project_sequence(
+    inputs: Inputs,
+    mapping: Option<&str>,
+    order: usize,
+    window: &str,
+    ball: Option<(f64, f64, f64)>,
+    frame: &str,
+    filter: &str,
+    fps: f64,
+    downsample: usize,
+    convention: &str,
+    kind: &str,
+) -> PyResult<SequenceIter> {
+    let s = settings(mapping, order, window, ball, frame, filter, downsample, convention, kind, fps)?;
+    let run = Run::open(inputs.0, fps)?;
+    Ok(SequenceIter { inner: Mutex::new((Core { settings: s, stage: None }, run)) })
+}

@@ -1,0 +1,122 @@
+//! Rendering a baked scene under SH lighting: `probelight_render`'s GPU
+//! renderer on a headless adapter when one opens, else its CPU renderer
+//! (the same shading), as `probelight render` chooses.
+
+use std::sync::{Arc, OnceLock};
+
+use numpy::ndarray::Array3;
+use numpy::{AllowTypeChange, IntoPyArray, PyArray3, PyArrayLike2, PyArrayLike3};
+use probelight_gpu::GpuContext;
+use probelight_render::{Backdrop, CameraSpec, CpuRenderer, RenderSettings, Renderer, RgbaImage};
+use pyo3::prelude::*;
+
+use crate::bake::Transfer;
+use crate::convert::{self as cv, image_from_array, sh_from_array};
+use crate::errors::{config, raise, ErrorClass};
+
+/// The headless GPU context, opened once per process (~0.2 s), or `None`.
+fn gpu() -> Option<Arc<GpuContext>> {
+    static GPU: OnceLock<Option<Arc<GpuContext>>> = OnceLock::new();
+    GPU.get_or_init(|| GpuContext::new_headless().ok().map(Arc::new)).clone()
+}
+
+/// Describes the GPU adapter ``render(device="auto")`` would use, or
+/// ``None`` when none opens (rendering then runs on the CPU).
+#[pyfunction]
+pub fn gpu_adapter(py: Python<'_>) -> Option<String> {
+    py.detach(gpu).map(|g| g.describe())
+}
+
+/// Renders ``transfer`` under ``lighting`` (``(n², 3)`` probelight radiance
+/// SH, e.g. from :func:`project`) and returns ``(H, W, 4)`` float32: linear
+/// radiance RGB (the probe's units, no exposure or tone curve) and alpha =
+/// object coverage.
+///
+/// Diffuse PRT ``B = albedo/π · Σ_j L_j T_j`` plus ``specular`` × the
+/// reflection of ``probe`` (a mirror-like lookup of the probe image in its
+/// ``mapping``/``frame``, the thesis' eq. 3.1); ``backdrop``:
+/// ``"transparent"`` (alpha 0 around the object, the ground plane as a
+/// shadow matte) or ``"environment"`` (the probe seen through the camera;
+/// needs ``probe``). ``camera``: the CLI's ``--camera`` syntax
+/// (``"AZ,EL[,DIST]"`` orbit in degrees, or ``"eye=X,Y,Z:target=X,Y,Z"``,
+/// optionally ``":fov=DEG"``); ``None`` frames the object. ``size`` is
+/// ``(width, height)`` in pixels, ``supersample`` samples per pixel per
+/// axis (default 2, as the CLI). ``device``: ``"auto"`` (GPU when an adapter opens, else CPU),
+/// ``"gpu"`` or ``"cpu"``. The GIL is released while rendering.
+#[pyfunction]
+#[pyo3(signature = (transfer, lighting, *, camera=None, size=(640, 480), specular=0.0, backdrop="transparent", probe=None, mapping=None, ball=None, frame="default", supersample=2, device="auto"))]
+#[allow(clippy::too_many_arguments)]
+pub fn render<'py>(
+    py: Python<'py>,
+    transfer: &Transfer,
+    lighting: PyArrayLike2<'py, f64, AllowTypeChange>,
+    camera: Option<&str>,
+    size: (u32, u32),
+    specular: f32,
+    backdrop: &str,
+    probe: Option<PyArrayLike3<'py, f32, AllowTypeChange>>,
+    mapping: Option<&str>,
+    ball: Option<(f64, f64, f64)>,
+    frame: &str,
+    supersample: u32,
+    device: &str,
+) -> PyResult<Bound<'py, PyArray3<f32>>> {
+    let sh = sh_from_array(&lighting)?;
+    let backdrop = match backdrop {
+        "transparent" | "none" => Backdrop::Transparent,
+        "environment" | "env" => Backdrop::Environment,
+        other => return Err(config(format!("backdrop {other:?}: expected \"transparent\" or \"environment\""))),
+    };
+    let probe = probe.map(|p| image_from_array(&p, "probe")).transpose()?;
+    if probe.is_none() && (backdrop == Backdrop::Environment || specular != 0.0) {
+        return Err(config("backdrop=\"environment\" and specular > 0 need the probe image (probe=...)"));
+    }
+    if !(1..=8).contains(&supersample) {
+        return Err(config(format!("supersample must be 1 ..= 8, got {supersample}")));
+    }
+    let camera: CameraSpec = match camera {
+        Some(c) => c.parse().map_err(config)?,
+        None => CameraSpec::default(),
+    };
+    let frame = cv::frame(frame)?;
+    let spec = match &probe {
+        Some(p) => {
+            let cfg = probelight_lighting::LightingConfig { mapping: cv::mapping(mapping, ball)?, ..Default::default() };
+            Some(cfg.resolve_mapping(p.width, p.height).map_err(config)?)
+        }
+        None => None,
+    };
+    let settings = RenderSettings { width: size.0, height: size.1, supersample, specular, backdrop };
+    let ctx = match device {
+        "cpu" => None,
+        "auto" => py.detach(gpu),
+        "gpu" => Some(py.detach(gpu).ok_or_else(|| raise(ErrorClass::Render, "device=\"gpu\": no usable GPU adapter opens"))?),
+        other => return Err(config(format!("device {other:?}: expected auto, gpu or cpu"))),
+    };
+    let scene = &transfer.scene;
+    let image: RgbaImage = py
+        .detach(|| match ctx {
+            Some(ctx) => {
+                let mut r = Renderer::new(&ctx, scene, settings)?;
+                r.set_lighting(&sh);
+                if let (Some(p), Some(s)) = (&probe, &spec) {
+                    r.set_probe_frame(p, s, &frame)?;
+                }
+                let cam = r.camera(&camera);
+                r.render(&cam)
+            }
+            None => {
+                let mut r = CpuRenderer::new(scene, settings)?;
+                r.set_lighting(&sh);
+                if let (Some(p), Some(s)) = (&probe, &spec) {
+                    r.set_probe_frame(p, s, &frame)?;
+                }
+                let cam = r.camera(&camera);
+                Ok(r.render(&cam))
+            }
+        })
+        .map_err(|e: probelight_render::RenderError| raise(ErrorClass::Render, e))?;
+    let (w, h) = (image.width, image.height);
+    let flat: Vec<f32> = bytemuck::allocation::try_cast_vec(image.pixels).unwrap_or_else(|(_, v)| v.into_iter().flatten().collect());
+    Ok(Array3::from_shape_vec((h, w, 4), flat).expect("H × W × 4").into_pyarray(py))
+}
