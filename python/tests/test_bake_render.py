@@ -105,3 +105,29 @@ def test_bad_bake_inputs():
     with pytest.raises(probelight.ConfigError, match="probe"):
         t = probelight.bake(v, f, transfer="unshadowed", order=2)
         probelight.render(t, np.zeros((4, 3)), backdrop="environment")
+
+
+def test_a_bake_releases_the_gil():
+    # while a bake runs in another thread, this thread keeps running Python: with
+    # the GIL held it would not advance at all until the bake returned
+    import threading
+    import time
+
+    v, f = icosphere(3)
+    done = threading.Event()
+    ticks = 0
+
+    def work():
+        probelight.bake(v, f, samples=4096, order=4, ground_plane=True, ground_cells=32, threads=1)
+        done.set()
+
+    th = threading.Thread(target=work)
+    start = time.perf_counter()
+    th.start()
+    while not done.is_set():
+        ticks += 1
+        time.sleep(0.001)
+    th.join()
+    elapsed = time.perf_counter() - start
+    # ~1 tick per ms of the bake (sleep granularity and a loaded machine: allow 5×)
+    assert elapsed > 0.05 and ticks > elapsed * 1000 / 5, (ticks, elapsed)

@@ -109,3 +109,11 @@ def test_pattern_input_and_read_probe_report(sequence, tmp_path):
     (f,) = list(probelight.project_sequence(str(p), order=2))
     assert f.repaired == report
     np.testing.assert_array_equal(f.coefficients, probelight.project(img, order=2))
+
+
+def test_a_gap_in_a_pattern_warns_like_the_cli(sequence):
+    sequence[3].unlink()
+    pattern = str(sequence[0].parent / "sky_%03d.exr")
+    with pytest.warns(UserWarning, match="after the first gap"):
+        frames = list(probelight.project_sequence(pattern, order=2))
+    assert len(frames) == 3

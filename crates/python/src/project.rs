@@ -152,11 +152,17 @@ struct Run {
 }
 
 impl Run {
-    fn open(inputs: Vec<String>, fps: f64) -> PyResult<Run> {
+    fn open(py: Python<'_>, inputs: Vec<String>, fps: f64) -> PyResult<Run> {
         if inputs.is_empty() {
             return Err(config("no probe frames given"));
         }
         let source = FrameSource::open(SourceSpec::Inputs { inputs, raw: None, fps }).map_err(|e| raise(ErrorClass::Probe, e))?;
+        // the CLI's warning, as a Python warning
+        for (input, n) in source.skipped() {
+            let msg = std::ffi::CString::new(format!("{input}: {n} files after the first gap in the numbering are not read"))
+                .unwrap_or_else(|_| c"files after a gap in the numbering are not read".to_owned());
+            PyErr::warn(py, &py.get_type::<pyo3::exceptions::PyUserWarning>(), &msg, 1)?;
+        }
         Ok(Run { source, next_index: 0, buffered: None })
     }
 
@@ -295,7 +301,7 @@ impl Projector {
     fn sequence(&self, py: Python<'_>, inputs: Inputs) -> PyResult<Vec<SequenceFrame>> {
         self.reset()?;
         let mut state = self.state();
-        let mut run = Run::open(inputs.0, state.core.settings.fps)?;
+        let mut run = Run::open(py, inputs.0, state.core.settings.fps)?;
         let core = &mut state.core;
         let items = py.detach(|| {
             let mut items = Vec::new();
@@ -418,6 +424,7 @@ impl SequenceIter {
 #[pyo3(signature = (inputs, *, mapping=None, order=4, window="none", ball=None, frame="default", filter="none", fps=30.0, downsample=1, convention="probelight", kind="radiance"))]
 #[allow(clippy::too_many_arguments)]
 pub fn project_sequence(
+    py: Python<'_>,
     inputs: Inputs,
     mapping: Option<&str>,
     order: usize,
@@ -431,6 +438,6 @@ pub fn project_sequence(
     kind: &str,
 ) -> PyResult<SequenceIter> {
     let s = settings(mapping, order, window, ball, frame, filter, downsample, convention, kind, fps)?;
-    let run = Run::open(inputs.0, fps)?;
+    let run = Run::open(py, inputs.0, fps)?;
     Ok(SequenceIter { inner: Mutex::new((Core { settings: s, stage: None }, run)) })
 }
