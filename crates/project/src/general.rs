@@ -40,7 +40,7 @@
 //! Per vector of 8 or 16 pixels the basis is evaluated in registers
 //! (the recurrence of `lanes::basis`) and stored, with `Ω_p L_p` per channel, into
 //! a block buffer of [`TERMS`] vectors (on the stack, vector-major: 19 KB
-//! at order 4 with 16 lanes, within L1);
+//! at order 4 with AVX2's 8 lanes, 38 KB with AVX-512's 16, within L1);
 //! then the block is accumulated one group of coefficients at a time
 //! (6 coefficients × 3 channels = 18 accumulators in AVX-512's 32
 //! registers, 4 × 3 for 16-register ISAs), 3 FMAs per basis value loaded.
@@ -50,12 +50,12 @@
 //!
 //! # Accuracy
 //!
-//! Each f32 lane sums at most [`TERMS`] = 16 products
+//! Each f32 lane sums at most [`TERMS`] = 32 products
 //! `Y_lm(ω_p) · Ω_p L_p` (one block) before the lane is added into an f64
 //! accumulator. With `u = 2⁻²⁴`, the error of one coefficient is bounded by
-//! `(16 + ~10) u · Σ_p |L_p Y_lm(ω_p) Ω_p|` (16 additions, plus the
+//! `(32 + ~10) u · Σ_p |L_p Y_lm(ω_p) Ω_p|` (32 additions, plus the
 //! rounding of the stored direction and weight and ~`2l` roundings in the
-//! basis recurrence), i.e. `≤ 1.6·10⁻⁶` relative to `Σ_p |…|` in the worst
+//! basis recurrence), i.e. `≤ 2.5·10⁻⁶` relative to `Σ_p |…|` in the worst
 //! case; rounding errors of different pixels are independent, so the
 //! observed error is far smaller (`~10⁻⁸` of `L00` on a 2400×1200 frame,
 //! see the tests). A float32 running sum over the whole frame, by
@@ -77,7 +77,7 @@ const IOTA: [f32; 16] = [0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0,
 
 /// Products summed by one f32 lane before it is added into f64 (vectors
 /// per block).
-pub const TERMS: usize = 16;
+pub const TERMS: usize = 32;
 
 /// A run of consecutive valid pixels of one row.
 #[derive(Debug, Clone, Copy)]
