@@ -90,7 +90,13 @@ fn constant_exr(dir: &Path, name: &str, w: usize, h: usize, c: [f32; 3]) -> Path
 /// constant image gives L00 = 2√π·c to ~1e-6 (exact solid angles summing
 /// to 4π), but the midpoint rule leaves the zonal bands at about
 /// (Δθ)²/24 ≈ 2.5e-5 of L00 on a 256×128 lat-long (4e-4 measured at
-/// 64×32), which reach the shading with weights ≤ 1.
+/// 64×32), which reach the shading with weights ≤ 1. The binary renders on
+/// whatever adapter it finds: where that has no `Rgba32Float` target
+/// (llvmpipe through GL) the colour target is `Rgba16Float`, which adds one
+/// f16 ulp, `2⁻¹⁰` relative (llvmpipe truncates; `probelight_gpu::caps::
+/// unit_roundoff`, and the render crate's tests, which know the format).
+const F16_ULP: f32 = 1.0 / 1024.0;
+
 #[test]
 fn render_white_furnace_exr_and_png() {
     let d = tempfile::tempdir().unwrap();
@@ -109,7 +115,7 @@ fn render_white_furnace_exr_and_png() {
         let expect = if p[3] == 1.0 { [0, 1, 2].map(|k| rho[k] * c[k]) } else { c };
         covered += (p[3] == 1.0) as usize;
         for k in 0..3 {
-            assert!((p[k] - expect[k]).abs() <= 2e-4 * expect[k], "{p:?} vs {expect:?}");
+            assert!((p[k] - expect[k]).abs() <= (2e-4 + F16_ULP) * expect[k], "{p:?} vs {expect:?}");
         }
     }
     assert!(covered > 100, "the default camera frames the sphere ({covered} pixels)");
