@@ -37,7 +37,8 @@ pub fn image_from_array(a: &PyArrayLike3<'_, f32, AllowTypeChange>, what: &str) 
 /// An image as an `(H, W, 3)` float32 array (no copy).
 pub fn image_to_array(py: Python<'_>, img: HdrImage) -> Bound<'_, PyArray3<f32>> {
     let (w, h) = (img.width, img.height);
-    let flat: Vec<f32> = bytemuck::allocation::try_cast_vec(img.pixels.into_vec()).unwrap_or_else(|(_, v)| v.into_iter().flatten().collect());
+    let flat: Vec<f32> =
+        bytemuck::allocation::try_cast_vec(img.pixels.into_vec()).unwrap_or_else(|(_, v)| v.into_iter().flatten().collect());
     Array3::from_shape_vec((h, w, 3), flat).expect("an image holds width × height pixels").into_pyarray(py)
 }
 
