@@ -138,6 +138,7 @@ fn headless(a: &DemoArgs, demo: &DemoScene, dir: &std::path::Path, settings: Liv
         bail!("--frames must be at least 1");
     }
     let Size(w, h) = a.size;
+    crate::outputs::check(&crate::outputs::Inputs::new(), &[crate::outputs::Output::Dir(&a.output)])?;
     check_writable(&a.output).with_context(|| format!("output directory {}", a.output.display()))?;
     let scene = load(demo, a.transfer.into(), dir)?;
     let gpu = crate::gpu_choice::headless_gpu("rendering the demo", false);
@@ -160,14 +161,16 @@ fn headless(a: &DemoArgs, demo: &DemoScene, dir: &std::path::Path, settings: Liv
     bar.finish_and_clear();
     let ext = if a.exr { ".png and .exr" } else { ".png" };
     let dir = std::fs::canonicalize(&a.output).unwrap_or_else(|_| a.output.clone());
-    println!(
-        "wrote {} frames ({w}x{h}, {} transfer, rendered on the {}) to {}/frame_0000{ext} … frame_{:04}{ext} in {:.1} s",
-        summary.frames,
-        TransferKind::from(a.transfer).name(),
-        if p.renders_on_cpu() { "CPU" } else { "GPU" },
-        dir.display(),
-        summary.frames - 1,
-        t0.elapsed().as_secs_f64()
-    );
-    Ok(())
+    crate::util::print_stdout(
+        format!(
+            "wrote {} frames ({w}x{h}, {} transfer, rendered on the {}) to {}/frame_0000{ext} … frame_{:04}{ext} in {:.1} s\n",
+            summary.frames,
+            TransferKind::from(a.transfer).name(),
+            if p.renders_on_cpu() { "CPU" } else { "GPU" },
+            dir.display(),
+            summary.frames - 1,
+            t0.elapsed().as_secs_f64()
+        )
+        .as_bytes(),
+    )
 }

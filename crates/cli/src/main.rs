@@ -11,7 +11,9 @@ mod bake_cmd;
 mod convention_args;
 mod demo_cmd;
 mod demo_scene;
+mod errors;
 mod gpu_choice;
+mod outputs;
 mod probe_cmd;
 mod project_cmd;
 mod render_cmd;
@@ -67,8 +69,10 @@ fn main() -> std::process::ExitCode {
     };
     match result {
         Ok(()) => std::process::ExitCode::SUCCESS,
+        // the reader of stdout went away (`| head`): a quiet, successful end
+        Err(e) if errors::is_broken_pipe(&e) => std::process::ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("error: {e:#}");
+            eprintln!("error: {}", errors::one_line(&e));
             std::process::ExitCode::FAILURE
         }
     }

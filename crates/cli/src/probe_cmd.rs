@@ -100,6 +100,15 @@ fn synth(a: SynthArgs) -> Result<()> {
     let spec = a.map.spec(Some(MappingKind::Equirect))?.expect("default given");
     let mapping = spec.build(w, h, &a.map.frame).context("the synthetic probe's mapping")?;
     let params = SynthParams { frames: a.frames, fps: a.fps, ..SynthParams::default() };
+    let reference = PathBuf::from(pattern.format(0)).with_file_name("reference.json");
+    {
+        use crate::outputs::{check, Inputs, Output};
+        let mut outputs = vec![Output::Pattern(std::path::Path::new(&a.output))];
+        if a.reference_order.is_some() {
+            outputs.push(Output::FileInNewDir(&reference));
+        }
+        check(&Inputs::new(), &outputs)?;
+    }
     if let Some(dir) = std::path::Path::new(&pattern.format(0)).parent() {
         if !dir.as_os_str().is_empty() {
             std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
@@ -138,9 +147,8 @@ fn synth(a: SynthArgs) -> Result<()> {
             fps: a.fps,
             frames,
         };
-        let path = PathBuf::from(pattern.format(0)).with_file_name("reference.json");
-        crate::util::write_output(Some(&path), &file.to_bytes(Format::Json))?;
-        eprintln!("wrote reference coefficients to {}", path.display());
+        crate::util::write_output(Some(&reference), &file.to_bytes(Format::Json))?;
+        eprintln!("wrote reference coefficients to {}", reference.display());
     }
     if !a.quiet {
         eprintln!("wrote {} {} frames {}x{} to {}", a.frames, spec.kind, w, h, a.output);
@@ -159,16 +167,17 @@ fn info(a: InfoArgs) -> Result<()> {
                 "info": info,
             }));
         } else {
-            print!("{}", info_text(f, &info));
+            crate::util::print_stdout(info_text(f, &info).as_bytes())?;
         }
     }
     if a.json {
-        println!("{}", serde_json::to_string_pretty(&all)?);
+        crate::util::print_stdout(format!("{}\n", serde_json::to_string_pretty(&all)?).as_bytes())?;
     }
     Ok(())
 }
 
 fn reconstruct(a: ReconstructArgs) -> Result<()> {
+    crate::outputs::check(&crate::outputs::Inputs::new().files([&a.coeffs]), &[crate::outputs::Output::File(&a.output)])?;
     let mut file = CoeffsFile::read(&a.coeffs)?;
     let path = a.coeffs.display();
     if Format::from_path(&a.coeffs)?.records_convention() {

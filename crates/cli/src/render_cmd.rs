@@ -101,6 +101,11 @@ pub fn render(a: RenderArgs) -> anyhow::Result<()> {
         None => CameraSpec::default(),
     };
     let tone: ToneCurve = a.tonemap.parse()?;
+    {
+        use crate::outputs::{check, Inputs, Output};
+        let inputs = Inputs::new().files([&a.scene]).files(&a.plate).probe_inputs(&a.probe.probe);
+        check(&inputs, &[Output::Pattern(&a.output)])?;
+    }
 
     let scene = PrtScene::read(&a.scene).with_context(|| format!("reading scene {}", a.scene.display()))?;
     let lighting = a.lighting.config(scene.transfer.order, None)?;
