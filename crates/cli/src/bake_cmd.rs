@@ -199,14 +199,17 @@ fn parse_albedo(s: &str) -> anyhow::Result<[f32; 3]> {
 
 /// Runs `probelight bake`: one scene, or each scene of a `--batch` list (of a `--shard`).
 pub fn bake(a: BakeArgs) -> anyhow::Result<()> {
-    let interrupted = Arc::new(std::sync::atomic::AtomicBool::new(false));
-    {
-        let flag = interrupted.clone();
-        // a second Ctrl-C while we wind down falls through to the default (exit)
-        let _ = ctrlc::set_handler(move || flag.store(true, Ordering::Relaxed));
-    }
-    let Some(list) = &a.batch else { return bake_scene(&a, &a.meshes, &a.output, &interrupted) };
+    let interrupted = crate::util::interrupt_flag();
+    use crate::outputs::{check, Inputs, Output};
+    let Some(list) = &a.batch else {
+        check(&Inputs::new().files(&a.meshes), &[Output::File(&a.output)])?;
+        return bake_scene(&a, &a.meshes, &a.output, &interrupted);
+    };
     let scenes = read_batch(list, &a.output)?;
+    let inputs = Inputs::new().files([list]).files(scenes.iter().flat_map(|s| &s.meshes));
+    let outputs: Vec<Output> =
+        std::iter::once(Output::Dir(&a.output)).chain(scenes.iter().map(|s| Output::FileInNewDir(&s.output))).collect();
+    check(&inputs, &outputs)?;
     let mine = match a.shard {
         Some(s) => {
             anyhow::ensure!(scenes.len() >= s.count, "--shard {s}: the batch has only {} scenes", scenes.len());
@@ -306,8 +309,12 @@ fn bake_scene(
             let rays = progress.rays_cast.load(Ordering::Relaxed) as f64;
             bar.set_prefix(format!("{:.2} Mrays/s", rays / t2.elapsed().as_secs_f64() / 1e6));
         }
-        job.join().expect("bake thread panicked")
+        job.join()
     });
+    let result = result.map_err(|panic| {
+        let what = panic.downcast_ref::<&str>().map(|s| s.to_string()).or_else(|| panic.downcast_ref::<String>().cloned());
+        anyhow::anyhow!("the bake failed: {} (a bug in probelight: please report it)", what.as_deref().unwrap_or("a worker panicked"))
+    })?;
     bar.finish_and_clear();
     let t_bake = t2.elapsed();
     let transfer = match result {
@@ -363,6 +370,7 @@ fn bake_scene(
 
 /// Runs `probelight export`.
 pub fn export(a: ExportArgs) -> anyhow::Result<()> {
+    crate::outputs::check(&crate::outputs::Inputs::new().files([&a.input]), &[crate::outputs::Output::File(&a.output)])?;
     let format = export_format(&a.output, a.format)?;
     let scene = PrtScene::read(&a.input).with_context(|| format!("reading \"{}\"", a.input.display()))?;
     let bytes = format.bytes(&scene);
@@ -400,8 +408,7 @@ pub fn prt(c: PrtCommand) -> anyhow::Result<()> {
     match c {
         PrtCommand::Info { file } => {
             let s = PrtScene::read(&file).with_context(|| format!("reading \"{}\"", file.display()))?;
-            print!("{}", info(&file, &s));
-            Ok(())
+            crate::util::print_stdout(info(&file, &s).as_bytes())
         }
     }
 }

@@ -51,6 +51,24 @@ pub fn progress_bar(len: Option<usize>, quiet: bool, what: &str) -> ProgressBar 
     bar
 }
 
+/// A flag set by Ctrl-C (SIGINT), for commands that stop cleanly: a bake
+/// cancels its workers, a projection stops after the frame in hand; either
+/// then writes nothing to a final path (the temporary file of
+/// `write_atomic` is removed) and exits with an error saying so. Installed
+/// once per process (the first call); later calls share the flag.
+pub fn interrupt_flag() -> std::sync::Arc<std::sync::atomic::AtomicBool> {
+    use std::sync::atomic::{AtomicBool, Ordering};
+    use std::sync::{Arc, OnceLock};
+    static FLAG: OnceLock<Arc<AtomicBool>> = OnceLock::new();
+    FLAG.get_or_init(|| {
+        let flag = Arc::new(AtomicBool::new(false));
+        let f = flag.clone();
+        let _ = ctrlc::set_handler(move || f.store(true, Ordering::Relaxed));
+        flag
+    })
+    .clone()
+}
+
 /// Sizes the global rayon pool (once per process).
 pub fn set_threads(threads: Option<usize>) -> Result<()> {
     if let Some(t) = threads {
@@ -65,11 +83,18 @@ pub fn write_output(path: Option<&Path>, bytes: &[u8]) -> Result<()> {
     match path {
         Some(p) => probelight_probe::io::write_atomic(p, |w| w.write_all(bytes).map_err(|e| probelight_probe::ProbeError::io(p, e)))
             .with_context(|| format!("writing {}", p.display())),
-        None => {
-            let mut out = std::io::stdout().lock();
-            out.write_all(bytes).and_then(|_| out.flush()).context("writing to stdout")
-        }
+        None => print_stdout(bytes),
     }
+}
+
+/// Writes `bytes` to standard output and flushes it. Errors are returned,
+/// never a panic (as `print!` does): a closed pipe is `EPIPE`, which `main`
+/// ends quietly with status 0 ([`crate::errors::is_broken_pipe`]); a full
+/// device (`> /dev/full`) is an error "writing to stdout: No space left on
+/// device".
+pub fn print_stdout(bytes: &[u8]) -> Result<()> {
+    let mut out = std::io::stdout().lock();
+    out.write_all(bytes).and_then(|_| out.flush()).context("writing to stdout")
 }
 
 /// A mirror-ball / angular-map circle on the command line: `CX,CY,R` in pixels.
