@@ -1,6 +1,7 @@
 //! `probelight project`: SH lighting coefficients of every frame of a probe
 //! sequence (or of the built-in synthetic sequence when no input is given).
 
+use std::io::Write;
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -33,9 +34,20 @@ pub struct ProjectArgs {
     pub threads: Option<usize>,
     #[command(flatten)]
     pub conv: ConventionArgs,
-    /// Output file (.json, .csv or .npy). Default: JSON on stdout.
+    /// Output file (.json, .csv or .npy). Default: stdout, in --format.
+    /// JSON and CSV are written frame by frame as they are projected
+    /// (flushed per frame on stdout or a FIFO, so an endless stream such as
+    /// ffmpeg's raw output can be followed live; a file appears, complete,
+    /// when the stream ends); .npy records the frame count in its header
+    /// and is written at the end (finite input only), as are the offline
+    /// Gaussian filter and --shard.
     #[arg(long, short = 'o')]
     pub output: Option<PathBuf>,
+    /// Format on stdout: json (default), csv (one row per frame: the
+    /// format to follow a live stream) or npy. With -o, the extension
+    /// decides and a disagreeing --format is refused.
+    #[arg(long, value_enum)]
+    pub format: Option<FormatArg>,
     /// No progress bar or summary.
     #[arg(long, short = 'q')]
     pub quiet: bool,
@@ -50,6 +62,37 @@ pub struct ProjectArgs {
     /// --skip-threshold.
     #[arg(long, value_name = "I/N")]
     pub shard: Option<Shard>,
+}
+
+/// Coefficient formats on the command line (`--format`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum FormatArg {
+    /// One JSON document (frames one per line).
+    Json,
+    /// A header row, then one row per frame.
+    Csv,
+    /// NumPy float32 (frames, n², 3).
+    Npy,
+}
+
+impl FormatArg {
+    fn name(self) -> &'static str {
+        match self {
+            FormatArg::Json => "json",
+            FormatArg::Csv => "csv",
+            FormatArg::Npy => "npy",
+        }
+    }
+}
+
+impl From<FormatArg> for Format {
+    fn from(f: FormatArg) -> Self {
+        match f {
+            FormatArg::Json => Format::Json,
+            FormatArg::Csv => Format::Csv,
+            FormatArg::Npy => Format::Npy,
+        }
+    }
 }
 
 /// The frames a shard reads and the ones it writes.
@@ -93,20 +136,29 @@ impl ShardPlan {
     }
 }
 
+/// Where the coefficients go and in which format: `-o`'s extension, or
+/// `--format` on stdout.
+fn output_format(args: &ProjectArgs) -> Result<Format> {
+    let Some(p) = &args.output else { return Ok(args.format.map_or(Format::Json, Format::from)) };
+    let format = Format::from_path(p)?;
+    if let Some(given) = args.format.filter(|g| Format::from(*g) != format) {
+        anyhow::bail!("--format {} does not match the output \"{}\": drop --format or change the extension", given.name(), p.display());
+    }
+    Ok(format)
+}
+
 pub fn run(mut args: ProjectArgs) -> Result<()> {
     set_threads(args.threads)?;
     args.probe.probe.splice(0..0, std::mem::take(&mut args.inputs));
-    let format = match &args.output {
-        Some(p) => Format::from_path(p)?,
-        None => Format::Json,
-    };
+    let format = output_format(&args)?;
+    if let Some(out) = &args.output {
+        use crate::outputs::{check, Inputs, Output};
+        check(&Inputs::new().probe_inputs(&args.probe.probe), &[Output::File(out)])?;
+    }
     let fps = args.probe.fps;
     let synth = args.probe.synthetic();
     let config = args.lighting.config(4, synth.then_some(MappingKind::Equirect))?;
-    let mut source = crate::source::open(&args.probe, config.mapping, &config.frame, (512, 256), 120)?;
-    // the synthetic sequence's analytic coefficients, for the summary
-    let synth_params =
-        synth.then(|| probelight_probe::synth::SynthParams { frames: args.probe.synth_frames.unwrap_or(120), fps, ..Default::default() });
+    let source = crate::source::open(&args.probe, config.mapping, &config.frame, (512, 256), 120)?;
     // `auto` projects on the CPU here: opening an adapter costs ~0.2 s per
     // run, and an offline sequence is bound by decoding, not projection
     let gpu = match args.lighting.projection {
@@ -123,97 +175,102 @@ pub fn run(mut args: ProjectArgs) -> Result<()> {
         None => None,
     };
     let (w, h) = source.size();
-    let mut stage = LightingStage::new(config.clone(), (w, h), gpu).with_context(|| format!("probe {}", source.description()))?;
-
-    let bar = progress_bar(plan.as_ref().map_or(source.len(), |p| Some(p.read.len())), args.quiet, "projecting");
+    let stage = LightingStage::new(config.clone(), (w, h), gpu).with_context(|| format!("probe {}", source.description()))?;
+    // the synthetic sequence's analytic coefficients, for the summary
+    let synth_params =
+        synth.then(|| probelight_probe::synth::SynthParams { frames: args.probe.synth_frames.unwrap_or(120), fps, ..Default::default() });
+    let mut run = Projection {
+        source,
+        stage,
+        synth_params,
+        config: config.clone(),
+        fps,
+        stats: Stats::default(),
+        interrupted: crate::util::interrupt_flag(),
+    };
+    let bar = progress_bar(plan.as_ref().map_or(run.source.len(), |p| Some(p.read.len())), args.quiet, "projecting");
     let started = Instant::now();
-    let mut frames: Vec<FrameCoeffs> = Vec::new();
-    let mut repaired = RepairCounts::default();
-    let mut reused = 0usize;
-    let mut synth_error: f64 = 0.0;
-    let check_synth = matches!(config.window, Window::None) && matches!(config.filter, FilterSpec::None) && config.downsample == 1;
-    let first = plan.as_ref().map_or(0, |p| p.read.start);
-    loop {
-        // a shard reads its frames (warm-up included) by index; a whole run in order
-        let f = match &plan {
-            Some(p) if first + frames.len() >= p.read.end => None,
-            Some(_) => Some(source.fetch(first + frames.len(), false)),
-            None => source.next_frame(),
-        };
-        let Some(f) = f else { break };
-        let f = f.map_err(anyhow::Error::new)?;
-        let index = first + frames.len();
-        let t = index as f64 / fps;
-        let out = stage.process(&f.image, t).with_context(|| format!("projecting frame {index} ({})", f.name))?;
-        let counts = RepairCounts { nan: f.stats.nan, inf: f.stats.inf, negative: f.stats.negative };
-        repaired.nan += counts.nan;
-        repaired.inf += counts.inf;
-        repaired.negative += counts.negative;
-        reused += out.reused as usize;
-        if let (Some(params), true) = (&synth_params, check_synth) {
-            let reference = params.reference_coefficients(config.order, params.frame_time(f.index));
-            let l00 = reference.coeffs()[0].iter().cloned().fold(0.0f64, f64::max);
-            for (a, b) in out.lighting.coeffs().iter().zip(reference.coeffs()) {
-                for c in 0..3 {
-                    synth_error = synth_error.max((a[c] - b[c]).abs() / l00);
-                }
-            }
-        }
-        frames.push(FrameCoeffs {
-            index,
-            source: f.name.clone(),
-            time: t,
-            coefficients: out.lighting.into_vec(),
-            repaired: counts,
-            reused: out.reused,
-        });
-        bar.inc(1);
-        // decode the next frames into this memory (no fresh pages per frame)
-        source.recycle(f);
-    }
-    bar.finish_and_clear();
-    anyhow::ensure!(!frames.is_empty(), "the probe sequence holds no frames");
-
-    if !config.filter.is_streaming() {
-        let times: Vec<f64> = frames.iter().map(|f| f.time).collect();
-        let data: Vec<Vec<[f64; 3]>> = frames.iter().map(|f| f.coefficients.clone()).collect();
-        let out = probelight_temporal::filter_offline(&config.filter, &times, &data)?;
-        for (f, c) in frames.iter_mut().zip(out) {
-            f.coefficients = c;
-        }
-    }
-    if let Some(p) = &plan {
-        // drop the warm-up frames: they belong to the neighbouring parts
-        frames.retain(|f| p.write.contains(&f.index));
-    }
-    let elapsed = started.elapsed().as_secs_f64();
-    let n = frames.len();
-    let mut file = CoeffsFile {
+    let mut meta = CoeffsFile {
         order: config.order,
         convention: Default::default(),
         kind: Default::default(),
-        mapping: stage.mapping().kind.to_string(),
+        mapping: String::new(),
         window: window_name(&config.window),
         filter: filter_name(&config.filter),
         fps,
-        frames,
+        frames: Vec::new(),
     };
-    args.conv.apply(&mut file, format, args.quiet)?;
-    let bytes = match &plan {
-        Some(p) => file.part_bytes(format, p.write.start, p.total),
-        None => file.to_bytes(format),
+
+    // streamed: each frame written (and flushed) as it is projected, nothing kept
+    let streamed = plan.is_none() && config.filter.is_streaming() && format != Format::Npy;
+    let n = if streamed {
+        let mut sink = |out: &mut dyn Write| -> Result<usize> {
+            let mut n = 0;
+            run.frames(None, &mut |frame, mapping| {
+                if n == 0 {
+                    meta.mapping = mapping.to_string();
+                }
+                let mut one = CoeffsFile { frames: vec![frame], ..meta.clone() };
+                // the notes about the convention once, with the first frame
+                args.conv.apply(&mut one, format, args.quiet || n > 0)?;
+                out.write_all(&one.part_bytes(format, n, usize::MAX)).and_then(|_| out.flush()).map_err(write_error)?;
+                n += 1;
+                bar.inc(1);
+                Ok(())
+            })?;
+            anyhow::ensure!(n > 0, "the probe sequence holds no frames");
+            out.write_all(CoeffsFile::stream_tail(format)).and_then(|_| out.flush()).map_err(write_error)?;
+            Ok(n)
+        };
+        let n = match &args.output {
+            None => sink(&mut std::io::stdout().lock()),
+            Some(p) => stream_to_file(p, &mut sink),
+        }?;
+        args.conv.apply(&mut meta, format, true)?;
+        n
+    } else {
+        let mut frames: Vec<FrameCoeffs> = Vec::new();
+        run.frames(plan.as_ref(), &mut |frame, mapping| {
+            meta.mapping = mapping.to_string();
+            frames.push(frame);
+            bar.inc(1);
+            Ok(())
+        })?;
+        anyhow::ensure!(!frames.is_empty(), "the probe sequence holds no frames");
+        if !config.filter.is_streaming() {
+            let times: Vec<f64> = frames.iter().map(|f| f.time).collect();
+            let data: Vec<Vec<[f64; 3]>> = frames.iter().map(|f| f.coefficients.clone()).collect();
+            let out = probelight_temporal::filter_offline(&config.filter, &times, &data)?;
+            for (f, c) in frames.iter_mut().zip(out) {
+                f.coefficients = c;
+            }
+        }
+        if let Some(p) = &plan {
+            // drop the warm-up frames: they belong to the neighbouring parts
+            frames.retain(|f| p.write.contains(&f.index));
+        }
+        meta.frames = frames;
+        args.conv.apply(&mut meta, format, args.quiet)?;
+        let bytes = match &plan {
+            Some(p) => meta.part_bytes(format, p.write.start, p.total),
+            None => meta.to_bytes(format),
+        };
+        write_output(args.output.as_deref(), &bytes)?;
+        meta.frames.len()
     };
-    write_output(args.output.as_deref(), &bytes)?;
+    bar.finish_and_clear();
+    let elapsed = started.elapsed().as_secs_f64();
 
     if !args.quiet {
+        let Stats { repaired, reused, synth_error } = run.stats;
         eprintln!(
             "probelight project: {n} frames in {elapsed:.2} s ({:.1} frames/s), order {} ({} coefficients), mapping {}, window {}, filter {}",
             n as f64 / elapsed,
             config.order,
             config.order * config.order,
-            file.mapping,
-            file.window,
-            file.filter
+            meta.mapping,
+            meta.window,
+            meta.filter
         );
         eprintln!(
             "  repaired samples (channel values): {} NaN, {} Inf, {} negative; re-projection skipped on {reused} frames",
@@ -233,6 +290,116 @@ pub fn run(mut args: ProjectArgs) -> Result<()> {
         }
     }
     Ok(())
+}
+
+/// An error writing the streamed output (kept as the `io::Error`, so that
+/// a closed pipe ends the run quietly: [`crate::errors::is_broken_pipe`]).
+fn write_error(e: std::io::Error) -> anyhow::Error {
+    anyhow::Error::new(e).context("writing the coefficients")
+}
+
+/// Streams into `path`: into a temporary file renamed over `path` when the
+/// stream ends (the one [`write_atomic`](probelight_probe::io::write_atomic):
+/// an interrupted run leaves `path` as it was), or straight into it when it
+/// exists and is not a regular file (a FIFO another program reads live).
+fn stream_to_file(path: &std::path::Path, sink: &mut dyn FnMut(&mut dyn Write) -> Result<usize>) -> Result<usize> {
+    if std::fs::metadata(path).is_ok_and(|m| !m.is_file()) {
+        let mut f = std::fs::OpenOptions::new().write(true).open(path).with_context(|| format!("opening \"{}\"", path.display()))?;
+        return sink(&mut f).with_context(|| format!("\"{}\"", path.display()));
+    }
+    let mut failure = None;
+    let mut n = 0;
+    let written = probelight_probe::io::write_atomic(path, |w| match sink(w) {
+        Ok(k) => {
+            n = k;
+            Ok(())
+        }
+        Err(e) => {
+            failure = Some(e);
+            Err(probelight_probe::ProbeError::Write { path: path.to_path_buf(), reason: "not written".into() })
+        }
+    });
+    if let Some(e) = failure {
+        return Err(e.context(format!("\"{}\" not written", path.display())));
+    }
+    written.with_context(|| format!("writing {}", path.display()))?;
+    Ok(n)
+}
+
+/// What the summary reports.
+#[derive(Default)]
+struct Stats {
+    repaired: RepairCounts,
+    reused: usize,
+    /// Largest |L_lm − reference| / L00 of the synthetic sequence.
+    synth_error: f64,
+}
+
+/// The frames of one `project` run, through the one lighting stage.
+struct Projection {
+    source: probelight_probe::source::FrameSource,
+    stage: LightingStage,
+    synth_params: Option<probelight_probe::synth::SynthParams>,
+    config: probelight_lighting::LightingConfig,
+    fps: f64,
+    stats: Stats,
+    /// Ctrl-C: stop after the frame in hand ([`crate::util::interrupt_flag`]).
+    interrupted: std::sync::Arc<std::sync::atomic::AtomicBool>,
+}
+
+impl Projection {
+    /// Projects every frame (a shard's frames, warm-up included, with
+    /// `plan`), in order, handing each to `each` with the mapping's name.
+    fn frames(&mut self, plan: Option<&ShardPlan>, each: &mut dyn FnMut(FrameCoeffs, &str) -> Result<()>) -> Result<()> {
+        let config = &self.config;
+        let check_synth = matches!(config.window, Window::None) && matches!(config.filter, FilterSpec::None) && config.downsample == 1;
+        let first = plan.map_or(0, |p| p.read.start);
+        let mut done = 0;
+        loop {
+            // a shard reads its frames (warm-up included) by index; a whole run in order
+            let f = match plan {
+                Some(p) if first + done >= p.read.end => None,
+                Some(_) => Some(self.source.fetch(first + done, false)),
+                None => self.source.next_frame(),
+            };
+            let Some(f) = f else { break };
+            if self.interrupted.load(std::sync::atomic::Ordering::Relaxed) {
+                anyhow::bail!("interrupted after {done} frames");
+            }
+            let f = f.map_err(anyhow::Error::new)?;
+            let index = first + done;
+            let t = index as f64 / self.fps;
+            let out = self.stage.process(&f.image, t).with_context(|| format!("projecting frame {index} ({})", f.name))?;
+            let counts = RepairCounts { nan: f.stats.nan, inf: f.stats.inf, negative: f.stats.negative };
+            let stats = &mut self.stats;
+            stats.repaired.nan += counts.nan;
+            stats.repaired.inf += counts.inf;
+            stats.repaired.negative += counts.negative;
+            stats.reused += out.reused as usize;
+            if let (Some(params), true) = (&self.synth_params, check_synth) {
+                let reference = params.reference_coefficients(config.order, params.frame_time(f.index));
+                let l00 = reference.coeffs()[0].iter().cloned().fold(0.0f64, f64::max);
+                for (a, b) in out.lighting.coeffs().iter().zip(reference.coeffs()) {
+                    for c in 0..3 {
+                        stats.synth_error = stats.synth_error.max((a[c] - b[c]).abs() / l00);
+                    }
+                }
+            }
+            let frame = FrameCoeffs {
+                index,
+                source: f.name.clone(),
+                time: t,
+                coefficients: out.lighting.into_vec(),
+                repaired: counts,
+                reused: out.reused,
+            };
+            done += 1;
+            // decode the next frames into this memory (no fresh pages per frame)
+            self.source.recycle(f);
+            each(frame, &self.stage.mapping().kind.to_string())?;
+        }
+        Ok(())
+    }
 }
 
 pub fn window_name(w: &Window) -> String {

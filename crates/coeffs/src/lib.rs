@@ -358,6 +358,19 @@ impl CoeffsFile {
         }
     }
 
+    /// What follows the last frame's [`part_bytes`](Self::part_bytes) when
+    /// the number of frames was not known while they were written (a
+    /// stream): the JSON trailer, nothing for CSV. Parts of consecutive
+    /// frames from 0, each written with `total = usize::MAX`, then this,
+    /// are [`to_bytes`](Self::to_bytes) of the whole file byte for byte
+    /// (npy needs the count in its header: not streamable).
+    pub fn stream_tail(format: Format) -> &'static [u8] {
+        match format {
+            Format::Json => JSON_TAIL.as_bytes(),
+            Format::Csv | Format::Npy => b"",
+        }
+    }
+
     fn from_json(bytes: &[u8]) -> Result<Self, CoeffsError> {
         let j: JsonFile = serde_json::from_slice(bytes).map_err(|e| CoeffsError::Json(e.to_string()))?;
         // files written before the convention names hold the long description
@@ -674,6 +687,20 @@ mod tests {
                     assert!(cat == expected, "{format:?} cut at {cut1}, {cut2}:\n{}", String::from_utf8_lossy(&cat));
                 }
             }
+        }
+    }
+
+    #[test]
+    fn frames_streamed_one_by_one_are_the_whole_file() {
+        let whole = sample(3, Convention::ThreeJs, Kind::Radiance);
+        for format in [Format::Json, Format::Csv] {
+            let mut cat = Vec::new();
+            for (i, f) in whole.frames.iter().enumerate() {
+                let one = CoeffsFile { frames: vec![f.clone()], ..whole.clone() };
+                cat.extend(one.part_bytes(format, i, usize::MAX));
+            }
+            cat.extend(CoeffsFile::stream_tail(format));
+            assert!(cat == whole.to_bytes(format), "{format:?}:\n{}", String::from_utf8_lossy(&cat));
         }
     }
 
