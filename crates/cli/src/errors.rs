@@ -29,7 +29,9 @@ pub fn one_line(e: &anyhow::Error) -> String {
         // `"x.prt": cause` below `writing "x.prt"`: the path once
         while let Some((head, rest)) = shown.split_once(": ") {
             let bare = head.trim_matches('"');
-            if !bare.is_empty() && line.contains(bare) {
+            // or `frame pattern "x": cause` below `output pattern "x"`: the quoted name is known
+            let quoted = head.split('"').nth(1).filter(|q| !q.is_empty() && head.matches('"').count() == 2);
+            if (!bare.is_empty() && line.contains(bare)) || quoted.is_some_and(|q| line.contains(&format!("\"{q}\""))) {
                 shown = rest;
             } else {
                 break;
@@ -98,6 +100,8 @@ mod tests {
         assert_eq!(one_line(&e), "writing \"x.prt\": No such file or directory");
         let e = anyhow::anyhow!("out of memory").context("out of memory");
         assert_eq!(one_line(&e), "out of memory");
+        let e = anyhow::anyhow!("frame pattern \"f.exr\": no %d conversion").context("output pattern \"f.exr\"");
+        assert_eq!(one_line(&e), "output pattern \"f.exr\": no %d conversion");
         let e = anyhow::anyhow!("bad magic").context("reading \"a b.prt\"");
         assert_eq!(one_line(&e), "reading \"a b.prt\": bad magic");
     }
