@@ -12,6 +12,8 @@ use obvhs::{
     BvhBuildParams,
 };
 
+use probelight_sh::linalg::{dot, sub};
+
 use super::{Hit, RayCaster};
 
 /// The obvhs backend (see the [module docs](super)).
@@ -41,18 +43,26 @@ impl ObvhsCaster {
     }
 
     /// Barycentrics `(u, v)` of the point `q` in triangle `tri` (Embree
-    /// convention), by the normal equations of `q − p0 = u·e1 + v·e2`.
+    /// convention), by the normal equations of `q − p0 = u·e1 + v·e2`,
+    /// clamped into the triangle.
+    ///
+    /// In `f64`: the products of squared edge lengths overflow `f32` for
+    /// edges past ~4·10⁹ (a triangle of a scene spanning 10¹² units made
+    /// `a·c − b²` = `inf − inf` = NaN, and `clamp` panic on the NaN bound).
+    /// A degenerate or non-finite system gives `(0, 0)` (the first vertex).
     fn barycentrics(tri: &Triangle, q: Vec3A) -> (f32, f32) {
-        let (e1, e2, w) = (tri.v1 - tri.v0, tri.v2 - tri.v0, q - tri.v0);
-        let (a, b, c) = (e1.dot(e1), e1.dot(e2), e2.dot(e2));
-        let (d, e) = (w.dot(e1), w.dot(e2));
+        let f = |v: Vec3A| [v.x as f64, v.y as f64, v.z as f64];
+        let (p0, q) = (f(tri.v0), f(q));
+        let (e1, e2, w) = (sub(f(tri.v1), p0), sub(f(tri.v2), p0), sub(q, p0));
+        let (a, b, c) = (dot(e1, e1), dot(e1, e2), dot(e2, e2));
+        let (d, e) = (dot(w, e1), dot(w, e2));
         let den = a * c - b * b;
-        if den == 0.0 {
+        let (u, v) = ((c * d - b * e) / den, (a * e - b * d) / den);
+        if !(den != 0.0 && u.is_finite() && v.is_finite()) {
             return (0.0, 0.0);
         }
-        let u = ((c * d - b * e) / den).clamp(0.0, 1.0);
-        let v = ((a * e - b * d) / den).clamp(0.0, 1.0 - u);
-        (u, v)
+        let u = u.clamp(0.0, 1.0);
+        (u as f32, v.clamp(0.0, 1.0 - u) as f32)
     }
 }
 
@@ -80,5 +90,26 @@ impl RayCaster for ObvhsCaster {
                 Hit { triangle: self.original[id], t: hit.t, u, v }
             });
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The barycentrics of points of a huge triangle (edges 3·10¹², whose
+    /// squared-length products overflow `f32`) against the exact values;
+    /// a degenerate triangle gives the first vertex.
+    #[test]
+    fn barycentrics_of_huge_and_degenerate_triangles() {
+        let s = 3e12f32;
+        let tri = Triangle { v0: Vec3A::new(-s, 0.0, -s), v1: Vec3A::new(s, 0.0, -s), v2: Vec3A::new(-s, 0.0, s) };
+        for (u, v) in [(0.25f32, 0.5f32), (0.0, 0.0), (0.1, 0.9), (0.6, 0.3)] {
+            let q = tri.v0 + (tri.v1 - tri.v0) * u + (tri.v2 - tri.v0) * v;
+            let (bu, bv) = ObvhsCaster::barycentrics(&tri, q);
+            assert!((bu - u).abs() < 1e-6 && (bv - v).abs() < 1e-6, "({u}, {v}) -> ({bu}, {bv})");
+        }
+        let flat = Triangle { v0: Vec3A::ZERO, v1: Vec3A::X, v2: Vec3A::X * 2.0 };
+        assert_eq!(ObvhsCaster::barycentrics(&flat, Vec3A::X), (0.0, 0.0));
     }
 }
