@@ -13,8 +13,8 @@ use crate::args::Shard;
 use probelight_transfer::export::{ExportFormat, GltfContainer};
 use probelight_transfer::prt::write_atomic;
 use probelight_transfer::{
-    bake::MAX_TRANSFER_ORDER, Backend, BakeError, BakeOptions, GroundPlane, Mesh, MeshLimits, Progress, PrtScene, SamplePattern, Scene,
-    TransferKind,
+    bake::MAX_TRANSFER_ORDER, Backend, BakeError, BakeLimits, BakeOptions, GroundPlane, Mesh, MeshLimits, Progress, PrtScene,
+    SamplePattern, Scene, TransferKind,
 };
 
 /// Transfer kind on the command line.
@@ -98,6 +98,20 @@ pub struct BakeArgs {
     /// Ray-casting backend (default: embree when the Embree 3 library loads, else obvhs).
     #[arg(long, value_enum)]
     pub backend: Option<BackendArg>,
+    /// Most vertices of one mesh file (larger files are refused before they are read).
+    #[arg(long, value_name = "N", default_value_t = MeshLimits::default().max_vertices)]
+    pub max_vertices: usize,
+    /// Most triangles of one mesh file.
+    #[arg(long, value_name = "N", default_value_t = MeshLimits::default().max_triangles)]
+    pub max_triangles: usize,
+    /// Most samples × vertices of a shadowed or interreflected bake (its time: about half of
+    /// them are cast as rays in each pass).
+    #[arg(long, value_name = "N", default_value_t = BakeLimits::default().max_sample_vertices)]
+    pub max_sample_vertices: u64,
+    /// Most estimated working memory of the bake, in GiB (transfer arrays, sample table, and
+    /// the hits kept for interreflection: 8 bytes × samples × vertices).
+    #[arg(long, value_name = "GIB", default_value_t = BakeLimits::default().max_memory_bytes >> 30)]
+    pub max_bake_memory: u64,
     /// No progress bar or summary.
     #[arg(long, short)]
     pub quiet: bool,
@@ -259,13 +273,20 @@ fn bake_scene(
         },
         seed: a.seed,
         bounces: a.bounces.unwrap_or(2),
+        limits: BakeLimits {
+            max_sample_vertices: a.max_sample_vertices,
+            max_memory_bytes: a.max_bake_memory.saturating_mul(1 << 30),
+            ..BakeLimits::default()
+        },
         ..BakeOptions::default()
     };
+    let mesh_limits = MeshLimits { max_vertices: a.max_vertices, max_triangles: a.max_triangles, ..MeshLimits::default() };
+    let names = meshes.iter().map(|p| format!("\"{}\"", p.display())).collect::<Vec<_>>().join(", ");
 
     let t0 = Instant::now();
     let mut loaded = Vec::with_capacity(meshes.len());
     for path in meshes {
-        let (mesh, report) = Mesh::load_report(path, &MeshLimits::default())?;
+        let (mesh, report) = Mesh::load_report(path, &mesh_limits)?;
         if report.dropped_triangles > 0 && !a.quiet {
             eprintln!("{}: dropped {} degenerate triangles (a corner repeated)", path.display(), report.dropped_triangles);
         }
@@ -277,7 +298,11 @@ fn bake_scene(
 
     let pool = rayon::ThreadPoolBuilder::new().num_threads(a.threads.unwrap_or(0)).build().context("creating the worker threads")?;
     let t1 = Instant::now();
-    let caster = if kind.needs_rays() { Some(pool.install(|| backend.build(&scene.positions, &scene.triangles))?) } else { None };
+    probelight_transfer::bake::preflight(&scene, &opts).with_context(|| format!("baking {names}"))?;
+    let caster = match kind.needs_rays() {
+        true => Some(pool.install(|| backend.build(&scene.positions, &scene.triangles)).with_context(|| format!("baking {names}"))?),
+        false => None,
+    };
     let t_bvh = t1.elapsed();
 
     let progress = Arc::new(Progress::default());
@@ -306,13 +331,14 @@ fn bake_scene(
             let rays = progress.rays_cast.load(Ordering::Relaxed) as f64;
             bar.set_prefix(format!("{:.2} Mrays/s", rays / t2.elapsed().as_secs_f64() / 1e6));
         }
-        job.join().expect("bake thread panicked")
+        // `bake` catches its own panics; this is the last line for one outside it
+        job.join().unwrap_or_else(|p| Err(BakeError::from_panic("bake thread", p)))
     });
     bar.finish_and_clear();
     let t_bake = t2.elapsed();
     let transfer = match result {
         Err(BakeError::Cancelled) => bail!("interrupted: nothing written to \"{}\"", output.display()),
-        r => r?,
+        r => r.with_context(|| format!("baking {names}"))?,
     };
     let rays = progress.rays_cast.load(Ordering::Relaxed);
     let meta = serde_json::json!({

@@ -41,6 +41,23 @@
 //! Ray origins are lifted off the surface by `offset · diagonal` along
 //! the vertex normal (scene-relative, so the same relative offset works for
 //! a bunny in metres or a building in millimetres).
+//!
+//! # Numeric policy and limits
+//!
+//! * **Scale.** Rays are cast in `f32`. Before a ray-cast bake,
+//!   [`check_ray_precision`] refuses a scene whose median edge is fewer than
+//!   [`MIN_EDGE_STEPS`] `f32` rounding steps wide at its largest coordinate
+//!   (one vertex at `1.6·10¹⁰` on a unit-sized mesh): hits there are rounding
+//!   noise. Scenes that are merely large (a mesh spanning `10¹²` units, with
+//!   the ground plane built from that extent) bake normally; the backends
+//!   compute what overflows `f32` at such sizes in `f64`.
+//! * **Resources.** [`BakeLimits`] bounds the sample table, `samples ×
+//!   vertices` and the estimated working memory before anything is
+//!   allocated ([`BakeError::TooLarge`]).
+//! * **Results.** A transfer holding a NaN or an infinity is never returned
+//!   ([`BakeError::NonFinite`]), and a panic inside the baker or a backend is
+//!   caught and returned as [`BakeError::Panicked`], never unwound into the
+//!   caller's thread.
 
 use std::sync::atomic::{AtomicBool, AtomicU32, AtomicU64, Ordering};
 
@@ -94,6 +111,52 @@ impl TransferKind {
 /// Largest supported transfer order (bands): 8 bands = 64 coefficients.
 pub const MAX_TRANSFER_ORDER: usize = 8;
 
+/// Fewest `f32` rounding steps (the spacing of `f32` at the scene's largest
+/// absolute coordinate) the median edge must span for ray casting to mean
+/// anything (module docs, "Numeric policy"): at 16 steps a hit point's
+/// barycentrics are still right to a few percent; fewer, and the triangle
+/// is a few representable points.
+pub const MIN_EDGE_STEPS: f64 = 16.0;
+
+/// Resource limits of a bake, checked before anything is allocated.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct BakeLimits {
+    /// Most sphere samples: the SH table holds `samples × order²` `f64`
+    /// (512 MiB at the default `2²⁰` and order 8).
+    pub max_samples: usize,
+    /// Most `samples × vertices` of a ray-cast bake (each pass casts about
+    /// half of them as rays: the bake's time). Default `2³²`, e.g. 4 M
+    /// vertices at 1024 samples.
+    pub max_sample_vertices: u64,
+    /// Most estimated working memory in bytes ([`BakeLimits::estimate_bytes`]).
+    /// Default 16 GiB.
+    pub max_memory_bytes: u64,
+}
+
+impl Default for BakeLimits {
+    fn default() -> Self {
+        BakeLimits { max_samples: 1 << 20, max_sample_vertices: 1 << 32, max_memory_bytes: 16 << 30 }
+    }
+}
+
+impl BakeLimits {
+    /// Upper bound of a bake's working memory, bytes: the sample table
+    /// (`12 + 8·n²` bytes a sample: `f64` directions, `f32` copies, the SH
+    /// table), the transfer (`4·V·C·n²`) held about twice (per-vertex
+    /// results and the total), for interreflection four times (plus the
+    /// previous and next bounce) and the kept hits (at most the upper
+    /// hemisphere's `N/2` per vertex, 16 bytes each: `8·N·V`).
+    pub fn estimate_bytes(kind: TransferKind, order: usize, samples: usize, vertices: usize, channels: usize) -> u64 {
+        let (n, v, nc) = (samples as u64, vertices as u64, (order * order) as u64);
+        let table = if kind.needs_rays() { n * (24 + 12 + 8 * nc) } else { 0 };
+        let transfer = 4 * v * channels as u64 * nc;
+        match kind {
+            TransferKind::Interreflected => table + 4 * transfer + 8 * n * v,
+            _ => table + 2 * transfer,
+        }
+    }
+}
+
 /// Parameters of a bake.
 #[derive(Clone, Debug, PartialEq)]
 pub struct BakeOptions {
@@ -113,6 +176,8 @@ pub struct BakeOptions {
     pub bounces: usize,
     /// Ray-origin offset as a fraction of the scene's bounding-box diagonal.
     pub offset: f32,
+    /// Resource limits.
+    pub limits: BakeLimits,
 }
 
 impl Default for BakeOptions {
@@ -125,6 +190,7 @@ impl Default for BakeOptions {
             seed: 0,
             bounces: 2,
             offset: 1e-4,
+            limits: BakeLimits::default(),
         }
     }
 }
@@ -217,20 +283,119 @@ struct Scratch {
 /// current rayon pool. Errors: order out of `1..=8`, no samples (shadowed
 /// and interreflected only), no caster when rays are needed, cancellation.
 /// Unshadowed transfer is the closed form of [`unshadowed_transfer`].
+///
+/// Also refused, before anything is allocated: more than
+/// [`BakeOptions::limits`] allow ([`BakeError::TooLarge`]) and, for ray-cast
+/// kinds, a scene [`check_ray_precision`] refuses. A non-finite result is
+/// [`BakeError::NonFinite`]; a panic inside is [`BakeError::Panicked`].
 pub fn bake(scene: &Scene, caster: Option<&dyn RayCaster>, opts: &BakeOptions, progress: &Progress) -> Result<Transfer, BakeError> {
     if !(1..=MAX_TRANSFER_ORDER).contains(&opts.order) {
         return Err(BakeError::OrderOutOfRange(opts.order));
     }
-    if opts.kind == TransferKind::Unshadowed {
-        return bake_unshadowed(scene, opts, progress);
-    }
-    if opts.samples == 0 {
+    if opts.kind.needs_rays() && opts.samples == 0 {
         return Err(BakeError::NoSamples);
     }
-    let caster = match (opts.kind.needs_rays(), caster) {
-        (true, None) => return Err(BakeError::NoRayCaster(opts.kind.name())),
-        (_, c) => c,
+    if opts.kind.needs_rays() && caster.is_none() {
+        return Err(BakeError::NoRayCaster(opts.kind.name()));
+    }
+    preflight(scene, opts)?;
+    let run = || match opts.kind {
+        TransferKind::Unshadowed => bake_unshadowed(scene, opts, progress),
+        _ => bake_sampled(scene, caster, opts, progress),
     };
+    let t = std::panic::catch_unwind(std::panic::AssertUnwindSafe(run)).map_err(|p| BakeError::from_panic("bake", p))??;
+    if let Some(i) = t.data.iter().position(|x| !x.is_finite()) {
+        return Err(BakeError::NonFinite { vertex: i / (t.channels * t.order * t.order), value: t.data[i] });
+    }
+    Ok(t)
+}
+
+/// The checks [`bake`] makes before it allocates anything: the limits of
+/// `opts.limits` ([`BakeLimits`]) and, for ray-cast kinds,
+/// [`check_ray_precision`]. Cheap (at most 65 536 triangles are looked at):
+/// callers run it before they build a ray caster too.
+pub fn preflight(scene: &Scene, opts: &BakeOptions) -> Result<(), BakeError> {
+    check_limits(scene, opts)?;
+    if opts.kind.needs_rays() {
+        check_ray_precision(scene)?;
+    }
+    Ok(())
+}
+
+/// Refuses a bake larger than `opts.limits` ([`BakeLimits`]).
+fn check_limits(scene: &Scene, opts: &BakeOptions) -> Result<(), BakeError> {
+    let l = &opts.limits;
+    let nv = scene.num_vertices();
+    let too_large = |what: String, limit: u64, raise| Err(BakeError::TooLarge { what, limit, raise });
+    if !opts.kind.needs_rays() {
+        let bytes = BakeLimits::estimate_bytes(opts.kind, opts.order, 0, nv, 1);
+        if bytes > l.max_memory_bytes {
+            return too_large(
+                format!("an estimated {bytes} bytes of working memory"),
+                l.max_memory_bytes,
+                "raise it with --max-bake-memory",
+            );
+        }
+        return Ok(());
+    }
+    if opts.samples > l.max_samples {
+        return too_large(
+            format!("{} samples", opts.samples),
+            l.max_samples as u64,
+            "use fewer samples: the Monte Carlo error falls only as 1/√N",
+        );
+    }
+    let sv = opts.samples as u64 * nv as u64;
+    if sv > l.max_sample_vertices {
+        return too_large(
+            format!("{} samples × {nv} vertices", opts.samples),
+            l.max_sample_vertices,
+            "raise it with --max-sample-vertices",
+        );
+    }
+    let channels = if opts.kind == TransferKind::Interreflected && !scene.albedo_is_grey() { 3 } else { 1 };
+    let bytes = BakeLimits::estimate_bytes(opts.kind, opts.order, opts.samples, nv, channels);
+    if bytes > l.max_memory_bytes {
+        return too_large(format!("an estimated {bytes} bytes of working memory"), l.max_memory_bytes, "raise it with --max-bake-memory");
+    }
+    Ok(())
+}
+
+/// Refuses a scene too large for its own detail to be ray cast in `f32`
+/// (module docs, "Numeric policy"): with `reach` its largest absolute
+/// coordinate, `f32` resolves `step = reach · 2⁻²³` there, and the median
+/// edge length of the meshes' triangles (the ground plane excluded: it is
+/// built from the extent; at most 65 536 triangles, evenly spaced) must be at
+/// least [`MIN_EDGE_STEPS`] steps. A scene of one coordinate scale passes at
+/// any size (a mesh spanning 10¹² units has edges of 10¹¹); a unit-sized mesh
+/// with one vertex at 1.6·10¹⁰ does not.
+pub fn check_ray_precision(scene: &Scene) -> Result<(), BakeError> {
+    let end = scene.ground_start.map_or(scene.num_vertices(), |g| g as usize);
+    let stride = scene.triangles.len().div_ceil(1 << 16).max(1);
+    let mut edges: Vec<f64> = Vec::with_capacity(3 << 16);
+    for t in scene.triangles.iter().step_by(stride).filter(|t| t.iter().all(|&i| (i as usize) < end)) {
+        let p = t.map(|i| scene.positions[i as usize].map(f64::from));
+        for k in 0..3 {
+            let d = linalg::sub(p[(k + 1) % 3], p[k]);
+            edges.push(dot(d, d).sqrt());
+        }
+    }
+    let reach = scene.positions.iter().flatten().fold(0.0f64, |m, &c| m.max((c as f64).abs()));
+    if edges.is_empty() || reach == 0.0 {
+        return Ok(());
+    }
+    let mid = edges.len() / 2;
+    let edge = *edges.select_nth_unstable_by(mid, f64::total_cmp).1;
+    let step = reach * f32::EPSILON as f64;
+    let steps = edge / step;
+    if steps < MIN_EDGE_STEPS {
+        return Err(BakeError::ImpreciseScene { reach, edge, step, steps, min: MIN_EDGE_STEPS });
+    }
+    Ok(())
+}
+
+/// The shadowed or interreflected (sampled, ray-cast) bake, checked by [`bake`].
+fn bake_sampled(scene: &Scene, caster: Option<&dyn RayCaster>, opts: &BakeOptions, progress: &Progress) -> Result<Transfer, BakeError> {
     let order = opts.order;
     let nc = order * order;
     let samples = SphereSamples::new(opts.pattern, opts.samples, opts.seed, order);

@@ -21,7 +21,7 @@ pub mod sampling;
 pub mod trace;
 pub mod unshadowed;
 
-pub use bake::{bake, BakeOptions, Progress, Transfer, TransferKind};
+pub use bake::{bake, BakeLimits, BakeOptions, Progress, Transfer, TransferKind};
 pub use mesh::{GroundPlane, LoadReport, Mesh, MeshError, MeshLimits, Scene};
 pub use prt::{PrtError, PrtScene};
 pub use sampling::SamplePattern;
@@ -47,4 +47,64 @@ pub enum BakeError {
     /// [`Progress::cancel`] was called.
     #[error("bake cancelled")]
     Cancelled,
+    /// More than a [`BakeLimits`] allows (the message names the option
+    /// that raises the limit).
+    #[error("{what} exceeds the limit of {limit} ({raise})")]
+    TooLarge {
+        /// What was asked for (`4096 × 1048576 samples × vertices`).
+        what: String,
+        /// The limit.
+        limit: u64,
+        /// What to do (`raise it with --max-sample-vertices`).
+        raise: &'static str,
+    },
+    /// The scene's extent makes its features too small for `f32` ray casting
+    /// ([`bake::check_ray_precision`]).
+    #[error(
+        "the scene reaches {reach:e} units from the origin but its median edge is {edge:e} units: at that distance f32 \
+         coordinates resolve only {step:e}, so edges are {steps:.1} rounding steps wide (ray casting needs at least {min}); \
+         move the scene to the origin, or remove the far-away geometry"
+    )]
+    ImpreciseScene {
+        /// Largest absolute coordinate.
+        reach: f64,
+        /// Median edge length of the meshes' triangles (ground plane excluded).
+        edge: f64,
+        /// `f32` spacing at `reach`.
+        step: f64,
+        /// `edge / step`.
+        steps: f64,
+        /// [`bake::MIN_EDGE_STEPS`].
+        min: f64,
+    },
+    /// The computed transfer holds a NaN or an infinity (nothing is
+    /// returned; a bug or a scene the checks let through).
+    #[error("the baked transfer of vertex {vertex} is not finite ({value})")]
+    NonFinite {
+        /// The vertex.
+        vertex: usize,
+        /// The first bad value.
+        value: f32,
+    },
+    /// A panic inside the baker or a ray-casting backend, caught (a bug in
+    /// probelight or a dependency): the message is the panic's.
+    #[error("internal error in the {stage}: {message}")]
+    Panicked {
+        /// `bake` or `ray-caster build`.
+        stage: &'static str,
+        /// The panic message.
+        message: String,
+    },
+}
+
+impl BakeError {
+    /// The [`BakeError::Panicked`] of a caught panic payload.
+    pub fn from_panic(stage: &'static str, payload: Box<dyn std::any::Any + Send>) -> Self {
+        let message = match (payload.downcast_ref::<&str>(), payload.downcast_ref::<String>()) {
+            (Some(s), _) => s.to_string(),
+            (_, Some(s)) => s.clone(),
+            _ => "a panic without a message".into(),
+        };
+        BakeError::Panicked { stage, message: message.lines().next().unwrap_or("").to_string() }
+    }
 }

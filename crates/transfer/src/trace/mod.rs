@@ -79,12 +79,17 @@ impl Backend {
         }
     }
 
-    /// Builds the acceleration structure for `positions`/`triangles`.
+    /// Builds the acceleration structure for `positions`/`triangles`. A
+    /// panic inside the builder (a dependency's bug) is caught and returned
+    /// as [`BakeError::Panicked`](crate::BakeError::Panicked).
     pub fn build(self, positions: &[[f32; 3]], triangles: &[[u32; 3]]) -> Result<Box<dyn RayCaster>, crate::BakeError> {
-        match self {
-            Backend::Obvhs => Ok(Box::new(ObvhsCaster::new(positions, triangles))),
-            Backend::Embree => Ok(Box::new(EmbreeCaster::new(positions, triangles)?)),
-        }
+        let build = || -> Result<Box<dyn RayCaster>, crate::BakeError> {
+            match self {
+                Backend::Obvhs => Ok(Box::new(ObvhsCaster::new(positions, triangles))),
+                Backend::Embree => Ok(Box::new(EmbreeCaster::new(positions, triangles)?)),
+            }
+        };
+        std::panic::catch_unwind(build).map_err(|p| crate::BakeError::from_panic("ray-caster build", p))?
     }
 }
 
