@@ -36,6 +36,12 @@
 //! coefficients `L` (radiance SH) is `albedo[v][c]/π · Σ_j L_j[c] · T[v][c'][j]`
 //! with `c' = c` when `C = 3`, else 0. Readers must reject an unknown
 //! version; files are written atomically (temporary file, then rename).
+//!
+//! Every `f32` (positions, normals, albedo, transfer) is finite: the
+//! writer ([`PrtScene::write`]) checks before it writes anything and the
+//! reader ([`PrtScene::from_bytes`]) refuses a file that holds a NaN or an
+//! infinity, naming the first one (array, vertex, value); the caller names
+//! the file (as the CLI and the Python bindings do).
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -91,6 +97,17 @@ pub enum PrtError {
     /// A field with an impossible value.
     #[error("invalid .prt content: {0}")]
     Invalid(String),
+    /// A NaN or infinite value, the first one found (the file is not
+    /// written, or not read).
+    #[error("{what} of vertex {vertex} is {value} (not finite)")]
+    NonFinite {
+        /// Which array (`position`, `normal`, `albedo`, `transfer coefficient 3 channel 0`).
+        what: String,
+        /// The vertex.
+        vertex: usize,
+        /// The value.
+        value: f32,
+    },
 }
 
 /// A baked scene as stored in a `.prt` file.
@@ -131,7 +148,28 @@ impl PrtScene {
         self.positions.len()
     }
 
+    /// The first NaN or infinite value, if any ([`PrtError::NonFinite`]):
+    /// positions, normals, albedo, then the transfer, vertex by vertex.
+    pub fn check_finite(&self) -> Result<(), PrtError> {
+        for (what, arr) in [("position", &self.positions), ("normal", &self.normals), ("albedo", &self.albedo)] {
+            if let Some((vertex, &value)) =
+                arr.iter().enumerate().flat_map(|(i, p)| p.iter().map(move |c| (i, c))).find(|(_, c)| !c.is_finite())
+            {
+                return Err(PrtError::NonFinite { what: what.into(), vertex, value });
+            }
+        }
+        let t = &self.transfer;
+        if let Some(i) = t.data.iter().position(|c| !c.is_finite()) {
+            let nc = t.order * t.order;
+            let (vertex, channel, j) = (i / (t.channels * nc), i / nc % t.channels, i % nc);
+            return Err(PrtError::NonFinite { what: format!("transfer coefficient {j} channel {channel}"), vertex, value: t.data[i] });
+        }
+        Ok(())
+    }
+
     /// Serialises to the version-1 layout (see the [module docs](self)).
+    /// Does not check the values: [`write`](Self::write) does
+    /// ([`check_finite`](Self::check_finite)).
     pub fn to_bytes(&self) -> Vec<u8> {
         let t = &self.transfer;
         let v = self.positions.len();
@@ -240,7 +278,7 @@ impl PrtScene {
         if ground_start.is_some_and(|g| g as usize > v) {
             return Err(PrtError::Invalid(format!("ground plane starts at vertex {ground} of {v}")));
         }
-        Ok(PrtScene {
+        let scene = PrtScene {
             positions,
             normals,
             albedo,
@@ -248,7 +286,9 @@ impl PrtScene {
             ground_start,
             transfer: Transfer { order, kind, channels, samples, pattern, seed, bounces, data },
             metadata,
-        })
+        };
+        scene.check_finite()?;
+        Ok(scene)
     }
 
     /// Reads and validates a `.prt` file.
@@ -257,8 +297,11 @@ impl PrtScene {
         Self::from_bytes(&b)
     }
 
-    /// Writes the file atomically (see [`write_atomic`]).
+    /// Writes the file atomically (see [`write_atomic`]), after
+    /// [`check_finite`](Self::check_finite): a scene holding a NaN or an
+    /// infinity is refused and nothing is written.
     pub fn write(&self, path: &Path) -> Result<(), PrtError> {
+        self.check_finite()?;
         write_atomic(path, &self.to_bytes())
     }
 }
@@ -320,6 +363,26 @@ mod tests {
         v[8] = 9;
         assert!(matches!(PrtScene::from_bytes(&v), Err(PrtError::UnsupportedVersion(9))));
         assert!(matches!(PrtScene::from_bytes(b"ply\nformat"), Err(PrtError::BadMagic)));
+    }
+
+    /// A non-finite value is neither written nor read, and the message
+    /// names the array, the vertex and the value.
+    #[test]
+    fn non_finite_values_are_neither_written_nor_read() {
+        let d = tempfile::tempdir().unwrap();
+        let p = d.path().join("nan.prt");
+        let mut s = sample();
+        // vertex 1, channel 2, coefficient 3 of an order-2, 3-channel transfer
+        s.transfer.data[(3 + 2) * 4 + 3] = f32::NAN;
+        let e = s.write(&p).unwrap_err();
+        assert_eq!(e.to_string(), "transfer coefficient 3 channel 2 of vertex 1 is NaN (not finite)");
+        assert!(!p.exists(), "nothing written");
+        let e = PrtScene::from_bytes(&s.to_bytes()).unwrap_err();
+        assert!(matches!(e, PrtError::NonFinite { vertex: 1, .. }), "{e}");
+        let mut s = sample();
+        s.albedo[2][1] = f32::INFINITY;
+        assert_eq!(PrtScene::from_bytes(&s.to_bytes()).unwrap_err().to_string(), "albedo of vertex 2 is inf (not finite)");
+        assert!(s.write(&p).is_err() && !p.exists());
     }
 
     #[test]
