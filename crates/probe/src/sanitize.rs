@@ -4,10 +4,14 @@
 //!
 //! * **NaN** (bad compositing, 0/0 in a tone-mapping pass) and **±Inf**
 //!   (half overflow above 65504, e.g. an unclipped sun) → replaced by **0**;
+//! * **finite samples above [`MAX_RADIANCE`]** (`10³⁰`; e.g. `3.4·10³⁸`
+//!   from a corrupt or hostile float file) → replaced by **0** and counted
+//!   with the Infs, as overflow (see "Why a maximum" below);
 //! * **finite negative** samples (ringing of lossy DWAA/DWAB compression:
 //!   the shared Blender probes reach −0.003, the pmndrs ones −0.36; resampling
 //!   filters with negative lobes) → clamped to **0**;
-//! * everything else (finite, ≥ 0) is kept bit for bit; `-0.0` becomes `+0.0`.
+//! * everything else (finite, `0 ≤ x ≤ MAX_RADIANCE`) is kept bit for bit;
+//!   `-0.0` becomes `+0.0`.
 //!
 //! Each of the three channels is treated on its own, and the counts of
 //! [`SanitizeStats`] are of **samples** (channel values), not pixels.
@@ -24,6 +28,21 @@
 //!   (≈ 10⁻⁶ sr of 4π) times its radiance.
 //! * The counts are reported per frame, so a user whose probe has many
 //!   non-finite samples sees it rather than a silently repaired image.
+//!
+//! # Why a maximum, and why 10³⁰?
+//!
+//! A finite `f32` sample can still make the coefficients overflow: a
+//! coefficient is `L_lm = Σ_p L_p Y_lm(ω_p) Δω_p`, bounded by
+//! `4π · max|Y_lm| · max L`, and the projection kernels sum blocks of pixel
+//! terms in `f32` before widening; with `L = 3.4·10³⁸` (`f32::MAX`) that
+//! bound is past `f32::MAX` and the coefficients came out `inf`/NaN (written
+//! as JSON `null`). Below `10³⁰` the bound is about `4π · 1.6 · 10³⁰ ≈
+//! 2·10³¹` for every supported order (`max|Y_lm| ≤ √((2l+1)/4π) < 1.6` for
+//! `l < 16`), seven orders of magnitude inside `f32`, with room for the
+//! irradiance and convention scale factors (`≤ π`) and the renderer's
+//! products with transfer vectors (`|T| ≤ π`). And it is far above any
+//! physical radiance a probe records (the sun's disc is about `2·10⁷`
+//! W·sr⁻¹·m⁻², `1.6·10⁹` cd/m²), so no real probe loses a sample.
 //!
 //! The frame sources of [`crate::sequence`] sanitise every frame before it
 //! is handed out, so non-finite or negative values never reach the SH
@@ -42,7 +61,8 @@ use crate::HdrImage;
 pub struct SanitizeStats {
     /// NaN samples, replaced by 0.
     pub nan: u64,
-    /// +Inf and −Inf samples, replaced by 0.
+    /// +Inf and −Inf samples, and finite samples above [`MAX_RADIANCE`]
+    /// (overflow), replaced by 0.
     pub inf: u64,
     /// Finite negative samples (not `-0.0`), clamped to 0.
     pub negative: u64,
@@ -81,6 +101,14 @@ impl std::fmt::Display for SanitizeStats {
     }
 }
 
+/// The largest sample kept (module docs, "Why a maximum"): larger finite
+/// samples are replaced by 0 and counted in [`SanitizeStats::inf`].
+pub const MAX_RADIANCE: f32 = 1e30;
+
+/// Bits of [`MAX_RADIANCE`]: a sample is kept iff its bits, read as `u32`,
+/// are at most this (non-negative floats order like their bit patterns).
+const MAX_BITS: u32 = MAX_RADIANCE.to_bits();
+
 /// Samples per parallel task (256 KiB), large enough that scheduling is
 /// negligible, small enough that per-task `u32` counts cannot overflow.
 const CHUNK: usize = 1 << 16;
@@ -97,15 +125,15 @@ pub fn sanitize(image: &mut HdrImage) -> SanitizeStats {
 /// Applies the policy to a slice of samples on the calling thread.
 ///
 /// Branch-free on the IEEE 754 bit patterns: a sample is kept iff its bits,
-/// read as `u32`, are below `0x7f800000` (sign clear and exponent not all
-/// ones, i.e. finite and ≥ +0); NaN has `|bits| > 0x7f800000`, ±Inf
-/// `|bits| = 0x7f800000`. Blocks of [`BLOCK`] samples are first scanned
+/// read as `u32`, are at most those of [`MAX_RADIANCE`] (sign clear, so
+/// ≥ +0, and no larger than the maximum, so finite); NaN has
+/// `|bits| > 0x7f800000`, ±Inf `|bits| = 0x7f800000`. Blocks of [`BLOCK`] samples are first scanned
 /// read-only (one compare and OR per sample, vectorised); only blocks that
 /// hold a sample to replace are rewritten, so a clean frame costs one read.
 pub fn sanitize_samples(samples: &mut [f32]) -> SanitizeStats {
     let mut s = SanitizeStats::default();
     for block in samples.chunks_mut(BLOCK) {
-        let dirty = block.iter().fold(0u32, |acc, x| acc | (x.to_bits() >= 0x7f80_0000) as u32);
+        let dirty = block.iter().fold(0u32, |acc, x| acc | (x.to_bits() > MAX_BITS) as u32);
         if dirty == 0 {
             continue;
         }
@@ -114,9 +142,9 @@ pub fn sanitize_samples(samples: &mut [f32]) -> SanitizeStats {
             let bits = x.to_bits();
             let abs = bits & 0x7fff_ffff;
             nan = nan.wrapping_add((abs > 0x7f80_0000) as u32);
-            inf = inf.wrapping_add((abs == 0x7f80_0000) as u32);
+            inf = inf.wrapping_add(((abs == 0x7f80_0000) | ((bits > MAX_BITS) & (bits < 0x7f80_0000))) as u32);
             neg = neg.wrapping_add(((bits > 0x8000_0000) & (abs < 0x7f80_0000)) as u32);
-            let keep = (bits < 0x7f80_0000) as u32;
+            let keep = (bits <= MAX_BITS) as u32;
             *x = f32::from_bits(bits & keep.wrapping_neg());
         }
         s += SanitizeStats { nan: nan.into(), inf: inf.into(), negative: neg.into() };
@@ -140,6 +168,9 @@ pub fn sanitize_reference(image: &mut HdrImage) -> SanitizeStats {
             *x = 0.0;
         } else if *x < 0.0 {
             s.negative += 1;
+            *x = 0.0;
+        } else if *x > MAX_RADIANCE {
+            s.inf += 1;
             *x = 0.0;
         } else if *x == 0.0 {
             *x = 0.0; // -0.0 → +0.0
@@ -175,6 +206,10 @@ mod tests {
             f32::from_bits(0xffc0_0000),
             65504.0,
             -0.003,
+            MAX_RADIANCE,
+            f32::from_bits(MAX_RADIANCE.to_bits() + 1),
+            -f32::from_bits(MAX_RADIANCE.to_bits() + 1),
+            3.4e38,
         ];
         // Long enough to cross a CHUNK boundary and use the parallel path.
         let n = 3 * CHUNK + 7;
@@ -207,6 +242,18 @@ mod tests {
         assert_eq!(sanitize_reference(&mut a.clone()), SanitizeStats::default(), "idempotent");
         assert_eq!(a, b);
         assert_eq!(a.pixels[3 * BLOCK + 1][2], 0.0);
+    }
+
+    /// Finite but huge samples: above the maximum replaced and counted as
+    /// overflow (with the Infs), the maximum itself kept; huge negatives are
+    /// negatives.
+    #[test]
+    fn samples_above_the_maximum_are_overflow() {
+        let above = f32::from_bits(MAX_RADIANCE.to_bits() + 1);
+        let mut img = HdrImage { width: 2, height: 1, pixels: vec![[3.4e38, MAX_RADIANCE, above], [-3.4e38, 1e29, f32::MAX]].into() };
+        let s = sanitize(&mut img);
+        assert_eq!(s, SanitizeStats { nan: 0, inf: 3, negative: 1 });
+        assert_eq!(img.pixels, vec![[0.0, MAX_RADIANCE, 0.0], [0.0, 1e29, 0.0]]);
     }
 
     /// Counted by hand on a tiny image.
