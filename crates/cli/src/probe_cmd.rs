@@ -139,7 +139,7 @@ fn synth(a: SynthArgs) -> Result<()> {
             frames,
         };
         let path = PathBuf::from(pattern.format(0)).with_file_name("reference.json");
-        crate::util::write_output(Some(&path), &file.to_bytes(Format::Json))?;
+        crate::util::write_output(Some(&path), &file.to_bytes(Format::Json)?)?;
         eprintln!("wrote reference coefficients to {}", path.display());
     }
     if !a.quiet {

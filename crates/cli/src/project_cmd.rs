@@ -200,8 +200,8 @@ pub fn run(mut args: ProjectArgs) -> Result<()> {
     };
     args.conv.apply(&mut file, format, args.quiet)?;
     let bytes = match &plan {
-        Some(p) => file.part_bytes(format, p.write.start, p.total),
-        None => file.to_bytes(format),
+        Some(p) => file.part_bytes(format, p.write.start, p.total)?,
+        None => file.to_bytes(format)?,
     };
     write_output(args.output.as_deref(), &bytes)?;
 

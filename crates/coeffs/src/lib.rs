@@ -98,6 +98,18 @@ pub enum CoeffsError {
     /// A NaN or infinite coefficient.
     #[error("frame {0} has non-finite coefficients")]
     NonFinite(usize),
+    /// A value the writer refuses: non-finite (JSON has no number for it:
+    /// serde would write `null`), or beyond `f32` for `.npy` (it would be
+    /// stored as `inf`). Nothing is written.
+    #[error("frame {frame}: {what} is {value:e}, which a coefficient file cannot hold (nothing written)")]
+    Unwritable {
+        /// The frame's `index`.
+        frame: usize,
+        /// Which value (`coefficient 4 channel G`, `time`).
+        what: String,
+        /// The value.
+        value: f64,
+    },
     /// A malformed CSV line (1-based line number).
     #[error("line {line}: {what}")]
     Csv {
@@ -215,9 +227,12 @@ struct JsonFile {
 }
 
 impl CoeffsFile {
-    /// Serialises in the given format (see the [crate docs](crate)).
-    pub fn to_bytes(&self, format: Format) -> Vec<u8> {
-        match format {
+    /// Serialises in the given format (see the [crate docs](crate)), after
+    /// [`check_writable`](Self::check_writable): a file is never written
+    /// with `null` or `inf` in it.
+    pub fn to_bytes(&self, format: Format) -> Result<Vec<u8>, CoeffsError> {
+        self.check_writable(format)?;
+        Ok(match format {
             Format::Json => self.to_json().into_bytes(),
             Format::Csv => self.to_csv().into_bytes(),
             Format::Npy => {
@@ -226,7 +241,32 @@ impl CoeffsFile {
                     self.frames.iter().flat_map(|f| f.coefficients.iter().flat_map(|c| c.iter().map(|&v| v as f32))).collect();
                 npy_f32(&[self.frames.len(), n, 3], &data)
             }
+        })
+    }
+
+    /// Refuses values the format cannot hold: every coefficient and time
+    /// stamp must be finite, and the `fps`; for `.npy` (`float32`) every
+    /// coefficient must also be at most `f32::MAX` in magnitude. The error
+    /// names the frame (its `index`), the value and where it is.
+    pub fn check_writable(&self, format: Format) -> Result<(), CoeffsError> {
+        let limit = if format == Format::Npy { f32::MAX as f64 } else { f64::MAX };
+        let bad = |v: f64| v.is_nan() || v.abs() > limit;
+        if bad(self.fps) {
+            let frame = self.frames.first().map_or(0, |f| f.index);
+            return Err(CoeffsError::Unwritable { frame, what: "the frame rate".into(), value: self.fps });
         }
+        for f in &self.frames {
+            if bad(f.time) {
+                return Err(CoeffsError::Unwritable { frame: f.index, what: "the time stamp".into(), value: f.time });
+            }
+            for (i, c) in f.coefficients.iter().enumerate() {
+                if let Some(ch) = (0..3).find(|&ch| bad(c[ch])) {
+                    let what = format!("coefficient {i} channel {}", ["R", "G", "B"][ch]);
+                    return Err(CoeffsError::Unwritable { frame: f.index, what, value: c[ch] });
+                }
+            }
+        }
+        Ok(())
     }
 
     /// Reads a coefficient file, format from the extension. Errors name the
@@ -322,7 +362,10 @@ impl CoeffsFile {
     /// file (except the one part of `start = 0, len = total`).
     ///
     /// Every other field (order, convention, …) must be the whole file's.
-    pub fn part_bytes(&self, format: Format, start: usize, total: usize) -> Vec<u8> {
+    ///
+    /// Checked like [`to_bytes`](Self::to_bytes) ([`check_writable`](Self::check_writable)).
+    pub fn part_bytes(&self, format: Format, start: usize, total: usize) -> Result<Vec<u8>, CoeffsError> {
+        self.check_writable(format)?;
         let end = start + self.frames.len();
         assert!(end <= total, "frames {start}..{end} of a file of {total} frames");
         // an empty part writes nothing: the header goes with the frames after it
@@ -331,7 +374,7 @@ impl CoeffsFile {
             (true, _) => (false, false),
             (false, _) => (start == 0, end == total),
         };
-        match format {
+        Ok(match format {
             Format::Json => {
                 let mut s = if head { self.json_head() } else { String::new() };
                 for (i, f) in self.frames.iter().enumerate() {
@@ -355,7 +398,7 @@ impl CoeffsFile {
                 );
                 out
             }
-        }
+        })
     }
 
     fn from_json(bytes: &[u8]) -> Result<Self, CoeffsError> {
@@ -663,18 +706,49 @@ mod tests {
         let n = whole.frames.len();
         // every split of the frames into consecutive parts, empty parts included
         for format in [Format::Json, Format::Csv, Format::Npy] {
-            let expected = whole.to_bytes(format);
+            let expected = whole.to_bytes(format).unwrap();
             for cut1 in 0..=n {
                 for cut2 in cut1..=n {
                     let mut cat = Vec::new();
                     for (a, b) in [(0, cut1), (cut1, cut2), (cut2, n)] {
                         let part = CoeffsFile { frames: whole.frames[a..b].to_vec(), ..whole.clone() };
-                        cat.extend(part.part_bytes(format, a, n));
+                        cat.extend(part.part_bytes(format, a, n).unwrap());
                     }
                     assert!(cat == expected, "{format:?} cut at {cut1}, {cut2}:\n{}", String::from_utf8_lossy(&cat));
                 }
             }
         }
+    }
+
+    /// A non-finite coefficient (JSON would say `null`) or one beyond `f32`
+    /// in a `.npy` (it would say `inf`) is refused by every writer, naming
+    /// the frame and the value; `1e300` is fine in JSON and CSV.
+    #[test]
+    fn writers_refuse_values_the_format_cannot_hold() {
+        for (v, refused) in [
+            (f64::NAN, &[Format::Json, Format::Csv, Format::Npy][..]),
+            (f64::INFINITY, &[Format::Json, Format::Csv, Format::Npy]),
+            (-1e300, &[Format::Npy]),
+        ] {
+            let mut f = sample(2, Convention::Probelight, Kind::Radiance);
+            f.frames[1].coefficients[3][1] = v;
+            for format in [Format::Json, Format::Csv, Format::Npy] {
+                let whole = f.to_bytes(format);
+                let part = f.part_bytes(format, 0, 3);
+                if refused.contains(&format) {
+                    let e = whole.unwrap_err().to_string();
+                    assert!(e.contains("frame 1: coefficient 3 channel G is") && e.contains("nothing written"), "{e}");
+                    assert!(part.is_err(), "{format:?} part");
+                } else {
+                    let b = whole.unwrap();
+                    assert!(!String::from_utf8_lossy(&b).contains("null"));
+                    assert_eq!(CoeffsFile::from_bytes(&b, format).unwrap().frames[1].coefficients[3][1], v);
+                }
+            }
+        }
+        let mut f = sample(2, Convention::Probelight, Kind::Radiance);
+        f.frames[2].time = f64::NAN;
+        assert!(f.to_bytes(Format::Json).unwrap_err().to_string().contains("frame 2: the time stamp is NaN"));
     }
 
     #[test]
@@ -683,7 +757,7 @@ mod tests {
             [(Convention::Probelight, Kind::Radiance), (Convention::ThreeJs, Kind::Irradiance), (Convention::Unity, Kind::Radiance)]
         {
             let f = sample(3, c, k);
-            let back = CoeffsFile::from_bytes(&f.to_bytes(Format::Json), Format::Json).unwrap();
+            let back = CoeffsFile::from_bytes(&f.to_bytes(Format::Json).unwrap(), Format::Json).unwrap();
             assert_eq!(back, f);
         }
     }
@@ -691,7 +765,7 @@ mod tests {
     #[test]
     fn csv_round_trips_coefficients_exactly() {
         let f = sample(4, Convention::Probelight, Kind::Radiance);
-        let text = f.to_bytes(Format::Csv);
+        let text = f.to_bytes(Format::Csv).unwrap();
         let back = CoeffsFile::from_bytes(&text, Format::Csv).unwrap();
         assert_eq!(back.order, 4);
         assert_eq!(back.frames.len(), 3);
@@ -707,7 +781,7 @@ mod tests {
     #[test]
     fn npy_round_trips_to_f32_and_has_the_documented_header() {
         let f = sample(2, Convention::Probelight, Kind::Radiance);
-        let b = f.to_bytes(Format::Npy);
+        let b = f.to_bytes(Format::Npy).unwrap();
         let hl = u16::from_le_bytes([b[8], b[9]]) as usize;
         assert_eq!((10 + hl) % 64, 0);
         let h = std::str::from_utf8(&b[10..10 + hl]).unwrap();
