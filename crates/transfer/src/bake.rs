@@ -362,11 +362,12 @@ fn check_limits(scene: &Scene, opts: &BakeOptions) -> Result<(), BakeError> {
 }
 
 /// Refuses a scene too large for its own detail to be ray cast in `f32`
-/// (module docs, "Numeric policy"): with `reach` its largest absolute
-/// coordinate, `f32` resolves `step = reach · 2⁻²³` there, and the median
-/// edge length of the meshes' triangles (the ground plane excluded: it is
-/// built from the extent; at most 65 536 triangles, evenly spaced) must be at
-/// least [`MIN_EDGE_STEPS`] steps. A scene of one coordinate scale passes at
+/// (module docs, "Numeric policy"): with `reach` the meshes' largest
+/// absolute coordinate, `f32` resolves `step = reach · 2⁻²³` there, and the
+/// median edge length of the meshes' triangles (at most 65 536, evenly
+/// spaced) must be at
+/// least [`MIN_EDGE_STEPS`] steps. The ground plane is left out of both: it
+/// is built from the extent. A scene of one coordinate scale passes at
 /// any size (a mesh spanning 10¹² units has edges of 10¹¹); a unit-sized mesh
 /// with one vertex at 1.6·10¹⁰ does not.
 pub fn check_ray_precision(scene: &Scene) -> Result<(), BakeError> {
@@ -380,7 +381,7 @@ pub fn check_ray_precision(scene: &Scene) -> Result<(), BakeError> {
             edges.push(dot(d, d).sqrt());
         }
     }
-    let reach = scene.positions.iter().flatten().fold(0.0f64, |m, &c| m.max((c as f64).abs()));
+    let reach = scene.positions[..end].iter().flatten().fold(0.0f64, |m, &c| m.max((c as f64).abs()));
     if edges.is_empty() || reach == 0.0 {
         return Ok(());
     }
@@ -582,4 +583,58 @@ fn bounce(
         },
     );
     next
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mesh::{GroundPlane, Mesh};
+
+    /// Four unit right triangles (a 2 × 1 grid of unit squares: 8 edges of
+    /// length 1, 4 of √2, so the median edge is 1) plus a fifth triangle
+    /// reaching the vertex `(far, 0.5, 0)`.
+    fn scene(far: f32, ground: bool) -> Scene {
+        let mut positions: Vec<[f32; 3]> = (0..6).map(|i| [(i % 3) as f32, (i / 3) as f32, 0.0]).collect();
+        positions.push([far, 0.5, 0.0]);
+        let m = Mesh { positions, triangles: vec![[0, 1, 3], [1, 4, 3], [1, 2, 4], [2, 5, 4], [2, 6, 5]], ..Default::default() };
+        Scene::build(&[m], None, [0.5; 3], ground.then_some(GroundPlane { cells: 4, scale: 3.0 }))
+    }
+
+    /// The precision rule at its threshold: the median edge is 1, so the
+    /// scene passes while `reach · 2⁻²³ · 16 ≤ 1`, i.e. reach ≤ 2¹⁹, and
+    /// fails beyond; the ground plane (built from the extent) changes
+    /// neither the median nor the verdict.
+    #[test]
+    fn ray_precision_threshold() {
+        for ground in [false, true] {
+            assert!(check_ray_precision(&scene(2.0, ground)).is_ok());
+            assert!(check_ray_precision(&scene(4.0e5, ground)).is_ok(), "ground {ground}");
+            let e = check_ray_precision(&scene(1.6e10, ground)).unwrap_err();
+            match e {
+                BakeError::ImpreciseScene { edge, steps, .. } => assert!(edge == 1.0 && steps < 1e-3, "{e}"),
+                e => panic!("{e}"),
+            }
+        }
+        // exactly at 16 steps
+        let reach = (1u32 << 19) as f32;
+        assert!(check_ray_precision(&scene(reach, false)).is_ok());
+        assert!(check_ray_precision(&scene(reach * 1.01, false)).is_err());
+    }
+
+    /// Each limit refuses before anything is baked, and the estimate counts
+    /// what the bake holds (computed by hand for one case).
+    #[test]
+    fn limits_refuse_before_baking() {
+        let s = scene(2.0, false);
+        let opts = |limits| BakeOptions { kind: TransferKind::Interreflected, order: 2, samples: 100, limits, ..BakeOptions::default() };
+        let d = BakeLimits::default();
+        let err = |l| preflight(&s, &opts(l)).unwrap_err().to_string();
+        assert!(err(BakeLimits { max_samples: 99, ..d }).starts_with("100 samples exceeds the limit of 99"));
+        assert!(err(BakeLimits { max_sample_vertices: 699, ..d }).starts_with("100 samples × 7 vertices exceeds the limit of 699"));
+        // table 100·(36 + 8·4) + 4 × transfer (4 bytes · 7 vertices · 1 channel · 4) + hits 8·100·7
+        let bytes = 100 * (36 + 32) + 4 * (4 * 7 * 4) + 8 * 100 * 7;
+        assert_eq!(BakeLimits::estimate_bytes(TransferKind::Interreflected, 2, 100, 7, 1), bytes);
+        assert!(err(BakeLimits { max_memory_bytes: bytes - 1, ..d }).contains(&format!("{bytes} bytes of working memory")));
+        assert!(preflight(&s, &opts(BakeLimits { max_memory_bytes: bytes, max_sample_vertices: 700, max_samples: 100 })).is_ok());
+    }
 }
