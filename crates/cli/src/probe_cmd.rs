@@ -147,7 +147,7 @@ fn synth(a: SynthArgs) -> Result<()> {
             fps: a.fps,
             frames,
         };
-        crate::util::write_output(Some(&reference), &file.to_bytes(Format::Json))?;
+        crate::util::write_output(Some(&reference), &file.to_bytes(Format::Json)?)?;
         eprintln!("wrote reference coefficients to {}", reference.display());
     }
     if !a.quiet {

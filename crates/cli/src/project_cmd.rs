@@ -213,7 +213,7 @@ pub fn run(mut args: ProjectArgs) -> Result<()> {
                 let mut one = CoeffsFile { frames: vec![frame], ..meta.clone() };
                 // the notes about the convention once, with the first frame
                 args.conv.apply(&mut one, format, args.quiet || n > 0)?;
-                out.write_all(&one.part_bytes(format, n, usize::MAX)).and_then(|_| out.flush()).map_err(write_error)?;
+                out.write_all(&one.part_bytes(format, n, usize::MAX)?).and_then(|_| out.flush()).map_err(write_error)?;
                 n += 1;
                 bar.inc(1);
                 Ok(())
@@ -252,8 +252,8 @@ pub fn run(mut args: ProjectArgs) -> Result<()> {
         meta.frames = frames;
         args.conv.apply(&mut meta, format, args.quiet)?;
         let bytes = match &plan {
-            Some(p) => meta.part_bytes(format, p.write.start, p.total),
-            None => meta.to_bytes(format),
+            Some(p) => meta.part_bytes(format, p.write.start, p.total)?,
+            None => meta.to_bytes(format)?,
         };
         write_output(args.output.as_deref(), &bytes)?;
         meta.frames.len()
