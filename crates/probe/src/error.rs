@@ -28,6 +28,24 @@ pub enum ProbeError {
         source: std::io::Error,
     },
 
+    /// Not a regular file (a directory, a device such as `/dev/zero`, a
+    /// pipe): refused before it is opened.
+    #[error("{}: not a regular file (a directory, a device or a pipe)", path.display())]
+    NotAFile {
+        /// The path given.
+        path: PathBuf,
+    },
+
+    /// The file asks for more than a resource limit allows
+    /// ([`ImageLimits`](crate::io::ImageLimits)) or than its own size can hold.
+    #[error("{}: too large: {reason}", path.display())]
+    TooLarge {
+        /// The file being read.
+        path: PathBuf,
+        /// What was declared, and the limit.
+        reason: String,
+    },
+
     /// The file ends before the data its header announces.
     #[error("{}: truncated: {reason}", path.display())]
     Truncated {

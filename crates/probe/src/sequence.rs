@@ -61,11 +61,8 @@ pub fn check_files(paths: Vec<PathBuf>) -> Result<Vec<PathBuf>, ProbeError> {
     if paths.is_empty() {
         return Err(ProbeError::EmptySequence { what: "file list".into(), why: "no files given".into() });
     }
-    if let Some(p) = paths.iter().find(|p| !p.is_file()) {
-        return Err(match std::fs::metadata(p) {
-            Ok(_) => ProbeError::Io { path: p.clone(), source: std::io::Error::other("not a regular file") },
-            Err(e) => ProbeError::io(p, e),
-        });
+    for p in &paths {
+        crate::io::check_regular_file(p).map_err(|e| e.into_probe_error(p))?;
     }
     Ok(paths)
 }

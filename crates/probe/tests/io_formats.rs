@@ -305,7 +305,11 @@ fn pfm_truncated_and_bad() {
     ] {
         std::fs::write(&path, bytes).unwrap();
         let err = read_image(&path).expect_err(what);
-        assert!(matches!(err, ProbeError::CorruptHeader { .. }), "{what}: {err}");
+        if what == "huge" {
+            assert!(matches!(err, ProbeError::TooLarge { .. }), "{what}: {err}");
+        } else {
+            assert!(matches!(err, ProbeError::CorruptHeader { .. }), "{what}: {err}");
+        }
     }
 }
 

@@ -22,7 +22,7 @@ pub mod trace;
 pub mod unshadowed;
 
 pub use bake::{bake, BakeOptions, Progress, Transfer, TransferKind};
-pub use mesh::{GroundPlane, LoadReport, Mesh, MeshError, MeshLimits, Scene};
+pub use mesh::{GroundPlane, LoadReport, Mesh, MeshError, MeshFormat, MeshLimits, Scene};
 pub use prt::{PrtError, PrtScene};
 pub use sampling::SamplePattern;
 pub use trace::{Backend, RayCaster};

@@ -253,7 +253,14 @@ impl PrtScene {
 
     /// Reads and validates a `.prt` file.
     pub fn read(path: &Path) -> Result<Self, PrtError> {
-        let b = std::fs::read(path).map_err(|e| PrtError::Io { path: path.to_path_buf(), source: e })?;
+        use probelight_probe::io::{read_regular_file, FileReadError};
+        let b = read_regular_file(path, u64::MAX).map_err(|e| PrtError::Io {
+            path: path.to_path_buf(),
+            source: match e {
+                FileReadError::Io(e) => e,
+                e => std::io::Error::other(e.to_string()),
+            },
+        })?;
         Self::from_bytes(&b)
     }
 

@@ -52,6 +52,7 @@ use half::f16;
 use half::slice::{HalfBitsSliceExt, HalfFloatSliceExt};
 use rayon::prelude::*;
 
+use super::ImageLimits;
 use crate::sanitize::{sanitize, sanitize_samples, SanitizeStats};
 use crate::{HdrImage, ProbeError};
 
@@ -61,6 +62,9 @@ pub const MAGIC: [u8; 4] = [0x76, 0x2f, 0x31, 0x01];
 const FLAG_TILED: u32 = 0x200;
 const FLAG_NON_IMAGE: u32 = 0x800;
 const FLAG_MULTIPART: u32 = 0x1000;
+
+/// Largest data window [`ExrHeader::parse`] accepts at all (2⁴⁸ pixels).
+const MAX_WINDOW_PIXELS: u64 = 1 << 48;
 
 /// The compression codes of the `compression` attribute.
 const NO_COMPRESSION: u8 = 0;
@@ -314,7 +318,15 @@ impl ExrHeader {
         if x1 < x0 || y1 < y0 {
             return Err(corrupt_header(path, format!("data window {data_window:?} is empty")));
         }
-        super::check_size(path, (x1 - x0 + 1) as usize, (y1 - y0 + 1) as usize)?;
+        // Sizes this large are corrupt whatever the limits (and would
+        // overflow the chunk arithmetic); ImageLimits is applied by `check`.
+        let (w, h) = ((x1 - x0 + 1) as u64, (y1 - y0 + 1) as u64);
+        if w.checked_mul(h).is_none_or(|n| n > MAX_WINDOW_PIXELS) {
+            return Err(ProbeError::TooLarge {
+                path: path.to_path_buf(),
+                reason: format!("the data window {data_window:?} is {w}x{h} pixels, beyond any image"),
+            });
+        }
         if flags & FLAG_TILED != 0 && flags & FLAG_MULTIPART == 0 && tiles.is_none() {
             return Err(missing("tiles"));
         }
@@ -417,8 +429,14 @@ pub fn decode(path: &Path, bytes: &[u8]) -> Result<HdrImage, ProbeError> {
 
 /// [`decode`] into an existing image, reusing its memory on the fast path.
 pub fn decode_into(path: &Path, bytes: &[u8], out: &mut HdrImage) -> Result<(), ProbeError> {
-    if !decode_fast_into(path, bytes, out)? {
-        *out = decode_exr_crate(path, bytes)?;
+    decode_into_with(path, bytes, out, &ImageLimits::default())
+}
+
+/// [`decode_into`] under explicit limits (see [`ImageLimits`]: the pixel
+/// count, and the declared size against the chunks' bytes).
+pub fn decode_into_with(path: &Path, bytes: &[u8], out: &mut HdrImage, limits: &ImageLimits) -> Result<(), ProbeError> {
+    if decode_fast_impl(path, bytes, out, false, limits)?.is_none() {
+        *out = decode_exr_crate_with(path, bytes, limits)?;
     }
     Ok(())
 }
@@ -426,8 +444,10 @@ pub fn decode_into(path: &Path, bytes: &[u8], out: &mut HdrImage) -> Result<(), 
 /// Header checks common to both paths: the header parses, the file is not
 /// deep, the compression is known, the channels can be picked, and (for
 /// single-part files) every chunk lies inside the file.
-fn check(path: &Path, bytes: &[u8]) -> Result<(ExrHeader, Pick), ProbeError> {
+fn check(path: &Path, bytes: &[u8], limits: &ImageLimits) -> Result<(ExrHeader, Pick), ProbeError> {
     let h = ExrHeader::parse(path, bytes)?;
+    let (w, ht) = h.size();
+    limits.check(path, w, ht)?;
     if h.flags & FLAG_NON_IMAGE != 0 {
         return Err(ProbeError::Unsupported { path: path.to_path_buf(), reason: "deep data".into() });
     }
@@ -446,7 +466,8 @@ fn check(path: &Path, bytes: &[u8]) -> Result<(ExrHeader, Pick), ProbeError> {
     }
     let pick = pick_channels(path, &h.channels)?;
     if h.flags & FLAG_MULTIPART == 0 {
-        check_chunks(path, bytes, &h)?;
+        let stored = check_chunks(path, bytes, &h)?;
+        check_expansion(path, &h, stored)?;
     }
     Ok((h, pick))
 }
@@ -464,10 +485,54 @@ fn offset_table<'a>(path: &Path, bytes: &'a [u8], h: &ExrHeader) -> Result<&'a [
     }
 }
 
-/// Checks that each chunk's header and data lie inside the file.
-fn check_chunks(path: &Path, bytes: &[u8], h: &ExrHeader) -> Result<(), ProbeError> {
+/// The most bytes one stored byte of chunk data can decode to under
+/// compression `c`, where the codec bounds it: NONE 1; RLE 64 (a 2-byte run
+/// gives at most 128 bytes, `ImfRle.cpp`); ZIPS/ZIP 1032 (deflate's limit:
+/// a 258-byte match in 2 bits); PXR24 1400 (zlib of 24-bit floats widened to
+/// 32); B44/B44A 11 (a flat 4×4 block of halves, 32 bytes, in 3). PIZ and
+/// DWAA/DWAB have run-length stages without such a simple bound: `None`.
+fn max_expansion(c: u8) -> Option<u64> {
+    match c {
+        NO_COMPRESSION => Some(1),
+        RLE_COMPRESSION => Some(64),
+        ZIPS_COMPRESSION | ZIP_COMPRESSION => Some(1032),
+        5 => Some(1400),
+        6 | 7 => Some(11),
+        _ => None,
+    }
+}
+
+/// Checks that the chunks' `stored` bytes can hold the full-resolution
+/// image the header declares ([`max_expansion`]): a small file declaring a
+/// huge image is refused before anything is allocated. (The chunks of
+/// lower mip levels only add bytes, so the bound holds for tiled files.)
+fn check_expansion(path: &Path, h: &ExrHeader, stored: u64) -> Result<(), ProbeError> {
+    let Some(ratio) = max_expansion(h.compression) else { return Ok(()) };
+    let (w, ht) = h.size();
+    let declared: u64 = h
+        .channels
+        .iter()
+        .map(|c| (w / c.x_sampling as usize) as u64 * (ht / c.y_sampling as usize) as u64 * c.sample_type.bytes() as u64)
+        .sum();
+    if declared > stored.saturating_mul(ratio) {
+        return Err(corrupt_header(
+            path,
+            format!(
+                "it declares {w}x{ht} pixels ({declared} bytes of samples), but its {} chunks hold {stored} bytes (at most {ratio}:1 for {})",
+                h.chunks(),
+                compression_name(h.compression)
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// Checks that each chunk's header and data lie inside the file; returns
+/// the chunks' total data bytes.
+fn check_chunks(path: &Path, bytes: &[u8], h: &ExrHeader) -> Result<u64, ProbeError> {
     let table = offset_table(path, bytes, h)?;
     let head = if h.is_tiled() { 20 } else { 8 };
+    let mut stored = 0u64;
     for (i, e) in table.chunks_exact(8).enumerate() {
         let off = u64::from_le_bytes(e.try_into().unwrap());
         let truncated = |what: String| ProbeError::Truncated {
@@ -486,8 +551,9 @@ fn check_chunks(path: &Path, bytes: &[u8], h: &ExrHeader) -> Result<(), ProbeErr
         if (off + head).saturating_add(size) > bytes.len() {
             return Err(truncated(format!("at byte {off} needs {} bytes", head + size)));
         }
+        stored += size as u64;
     }
-    Ok(())
+    Ok(stored)
 }
 
 /// The fast path: `Ok(None)` when the file is not a single-part scan-line
@@ -504,7 +570,7 @@ pub fn decode_fast(path: &Path, bytes: &[u8]) -> Result<Option<HdrImage>, ProbeE
 /// `Ok(false)`, leaving `out` untouched, where the fast path does not
 /// apply; on error `out` holds partial data.
 pub fn decode_fast_into(path: &Path, bytes: &[u8], out: &mut HdrImage) -> Result<bool, ProbeError> {
-    Ok(decode_fast_impl(path, bytes, out, false)?.is_some())
+    Ok(decode_fast_impl(path, bytes, out, false, &ImageLimits::default())?.is_some())
 }
 
 /// [`decode_into`] followed by the pixel policy of [`crate::sanitize`]
@@ -518,10 +584,20 @@ pub fn decode_fast_into(path: &Path, bytes: &[u8], out: &mut HdrImage) -> Result
 /// decodes, then calls [`sanitize`]. Both give exactly the image and counts
 /// of `decode_into` + `sanitize` (tested in `tests/io_exr.rs`).
 pub fn decode_sanitized_into(path: &Path, bytes: &[u8], out: &mut HdrImage) -> Result<SanitizeStats, ProbeError> {
-    match decode_fast_impl(path, bytes, out, true)? {
+    decode_sanitized_into_with(path, bytes, out, &ImageLimits::default())
+}
+
+/// [`decode_sanitized_into`] under explicit limits.
+pub fn decode_sanitized_into_with(
+    path: &Path,
+    bytes: &[u8],
+    out: &mut HdrImage,
+    limits: &ImageLimits,
+) -> Result<SanitizeStats, ProbeError> {
+    match decode_fast_impl(path, bytes, out, true, limits)? {
         Some(stats) => Ok(stats),
         None => {
-            *out = decode_exr_crate(path, bytes)?;
+            *out = decode_exr_crate_with(path, bytes, limits)?;
             Ok(sanitize(out))
         }
     }
@@ -529,8 +605,14 @@ pub fn decode_sanitized_into(path: &Path, bytes: &[u8], out: &mut HdrImage) -> R
 
 /// The fast path: `None` where it does not apply, else the counts of the
 /// samples replaced when `sanitize_lines` (all zero otherwise).
-fn decode_fast_impl(path: &Path, bytes: &[u8], out: &mut HdrImage, sanitize_lines: bool) -> Result<Option<SanitizeStats>, ProbeError> {
-    let (h, pick) = check(path, bytes)?;
+fn decode_fast_impl(
+    path: &Path,
+    bytes: &[u8],
+    out: &mut HdrImage,
+    sanitize_lines: bool,
+    limits: &ImageLimits,
+) -> Result<Option<SanitizeStats>, ProbeError> {
+    let (h, pick) = check(path, bytes, limits)?;
     let fast_compression = matches!(h.compression, NO_COMPRESSION | RLE_COMPRESSION | ZIPS_COMPRESSION | ZIP_COMPRESSION);
     let full_res = h.channels.iter().all(|c| c.x_sampling == 1 && c.y_sampling == 1);
     if h.flags & FLAG_MULTIPART != 0 || h.is_tiled() || !fast_compression || !full_res {
@@ -706,8 +788,13 @@ fn unpredict_deinterleave(packed: &mut [u8], out: &mut Vec<u8>) {
 /// supports; level 0 of mip-/rip-maps; first part). The reference for
 /// [`decode_fast`].
 pub fn decode_exr_crate(path: &Path, bytes: &[u8]) -> Result<HdrImage, ProbeError> {
+    decode_exr_crate_with(path, bytes, &ImageLimits::default())
+}
+
+/// [`decode_exr_crate`] under explicit limits.
+fn decode_exr_crate_with(path: &Path, bytes: &[u8], limits: &ImageLimits) -> Result<HdrImage, ProbeError> {
     use exr::prelude::{read, FlatSamples, ReadChannels, ReadLayers};
-    let (_, _) = check(path, bytes)?;
+    let (_, _) = check(path, bytes, limits)?;
     // The exr crate asserts on some malformed inputs; a panic there must not
     // take the caller down.
     let result = std::panic::catch_unwind(|| {

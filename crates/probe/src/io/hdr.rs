@@ -24,6 +24,7 @@
 
 use std::path::Path;
 
+use super::ImageLimits;
 use crate::{HdrImage, ProbeError};
 
 /// Longest header accepted before the blank line (bytes).
@@ -49,7 +50,7 @@ struct Orientation {
     minor_natural: bool,
 }
 
-fn parse_resolution(path: &Path, line: &str) -> Result<(usize, usize, Orientation), ProbeError> {
+fn parse_resolution(path: &Path, line: &str, limits: &ImageLimits) -> Result<(usize, usize, Orientation), ProbeError> {
     let bad = || corrupt(path, format!("bad resolution line {line:?} (expected like \"-Y 512 +X 1024\")"));
     let t: Vec<&str> = line.split_ascii_whitespace().collect();
     if t.len() != 4 {
@@ -69,12 +70,21 @@ fn parse_resolution(path: &Path, line: &str) -> Result<(usize, usize, Orientatio
     }
     let o = Orientation { rows: a1.0 == 'Y', major_natural: a1.1, minor_natural: a2.1 };
     let (w, h) = if o.rows { (n2, n1) } else { (n1, n2) };
-    super::check_size(path, w, h)?;
+    limits.check(path, w, h)?;
     Ok((w, h, o))
 }
 
-/// Decodes a Radiance RGBE file in memory (`path` names it in errors).
+/// Decodes a Radiance RGBE file in memory (`path` names it in errors),
+/// under the default [`ImageLimits`].
 pub fn decode(path: &Path, bytes: &[u8]) -> Result<HdrImage, ProbeError> {
+    decode_with(path, bytes, &ImageLimits::default())
+}
+
+/// [`decode`] under explicit limits. Every scan line, flat or run-length
+/// encoded, takes at least 4 bytes, so a header declaring more lines than
+/// the rest of the file can hold is [`ProbeError::Truncated`] before the
+/// image is allocated.
+pub fn decode_with(path: &Path, bytes: &[u8], limits: &ImageLimits) -> Result<HdrImage, ProbeError> {
     if !bytes.starts_with(b"#?") {
         return Err(corrupt(path, "missing the \"#?\" signature line"));
     }
@@ -117,25 +127,20 @@ pub fn decode(path: &Path, bytes: &[u8]) -> Result<HdrImage, ProbeError> {
             corrupt(path, "the resolution line is not terminated")
         });
     };
-    let (w, h, o) = parse_resolution(path, String::from_utf8_lossy(&bytes[pos..pos + n]).trim())?;
+    let (w, h, o) = parse_resolution(path, String::from_utf8_lossy(&bytes[pos..pos + n]).trim(), limits)?;
     pos += n + 1;
 
     let (n_lines, len) = if o.rows { (h, w) } else { (w, h) };
-    let mut rgbe = vec![0u8; 4 * w * h];
-    let mut src = &bytes[pos..];
-    for (s, line) in rgbe.chunks_exact_mut(4 * len).enumerate() {
-        let at = bytes.len() - src.len();
-        src = read_scanline(src, line).map_err(|e| match e {
-            LineError::Eof => ProbeError::Truncated {
-                path: path.to_path_buf(),
-                reason: format!("the data ends at byte {} in scan line {s} of {n_lines}", bytes.len()),
-            },
-            LineError::Bad(why) => {
-                ProbeError::CorruptData { path: path.to_path_buf(), reason: format!("scan line {s} (byte {at}): {why}") }
-            }
-        })?;
+    let min_bytes = n_lines.saturating_mul(4);
+    if bytes.len() - pos < min_bytes {
+        return Err(ProbeError::Truncated {
+            path: path.to_path_buf(),
+            reason: format!(
+                "the header declares {n_lines} scan lines, which take at least {min_bytes} bytes, but {} follow it",
+                bytes.len() - pos
+            ),
+        });
     }
-
     let mut scale = [0f32; 256];
     for (e, s) in scale.iter_mut().enumerate().skip(1) {
         *s = (e as f64 - 136.0).exp2() as f32;
@@ -148,15 +153,29 @@ pub fn decode(path: &Path, bytes: &[u8]) -> Result<HdrImage, ProbeError> {
             [(q[0] as f32 + 0.5) * f, (q[1] as f32 + 0.5) * f, (q[2] as f32 + 0.5) * f]
         }
     };
+    let standard = o == Orientation { rows: true, major_natural: true, minor_natural: true };
     let mut img = HdrImage::new(w, h);
-    if o == (Orientation { rows: true, major_natural: true, minor_natural: true }) {
-        for (p, q) in img.pixels.iter_mut().zip(rgbe.chunks_exact(4)) {
-            *p = px(q);
+    let mut line = vec![0u8; 4 * len];
+    let mut src = &bytes[pos..];
+    for s in 0..n_lines {
+        let at = bytes.len() - src.len();
+        src = read_scanline(src, &mut line).map_err(|e| match e {
+            LineError::Eof => ProbeError::Truncated {
+                path: path.to_path_buf(),
+                reason: format!("the data ends at byte {} in scan line {s} of {n_lines}", bytes.len()),
+            },
+            LineError::Bad(why) => {
+                ProbeError::CorruptData { path: path.to_path_buf(), reason: format!("scan line {s} (byte {at}): {why}") }
+            }
+        })?;
+        if standard {
+            for (p, q) in img.pixels[s * w..(s + 1) * w].iter_mut().zip(line.chunks_exact(4)) {
+                *p = px(q);
+            }
+            continue;
         }
-    } else {
-        for (k, q) in rgbe.chunks_exact(4).enumerate() {
-            let (s, t) = (k / len, k % len);
-            let major = if o.major_natural { s } else { n_lines - 1 - s };
+        let major = if o.major_natural { s } else { n_lines - 1 - s };
+        for (t, q) in line.chunks_exact(4).enumerate() {
             let minor = if o.minor_natural { t } else { len - 1 - t };
             let (row, col) = if o.rows { (major, minor) } else { (minor, major) };
             img.pixels[row * w + col] = px(q);

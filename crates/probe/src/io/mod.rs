@@ -63,14 +63,23 @@ impl ImageFormat {
     }
 }
 
-/// Reads an HDR image, choosing the decoder by the file's magic bytes.
+/// Reads an HDR image, choosing the decoder by the file's magic bytes,
+/// under the default [`ImageLimits`].
 ///
-/// Errors name the file: [`ProbeError::NotFound`], [`ProbeError::Truncated`],
-/// [`ProbeError::CorruptHeader`], [`ProbeError::UnsupportedCompression`],
+/// Errors name the file: [`ProbeError::NotFound`], [`ProbeError::NotAFile`],
+/// [`ProbeError::Truncated`], [`ProbeError::CorruptHeader`],
+/// [`ProbeError::TooLarge`], [`ProbeError::UnsupportedCompression`],
 /// [`ProbeError::Channels`], [`ProbeError::UnknownFormat`], …
 pub fn read_image(path: impl AsRef<Path>) -> Result<HdrImage, ProbeError> {
+    read_image_with(path, &ImageLimits::default())
+}
+
+/// [`read_image`] under explicit limits.
+pub fn read_image_with(path: impl AsRef<Path>, limits: &ImageLimits) -> Result<HdrImage, ProbeError> {
     let path = path.as_ref();
-    decode_image(path, &read_file(path)?)
+    let mut img = HdrImage::new(0, 0);
+    decode_image_into_with(path, &read_file(path)?, &mut img, limits)?;
+    Ok(img)
 }
 
 /// Decodes an image file already in memory; `path` only names it in errors.
@@ -83,10 +92,15 @@ pub fn decode_image(path: &Path, bytes: &[u8]) -> Result<HdrImage, ProbeError> {
 /// [`decode_image`] into an existing image, reusing its pixel memory where
 /// the decoder can (the EXR fast path). On error `out` is unspecified.
 pub fn decode_image_into(path: &Path, bytes: &[u8], out: &mut HdrImage) -> Result<(), ProbeError> {
+    decode_image_into_with(path, bytes, out, &ImageLimits::default())
+}
+
+/// [`decode_image_into`] under explicit limits.
+pub fn decode_image_into_with(path: &Path, bytes: &[u8], out: &mut HdrImage, limits: &ImageLimits) -> Result<(), ProbeError> {
     *out = match ImageFormat::sniff(bytes) {
-        Some(ImageFormat::Exr) => return exr::decode_into(path, bytes, out),
-        Some(ImageFormat::Hdr) => hdr::decode(path, bytes)?,
-        Some(ImageFormat::Pfm) => pfm::decode(path, bytes)?,
+        Some(ImageFormat::Exr) => return exr::decode_into_with(path, bytes, out, limits),
+        Some(ImageFormat::Hdr) => hdr::decode_with(path, bytes, limits)?,
+        Some(ImageFormat::Pfm) => pfm::decode_with(path, bytes, limits)?,
         None if bytes.is_empty() => return Err(ProbeError::Truncated { path: path.to_path_buf(), reason: "the file is empty".into() }),
         None => return Err(ProbeError::UnknownFormat { path: path.to_path_buf(), magic: bytes[..bytes.len().min(8)].to_vec() }),
     };
@@ -101,10 +115,20 @@ pub fn decode_image_into(path: &Path, bytes: &[u8], out: &mut HdrImage) -> Resul
 /// ([`sanitize_samples`](crate::sanitize::sanitize_samples): a decode thread
 /// must not queue behind the rayon jobs of the thread it decodes for).
 pub fn decode_image_sanitized_into(path: &Path, bytes: &[u8], out: &mut HdrImage) -> Result<SanitizeStats, ProbeError> {
+    decode_image_sanitized_into_with(path, bytes, out, &ImageLimits::default())
+}
+
+/// [`decode_image_sanitized_into`] under explicit limits.
+pub fn decode_image_sanitized_into_with(
+    path: &Path,
+    bytes: &[u8],
+    out: &mut HdrImage,
+    limits: &ImageLimits,
+) -> Result<SanitizeStats, ProbeError> {
     if ImageFormat::sniff(bytes) == Some(ImageFormat::Exr) {
-        return exr::decode_sanitized_into(path, bytes, out);
+        return exr::decode_sanitized_into_with(path, bytes, out, limits);
     }
-    decode_image_into(path, bytes, out)?;
+    decode_image_into_with(path, bytes, out, limits)?;
     Ok(crate::sanitize::sanitize_samples(bytemuck::cast_slice_mut(&mut out.pixels)))
 }
 
@@ -112,37 +136,41 @@ pub fn decode_image_sanitized_into(path: &Path, bytes: &[u8], out: &mut HdrImage
 /// [`decode_image_into`], the pixel memory: for a stream of same-size
 /// frames no memory is allocated after the first (fresh memory is not free:
 /// the kernel zeroes each page on first touch, which costs as much as the
-/// EXR fast path's whole decode).
+/// EXR fast path's whole decode). Only regular files are read
+/// ([`read_regular_file`]).
 #[derive(Debug, Default)]
 pub struct ImageReader {
     file: Vec<u8>,
+    limits: ImageLimits,
 }
 
 impl ImageReader {
-    /// A reader with empty buffers.
+    /// A reader with empty buffers and the default [`ImageLimits`].
     pub fn new() -> Self {
         Self::default()
+    }
+
+    /// A reader decoding under `limits`.
+    pub fn with_limits(limits: ImageLimits) -> Self {
+        Self { file: Vec::new(), limits }
     }
 
     /// Reads `path` into `out`. On error `out` is unspecified.
     pub fn read_into(&mut self, path: &Path, out: &mut HdrImage) -> Result<(), ProbeError> {
         self.load(path)?;
-        decode_image_into(path, &self.file, out)
+        decode_image_into_with(path, &self.file, out, &self.limits)
     }
 
     /// Reads `path` into `out` and applies the pixel policy
     /// ([`decode_image_sanitized_into`]). On error `out` is unspecified.
     pub fn read_sanitized_into(&mut self, path: &Path, out: &mut HdrImage) -> Result<SanitizeStats, ProbeError> {
         self.load(path)?;
-        decode_image_sanitized_into(path, &self.file, out)
+        decode_image_sanitized_into_with(path, &self.file, out, &self.limits)
     }
 
     /// The whole file into the reused buffer.
     fn load(&mut self, path: &Path) -> Result<(), ProbeError> {
-        use std::io::Read;
-        self.file.clear();
-        File::open(path).and_then(|mut f| f.read_to_end(&mut self.file)).map_err(|e| ProbeError::io(path, e))?;
-        Ok(())
+        read_regular_file_into(path, u64::MAX, &mut self.file).map_err(|e| e.into_probe_error(path))
     }
 }
 
@@ -209,9 +237,90 @@ fn create_temp(dir: &Path, name: &std::ffi::OsStr) -> std::io::Result<(PathBuf, 
     }
 }
 
-/// The whole file, or an error naming it.
+/// The whole file, or an error naming it ([`read_regular_file`], so a
+/// device or a directory is refused before anything is read).
 pub(crate) fn read_file(path: &Path) -> Result<Vec<u8>, ProbeError> {
-    std::fs::read(path).map_err(|e| ProbeError::io(path, e))
+    let mut buf = Vec::new();
+    read_regular_file_into(path, u64::MAX, &mut buf).map_err(|e| e.into_probe_error(path))?;
+    Ok(buf)
+}
+
+/// Why [`read_regular_file`] refused a file or failed to read it.
+#[derive(Debug, thiserror::Error)]
+pub enum FileReadError {
+    /// The operating system's error (not found, permission, …).
+    #[error("{0}")]
+    Io(std::io::Error),
+    /// Not a regular file: a directory, a device such as `/dev/zero`, a
+    /// pipe or a socket.
+    #[error("not a regular file (a directory, a device or a pipe)")]
+    NotAFile,
+    /// Larger than the caller's limit.
+    #[error("the file has {len} bytes, more than the limit of {max}")]
+    TooLarge {
+        /// The file's size.
+        len: u64,
+        /// The limit.
+        max: u64,
+    },
+}
+
+impl FileReadError {
+    /// The error as a [`ProbeError`] naming `path`.
+    pub fn into_probe_error(self, path: &Path) -> ProbeError {
+        match self {
+            FileReadError::Io(e) => ProbeError::io(path, e),
+            FileReadError::NotAFile => ProbeError::NotAFile { path: path.to_path_buf() },
+            FileReadError::TooLarge { len, max } => {
+                ProbeError::TooLarge { path: path.to_path_buf(), reason: format!("the file has {len} bytes, more than the limit of {max}") }
+            }
+        }
+    }
+}
+
+/// Checks, without opening it, that `path` is an existing regular file
+/// (symbolic links followed). Opening a named pipe would block and reading
+/// a device such as `/dev/zero` would never end, so every reader of a named
+/// input file (images, frame lists, meshes, glTF buffers, `.prt` scenes)
+/// calls this before it opens the file.
+pub fn check_regular_file(path: &Path) -> Result<(), FileReadError> {
+    let meta = std::fs::metadata(path).map_err(FileReadError::Io)?;
+    if meta.is_file() {
+        Ok(())
+    } else {
+        Err(FileReadError::NotAFile)
+    }
+}
+
+/// The bytes of the regular file `path`, at most `max` of them
+/// ([`check_regular_file`] first; the opened file is checked again, so a
+/// file replaced in between is caught, and at most `max + 1` bytes are
+/// ever read, so a file growing while it is read is too).
+pub fn read_regular_file(path: &Path, max: u64) -> Result<Vec<u8>, FileReadError> {
+    let mut buf = Vec::new();
+    read_regular_file_into(path, max, &mut buf)?;
+    Ok(buf)
+}
+
+/// [`read_regular_file`] into a reused buffer (cleared first).
+pub fn read_regular_file_into(path: &Path, max: u64, buf: &mut Vec<u8>) -> Result<(), FileReadError> {
+    use std::io::Read;
+    buf.clear();
+    check_regular_file(path)?;
+    let file = File::open(path).map_err(FileReadError::Io)?;
+    let meta = file.metadata().map_err(FileReadError::Io)?;
+    if !meta.is_file() {
+        return Err(FileReadError::NotAFile);
+    }
+    if meta.len() > max {
+        return Err(FileReadError::TooLarge { len: meta.len(), max });
+    }
+    buf.reserve(usize::try_from(meta.len()).unwrap_or(0));
+    file.take(max.saturating_add(1)).read_to_end(buf).map_err(FileReadError::Io)?;
+    if buf.len() as u64 > max {
+        return Err(FileReadError::TooLarge { len: buf.len() as u64, max });
+    }
+    Ok(())
 }
 
 /// A [`ProbeError::CorruptHeader`] for `path`.
@@ -224,17 +333,49 @@ pub(crate) fn write_err(path: &Path) -> impl Fn(std::io::Error) -> ProbeError + 
     move |e| ProbeError::io(path, e)
 }
 
-/// Largest pixel count any decoder accepts (2³¹, e.g. 65536 × 32768): a
-/// corrupt header must not make us allocate terabytes.
-pub const MAX_PIXELS: usize = 1 << 31;
+/// Resource limits of the image decoders: a header asking for more is
+/// refused ([`ProbeError::TooLarge`]) before any pixel memory is allocated.
+///
+/// Besides this limit every decoder checks the declared size against the
+/// bytes the file actually has, where the format allows: PFM and
+/// uncompressed EXR data must fit the file; EXR RLE and ZIP chunks cannot
+/// expand more than their codec can (64:1 and 1032:1); a Radiance scan
+/// line takes at least 4 bytes. So a small corrupt file cannot make a
+/// decoder allocate more than a bounded multiple of its own size.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ImageLimits {
+    /// Most pixels (width × height) of one decoded image. Default 2²⁸
+    /// (268 M, e.g. 23170 × 11585, 3 GiB of RGB `f32`): more than any
+    /// light probe in use; raise it for larger images.
+    pub max_pixels: usize,
+}
 
-/// Checks a decoded size against [`MAX_PIXELS`] and zero.
-pub(crate) fn check_size(path: &Path, width: usize, height: usize) -> Result<usize, ProbeError> {
-    match width.checked_mul(height) {
-        Some(n) if n > 0 && n <= MAX_PIXELS => Ok(n),
-        _ => Err(ProbeError::CorruptHeader {
-            path: path.to_path_buf(),
-            reason: format!("image size {width}x{height} is zero or larger than {MAX_PIXELS} pixels"),
-        }),
+impl Default for ImageLimits {
+    fn default() -> Self {
+        Self { max_pixels: DEFAULT_MAX_PIXELS }
+    }
+}
+
+/// The default of [`ImageLimits::max_pixels`].
+pub const DEFAULT_MAX_PIXELS: usize = 1 << 28;
+
+/// The pixel limit of the decoders not given [`ImageLimits`] (the default).
+pub const MAX_PIXELS: usize = DEFAULT_MAX_PIXELS;
+
+impl ImageLimits {
+    /// Checks a declared `width × height` against zero and [`max_pixels`](Self::max_pixels);
+    /// returns the pixel count.
+    pub fn check(&self, path: &Path, width: usize, height: usize) -> Result<usize, ProbeError> {
+        match width.checked_mul(height) {
+            Some(0) => Err(corrupt_header(path, format!("image size {width}x{height} is empty"))),
+            Some(n) if n <= self.max_pixels => Ok(n),
+            _ => Err(ProbeError::TooLarge {
+                path: path.to_path_buf(),
+                reason: format!(
+                    "the header declares {width}x{height} pixels, more than the limit of {} (ImageLimits::max_pixels)",
+                    self.max_pixels
+                ),
+            }),
+        }
     }
 }

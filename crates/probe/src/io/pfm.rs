@@ -13,6 +13,7 @@
 use std::io::Write;
 use std::path::Path;
 
+use super::ImageLimits;
 use crate::{HdrImage, ProbeError};
 
 use super::corrupt_header as corrupt;
@@ -23,8 +24,16 @@ pub fn read(path: impl AsRef<Path>) -> Result<HdrImage, ProbeError> {
     decode(path, &super::read_file(path)?)
 }
 
-/// Decodes a PFM file in memory (`path` names it in errors).
+/// Decodes a PFM file in memory (`path` names it in errors), under the
+/// default [`ImageLimits`].
 pub fn decode(path: &Path, bytes: &[u8]) -> Result<HdrImage, ProbeError> {
+    decode_with(path, bytes, &ImageLimits::default())
+}
+
+/// [`decode`] under explicit limits. The samples are uncompressed, so a
+/// header declaring more than the file holds is [`ProbeError::Truncated`]
+/// before the image is allocated.
+pub fn decode_with(path: &Path, bytes: &[u8], limits: &ImageLimits) -> Result<HdrImage, ProbeError> {
     let channels = match bytes.get(..2) {
         Some(b"PF") => 3,
         Some(b"Pf") => 1,
@@ -53,8 +62,8 @@ pub fn decode(path: &Path, bytes: &[u8]) -> Result<HdrImage, ProbeError> {
     if scale == 0.0 || !scale.is_finite() {
         return Err(corrupt(path, format!("scale {scale} (must be finite and non-zero; its sign gives the byte order)")));
     }
-    let n = super::check_size(path, w, h)?;
-    let need = n * channels * 4;
+    let n = limits.check(path, w, h)?;
+    let need = n.saturating_mul(channels * 4);
     let data = &bytes[pos..];
     if data.len() < need {
         return Err(ProbeError::Truncated {

@@ -88,7 +88,7 @@ impl<R: Read> RawReader<R> {
     /// names the stream in errors.
     pub fn new(reader: R, name: impl Into<String>, width: usize, height: usize, format: RawFormat) -> Result<Self, ProbeError> {
         let frame_bytes = match format.frame_bytes(width, height) {
-            Some(b) if b > 0 && width * height <= super::MAX_PIXELS => b,
+            Some(b) if b > 0 && width * height <= super::DEFAULT_MAX_PIXELS => b,
             _ => return Err(ProbeError::RawFormat { reason: format!("frame size {width}x{height} is zero or too large") }),
         };
         Ok(RawReader { reader, name: name.into(), width, height, format, frame: 0, frame_bytes, buf: Vec::new(), mapped: None })

@@ -57,6 +57,38 @@ pub struct Mesh {
     pub triangles: Vec<[u32; 3]>,
 }
 
+/// A mesh file format, chosen by extension.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MeshFormat {
+    /// Stanford PLY (`.ply`), ASCII or binary of either endianness.
+    Ply,
+    /// Wavefront OBJ (`.obj`).
+    Obj,
+    /// glTF 2.0, JSON (`.gltf`) or binary (`.glb`).
+    Gltf,
+}
+
+impl MeshFormat {
+    /// The format of `path`'s extension (case-insensitive), if supported.
+    pub fn from_path(path: &Path) -> Option<Self> {
+        match path.extension()?.to_str()?.to_ascii_lowercase().as_str() {
+            "ply" => Some(Self::Ply),
+            "obj" => Some(Self::Obj),
+            "gltf" | "glb" => Some(Self::Gltf),
+            _ => None,
+        }
+    }
+
+    /// The format's name in messages.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Ply => "PLY",
+            Self::Obj => "OBJ",
+            Self::Gltf => "glTF",
+        }
+    }
+}
+
 /// What [`Mesh::load_report`] noticed while loading.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct LoadReport {
@@ -157,27 +189,28 @@ impl Mesh {
     /// dropped on the way.
     pub fn load_report(path: &Path, limits: &MeshLimits) -> Result<(Mesh, LoadReport), MeshError> {
         let err = |kind| MeshError { file: path.to_path_buf(), kind };
-        let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("").to_ascii_lowercase();
-        let format = match ext.as_str() {
-            "ply" => "PLY",
-            "obj" => "OBJ",
-            "gltf" | "glb" => "glTF",
-            _ => return Err(err(MeshErrorKind::UnknownFormat)),
-        };
+        let format = MeshFormat::from_path(path).ok_or_else(|| err(MeshErrorKind::UnknownFormat))?;
         let bytes = read_regular_file(path, limits.max_file_bytes).map_err(err)?;
         let dir = path.parent().unwrap_or(Path::new("."));
+        Self::from_bytes(format, &bytes, dir, limits).map_err(err)
+    }
+
+    /// Parses a mesh file already in memory and [validates](Mesh::validate)
+    /// it, as [`load_report`](Mesh::load_report) does after reading the
+    /// file; `dir` is where a glTF file's relative buffer URIs point.
+    pub fn from_bytes(format: MeshFormat, bytes: &[u8], dir: &Path, limits: &MeshLimits) -> Result<(Mesh, LoadReport), MeshErrorKind> {
         // the last line against a reader (or a dependency) indexing out of bounds
         let parsed = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| match format {
-            "PLY" => ply::parse(&bytes, limits),
-            "OBJ" => obj::parse(&bytes),
-            _ => gltf::parse(&bytes, dir, limits),
+            MeshFormat::Ply => ply::parse(bytes, limits),
+            MeshFormat::Obj => obj::parse(bytes),
+            MeshFormat::Gltf => gltf::parse(bytes, dir, limits),
         }));
-        let mut mesh = parsed.unwrap_or(Err(MeshErrorKind::Malformed { format })).map_err(err)?;
-        mesh.check_limits(limits).map_err(err)?;
-        mesh.validate().map_err(err)?;
+        let mut mesh = parsed.unwrap_or(Err(MeshErrorKind::Malformed { format: format.name() }))?;
+        mesh.check_limits(limits)?;
+        mesh.validate()?;
         let report = LoadReport { dropped_triangles: mesh.drop_degenerate() };
         if mesh.triangles.is_empty() {
-            return Err(err(MeshErrorKind::Empty { vertices: mesh.positions.len(), triangles: 0 }));
+            return Err(MeshErrorKind::Empty { vertices: mesh.positions.len(), triangles: 0 });
         }
         Ok((mesh, report))
     }
@@ -243,16 +276,15 @@ pub(crate) fn check_count(what: &str, count: usize, limit: usize) -> Result<(), 
 }
 
 /// The bytes of a regular file of at most `max` bytes (a device such as
-/// `/dev/zero`, a directory or a pipe is refused before reading).
+/// `/dev/zero`, a directory or a pipe is refused before reading): the one
+/// shared check, [`probelight_probe::io::read_regular_file`].
 pub(crate) fn read_regular_file(path: &Path, max: u64) -> Result<Vec<u8>, MeshErrorKind> {
-    let meta = std::fs::metadata(path).map_err(MeshErrorKind::Io)?;
-    if !meta.is_file() {
-        return Err(MeshErrorKind::NotAFile);
-    }
-    if meta.len() > max {
-        return Err(MeshErrorKind::TooLarge { what: format!("a file of {} bytes", meta.len()), limit: max });
-    }
-    std::fs::read(path).map_err(MeshErrorKind::Io)
+    use probelight_probe::io::FileReadError;
+    probelight_probe::io::read_regular_file(path, max).map_err(|e| match e {
+        FileReadError::Io(e) => MeshErrorKind::Io(e),
+        FileReadError::NotAFile => MeshErrorKind::NotAFile,
+        FileReadError::TooLarge { len, max } => MeshErrorKind::TooLarge { what: format!("a file of {len} bytes"), limit: max },
+    })
 }
 
 /// Pushes the fan triangulation `(v0, vi, vi+1)` of one polygon face.
