@@ -1,0 +1,276 @@
+//! The entry functions of probelight's fuzz targets, and the seed corpus.
+//!
+//! Each [`Target`] is one parser fed arbitrary bytes through its public
+//! in-memory entry point, exactly as the readers use it: the EXR decoder
+//! (fast path and the `exr` crate path), Radiance `.hdr`, PFM, raw frame
+//! streams, PLY, OBJ, glTF/GLB, `.prt` scenes, coefficient JSON, and the
+//! streaming server's client messages. The contract every entry checks is
+//! the project's bad-input rule: an error or a result, never a panic, a
+//! hang or an allocation the input cannot justify. Where a cheap
+//! independent oracle exists the entry checks the result too (the EXR fast
+//! path against the `exr` crate, fused sanitising against decode then
+//! sanitise, writers' round trips of accepted `.prt`, JSON and frame
+//! messages); a failed check panics, which the fuzzer reports.
+//!
+//! Three users:
+//! * `fuzz/` (cargo fuzz, nightly): one libFuzzer target per [`Target`],
+//!   each a one-line call of [`Target::run`];
+//! * `tests/replay.rs` (stable, the normal suite): every seed of [`seeds`],
+//!   every file of the committed corpus `fuzz/corpus/<target>/` and every
+//!   crash reproducer in `fuzz/regressions/<target>/` through the same
+//!   [`Target::run`];
+//! * `write-seeds` (this crate's binary): writes [`seeds`] into
+//!   `fuzz/corpus/<target>/seed-*` (the starting corpus of a campaign).
+//!
+//! The server's protocol module is compiled in from its source file (the
+//! same functions `probelight-server` uses) rather than through that crate,
+//! which pulls in wgpu, tokio and axum: a nightly fuzz build of those would
+//! take longer than the campaign.
+
+use std::io::Cursor;
+use std::path::{Path, PathBuf};
+
+use probelight_probe::io::{exr, hdr, pfm, raw, ImageLimits};
+use probelight_probe::sanitize::sanitize;
+use probelight_probe::HdrImage;
+use probelight_transfer::{Mesh, MeshFormat, MeshLimits, PrtScene};
+
+mod seeds;
+pub use seeds::seeds;
+
+/// The streaming server's protocol (`crates/server/src/protocol.rs`).
+#[path = "../../server/src/protocol.rs"]
+#[allow(dead_code)]
+pub mod protocol;
+
+/// Pixel limit of the image entries: the same check as the default
+/// [`ImageLimits`], lower so that a header the fuzzer makes up cannot make a
+/// legitimate 3 GiB allocation (libFuzzer's default RSS limit is 2 GiB).
+pub const FUZZ_MAX_PIXELS: usize = 1 << 20;
+
+/// One parser under fuzzing.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Target {
+    /// OpenEXR: [`exr::decode_into_with`] (fast path or `exr` crate) and
+    /// [`exr::decode_sanitized_into_with`].
+    Exr,
+    /// Radiance RGBE: [`hdr::decode_with`].
+    Hdr,
+    /// Portable float map: [`pfm::decode_with`].
+    Pfm,
+    /// Raw `f32` frames: [`raw::RawReader`] over a stream (first two bytes:
+    /// frame size and layout).
+    Raw,
+    /// PLY through [`Mesh::from_bytes`].
+    Ply,
+    /// OBJ through [`Mesh::from_bytes`].
+    Obj,
+    /// glTF JSON and GLB through [`Mesh::from_bytes`].
+    Gltf,
+    /// `.prt` scenes: [`PrtScene::from_bytes`].
+    Prt,
+    /// Coefficient JSON: [`probelight_coeffs::CoeffsFile::from_bytes`].
+    CoeffsJson,
+    /// Client → server messages: [`protocol::parse_client`], and the frame
+    /// decoder [`protocol::decode_frame`] on the same bytes.
+    ServerClient,
+}
+
+impl Target {
+    /// Every target.
+    pub const ALL: [Target; 10] = [
+        Target::Exr,
+        Target::Hdr,
+        Target::Pfm,
+        Target::Raw,
+        Target::Ply,
+        Target::Obj,
+        Target::Gltf,
+        Target::Prt,
+        Target::CoeffsJson,
+        Target::ServerClient,
+    ];
+
+    /// The target's name: its `fuzz/fuzz_targets/<name>.rs` and corpus directory.
+    pub fn name(self) -> &'static str {
+        match self {
+            Target::Exr => "exr",
+            Target::Hdr => "hdr",
+            Target::Pfm => "pfm",
+            Target::Raw => "raw",
+            Target::Ply => "ply",
+            Target::Obj => "obj",
+            Target::Gltf => "gltf",
+            Target::Prt => "prt",
+            Target::CoeffsJson => "coeffs_json",
+            Target::ServerClient => "server_client",
+        }
+    }
+
+    /// Feeds `data` to the parser; panics only where a check fails (a bug).
+    pub fn run(self, data: &[u8]) {
+        match self {
+            Target::Exr => run_exr(data),
+            Target::Hdr => run_hdr(data),
+            Target::Pfm => run_pfm(data),
+            Target::Raw => run_raw(data),
+            Target::Ply => run_mesh(MeshFormat::Ply, data),
+            Target::Obj => run_mesh(MeshFormat::Obj, data),
+            Target::Gltf => run_mesh(MeshFormat::Gltf, data),
+            Target::Prt => run_prt(data),
+            Target::CoeffsJson => run_coeffs_json(data),
+            Target::ServerClient => run_server_client(data),
+        }
+    }
+}
+
+/// The committed corpus and regression directories, `fuzz/` of the repository.
+pub fn fuzz_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fuzz")
+}
+
+fn limits() -> ImageLimits {
+    ImageLimits { max_pixels: FUZZ_MAX_PIXELS }
+}
+
+/// Bitwise equality of two images (NaN payloads included).
+fn same_bits(a: &HdrImage, b: &HdrImage) -> bool {
+    a.width == b.width
+        && a.height == b.height
+        && a.pixels.len() == b.pixels.len()
+        && a.pixels.iter().flatten().zip(b.pixels.iter().flatten()).all(|(x, y)| x.to_bits() == y.to_bits())
+}
+
+fn check_shape(img: &HdrImage) {
+    assert!(img.width > 0 && img.height > 0, "decoded an empty image");
+    assert_eq!(img.pixels.len(), img.width * img.height, "pixel count");
+    assert!(img.pixels.len() <= FUZZ_MAX_PIXELS, "decoded past the pixel limit");
+}
+
+/// Whether [`exr`]'s fast path decodes this header (single-part scan lines,
+/// NONE/RLE/ZIPS/ZIP, full-resolution channels: the module's own rule).
+fn exr_fast_path_applies(h: &exr::ExrHeader) -> bool {
+    h.flags & 0x1000 == 0 && !h.is_tiled() && h.compression <= 3 && h.channels.iter().all(|c| c.x_sampling == 1 && c.y_sampling == 1)
+}
+
+fn run_exr(data: &[u8]) {
+    let path = Path::new("fuzz.exr");
+    let mut img = HdrImage::new(0, 0);
+    let plain = exr::decode_into_with(path, data, &mut img, &limits());
+    let mut fused = HdrImage::new(0, 0);
+    let fused_stats = exr::decode_sanitized_into_with(path, data, &mut fused, &limits());
+    match (plain, fused_stats) {
+        (Ok(()), Ok(stats)) => {
+            check_shape(&img);
+            // the fast path against the exr crate, the reference
+            if exr::ExrHeader::parse(path, data).is_ok_and(|h| exr_fast_path_applies(&h)) {
+                if let Ok(reference) = exr::decode_exr_crate(path, data) {
+                    assert!(same_bits(&img, &reference), "fast path and exr crate disagree");
+                }
+            }
+            // fused sanitising against decode, then sanitise
+            let mut separate = img.clone();
+            assert_eq!(sanitize(&mut separate), stats, "sanitize counts");
+            assert!(same_bits(&separate, &fused), "fused sanitize differs");
+        }
+        (Err(_), Err(_)) => {}
+        (a, b) => panic!("decode_into and decode_sanitized_into disagree: {:?} vs {:?}", a.err(), b.err()),
+    }
+}
+
+fn run_hdr(data: &[u8]) {
+    if let Ok(img) = hdr::decode_with(Path::new("fuzz.hdr"), data, &limits()) {
+        check_shape(&img);
+        // RGBE holds only finite, non-negative values
+        assert!(img.pixels.iter().flatten().all(|v| v.is_finite() && *v >= 0.0), "RGBE decoded to a non-finite value");
+    }
+}
+
+fn run_pfm(data: &[u8]) {
+    if let Ok(img) = pfm::decode_with(Path::new("fuzz.pfm"), data, &limits()) {
+        check_shape(&img);
+    }
+}
+
+/// `data[0]`: width − 1 (low 3 bits) and layout (bit 7: planar);
+/// `data[1]`: height − 1 (low 3 bits); the rest is the stream.
+fn run_raw(data: &[u8]) {
+    let [a, b, stream @ ..] = data else { return };
+    let (w, h) = (1 + (a & 7) as usize, 1 + (b & 7) as usize);
+    let format = if a & 0x80 != 0 { raw::RawFormat::Gbrpf32le } else { raw::RawFormat::Rgb32f };
+    let frame = format.frame_bytes(w, h).expect("small frame");
+    let mut plain = raw::RawReader::new(Cursor::new(stream), "fuzz", w, h, format).expect("valid size");
+    let mut fused = raw::RawReader::new(Cursor::new(stream), "fuzz", w, h, format).expect("valid size");
+    let (mut p, mut f) = (HdrImage::new(0, 0), HdrImage::new(0, 0));
+    let mut frames = 0;
+    loop {
+        let (x, y) = (plain.read_into(&mut p), fused.read_sanitized_into(&mut f));
+        match (x, y) {
+            (Ok(true), Ok(Some(stats))) => {
+                frames += 1;
+                assert!(frames <= stream.len() / frame, "more frames than the stream holds");
+                let mut separate = p.clone();
+                assert_eq!(sanitize(&mut separate), stats, "raw sanitize counts");
+                assert!(same_bits(&separate, &f), "raw fused sanitize differs");
+            }
+            (Ok(false), Ok(None)) => {
+                assert_eq!(frames * frame, stream.len(), "clean end inside a frame");
+                break;
+            }
+            (Err(_), Err(_)) => {
+                assert_ne!(stream.len() % frame, 0, "an error on a whole number of frames");
+                break;
+            }
+            (x, y) => panic!("read_into and read_sanitized_into disagree: {x:?} vs {y:?}"),
+        }
+    }
+}
+
+/// An empty directory for glTF's relative buffer URIs.
+fn empty_dir() -> &'static Path {
+    static DIR: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
+    DIR.get_or_init(|| {
+        let d = std::env::temp_dir().join(format!("probelight-fuzz-empty-{}", std::process::id()));
+        let _ = std::fs::create_dir_all(&d);
+        d
+    })
+}
+
+/// Mesh limits of the fuzz entries (small, as [`FUZZ_MAX_PIXELS`]).
+fn mesh_limits() -> MeshLimits {
+    MeshLimits { max_file_bytes: 1 << 20, max_vertices: 1 << 18, max_triangles: 1 << 18 }
+}
+
+fn run_mesh(format: MeshFormat, data: &[u8]) {
+    if let Ok((mesh, _)) = Mesh::from_bytes(format, data, empty_dir(), &mesh_limits()) {
+        let n = mesh.positions.len();
+        assert!(n > 0 && !mesh.triangles.is_empty(), "an empty mesh was accepted");
+        assert!(mesh.triangles.iter().flatten().all(|&i| (i as usize) < n), "index out of range accepted");
+        assert!(mesh.positions.iter().flatten().all(|v| v.is_finite()), "non-finite position accepted");
+        assert!(mesh.normals.as_ref().is_none_or(|v| v.len() == n) && mesh.colors.as_ref().is_none_or(|v| v.len() == n));
+    }
+}
+
+fn run_prt(data: &[u8]) {
+    if let Ok(scene) = PrtScene::from_bytes(data) {
+        assert_eq!(scene.to_bytes(), data, "an accepted .prt does not write back byte for byte");
+    }
+}
+
+fn run_coeffs_json(data: &[u8]) {
+    use probelight_coeffs::{CoeffsFile, Format};
+    if let Ok(file) = CoeffsFile::from_bytes(data, Format::Json) {
+        let written = file.to_bytes(Format::Json);
+        let again = CoeffsFile::from_bytes(&written, Format::Json).expect("a written coefficient file reads back");
+        assert_eq!(again.to_bytes(Format::Json), written, "coefficient JSON does not round-trip");
+    }
+}
+
+fn run_server_client(data: &[u8]) {
+    if let Ok(text) = std::str::from_utf8(data) {
+        let _ = protocol::parse_client(text);
+    }
+    if let Ok(m) = protocol::decode_frame(data) {
+        assert_eq!(protocol::encode_frame(&m), data, "an accepted frame message does not encode back");
+    }
+}
