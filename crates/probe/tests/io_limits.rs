@@ -133,3 +133,38 @@ fn devices_directories_and_pipes_are_not_read() {
     assert!(matches!(read_regular_file(&f, 99), Err(FileReadError::TooLarge { len: 100, max: 99 })));
     assert_eq!(read_regular_file(&f, 100).unwrap().len(), 100);
 }
+
+/// Offset of chunk `i` in a single-part scan-line file (its offset table
+/// follows the header's terminating null byte).
+fn chunk_offset(bytes: &[u8], header_len: usize, i: usize) -> usize {
+    u64::from_le_bytes(bytes[header_len + 8 * i..header_len + 8 * i + 8].try_into().unwrap()) as usize
+}
+
+/// The codecs without a byte-for-byte bound (PIZ, DWAA, DWAB) are bounded
+/// too, and an empty chunk (which the exr crate would decode as zeros, so
+/// a file of 16-byte empty chunks could stand for any size) is corrupt.
+#[test]
+fn exr_dwa_and_piz_declared_sizes_and_empty_chunks() {
+    let dir = tempfile::tempdir().unwrap();
+    let img = image(16, 300, 2);
+    let half = [("R", 0, Store::Half), ("G", 1, Store::Half), ("B", 2, Store::Half)];
+    for (name, compression) in [("dwab", Compression::DWAB(None)), ("dwaa", Compression::DWAA(None)), ("piz", Compression::PIZ)] {
+        let path = dir.path().join(format!("f.{name}.exr"));
+        write_channels(&path, &img, &half, Encoding { compression, blocks: Blocks::ScanLines, line_order: LineOrder::Increasing });
+        let good = std::fs::read(&path).unwrap();
+        assert_eq!(read_image(&path).unwrap().pixels.len(), 16 * 300, "{name}");
+        let header_len = probelight_probe::io::exr::ExrHeader::parse(&path, &good).unwrap().header_len;
+        let mut empty = good.clone();
+        let off = chunk_offset(&good, header_len, 0);
+        empty[off + 4..off + 8].copy_from_slice(&0i32.to_le_bytes());
+        std::fs::write(&path, &empty).unwrap();
+        let e = err_of(read_image(&path), name);
+        assert!(matches!(e, ProbeError::CorruptData { .. }) && e.to_string().contains("chunk 0 is empty"), "{name}: {e}");
+        // 2^27 x 300 pixels (under a raised limit) from a few KB
+        let mut wide = good.clone();
+        set_i32(&mut wide, data_window_at(&good) + 8, (1 << 27) - 1);
+        std::fs::write(&path, &wide).unwrap();
+        let e = err_of(read_image_with(&path, &ImageLimits { max_pixels: usize::MAX }), name);
+        assert!(matches!(e, ProbeError::CorruptHeader { .. }) && e.to_string().contains("134217728x300"), "{name}: {e}");
+    }
+}

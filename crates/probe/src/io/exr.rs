@@ -486,19 +486,24 @@ fn offset_table<'a>(path: &Path, bytes: &'a [u8], h: &ExrHeader) -> Result<&'a [
 }
 
 /// The most bytes one stored byte of chunk data can decode to under
-/// compression `c`, where the codec bounds it: NONE 1; RLE 64 (a 2-byte run
-/// gives at most 128 bytes, `ImfRle.cpp`); ZIPS/ZIP 1032 (deflate's limit:
-/// a 258-byte match in 2 bits); PXR24 1400 (zlib of 24-bit floats widened to
-/// 32); B44/B44A 11 (a flat 4×4 block of halves, 32 bytes, in 3). PIZ and
-/// DWAA/DWAB have run-length stages without such a simple bound: `None`.
-fn max_expansion(c: u8) -> Option<u64> {
+/// compression `c` (upper bounds from each codec's stages, OpenEXR
+/// `Imf*Compressor.cpp`): NONE 1; RLE 64 (a 2-byte run gives at most 128
+/// bytes, `ImfRle.cpp`); ZIPS/ZIP 1032 (deflate's limit: a 258-byte match
+/// in 2 bits); PXR24 1400 (zlib of 24-bit floats widened to 32); B44/B44A
+/// 11 (a flat 4×4 block of halves, 32 bytes, in 3); PIZ 512 (a Huffman
+/// run code, ≥ 9 bits, repeats a 16-bit value at most 255 times);
+/// DWAA/DWAB 2¹⁷ (zlib, 1032, of run-length tokens, at most 128 bytes per
+/// 2, or of DC values that each stand for an 8×8 block; the AC end-of-block
+/// token stands for 63 coefficients).
+fn max_expansion(c: u8) -> u64 {
     match c {
-        NO_COMPRESSION => Some(1),
-        RLE_COMPRESSION => Some(64),
-        ZIPS_COMPRESSION | ZIP_COMPRESSION => Some(1032),
-        5 => Some(1400),
-        6 | 7 => Some(11),
-        _ => None,
+        NO_COMPRESSION => 1,
+        RLE_COMPRESSION => 64,
+        ZIPS_COMPRESSION | ZIP_COMPRESSION => 1032,
+        4 => 512,
+        5 => 1400,
+        6 | 7 => 11,
+        _ => 1 << 17,
     }
 }
 
@@ -507,7 +512,7 @@ fn max_expansion(c: u8) -> Option<u64> {
 /// huge image is refused before anything is allocated. (The chunks of
 /// lower mip levels only add bytes, so the bound holds for tiled files.)
 fn check_expansion(path: &Path, h: &ExrHeader, stored: u64) -> Result<(), ProbeError> {
-    let Some(ratio) = max_expansion(h.compression) else { return Ok(()) };
+    let ratio = max_expansion(h.compression);
     let (w, ht) = h.size();
     let declared: u64 = h
         .channels
@@ -548,6 +553,12 @@ fn check_chunks(path: &Path, bytes: &[u8], h: &ExrHeader) -> Result<u64, ProbeEr
         }
         let size = i32::from_le_bytes(bytes[off + head - 4..off + head].try_into().unwrap());
         let size = usize::try_from(size).map_err(|_| corrupt_data(path, format!("chunk {i} has negative size {size}")))?;
+        // every codec stores at least one byte for a chunk of pixels (the
+        // exr crate would decode an empty chunk as zeros, so a file of
+        // empty chunks could declare any size)
+        if size == 0 {
+            return Err(corrupt_data(path, format!("chunk {i} is empty")));
+        }
         if (off + head).saturating_add(size) > bytes.len() {
             return Err(truncated(format!("at byte {off} needs {} bytes", head + size)));
         }

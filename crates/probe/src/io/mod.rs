@@ -337,11 +337,12 @@ pub(crate) fn write_err(path: &Path) -> impl Fn(std::io::Error) -> ProbeError + 
 /// refused ([`ProbeError::TooLarge`]) before any pixel memory is allocated.
 ///
 /// Besides this limit every decoder checks the declared size against the
-/// bytes the file actually has, where the format allows: PFM and
-/// uncompressed EXR data must fit the file; EXR RLE and ZIP chunks cannot
-/// expand more than their codec can (64:1 and 1032:1); a Radiance scan
-/// line takes at least 4 bytes. So a small corrupt file cannot make a
-/// decoder allocate more than a bounded multiple of its own size.
+/// bytes the file actually has: PFM and uncompressed EXR data must fit the
+/// file; compressed EXR chunks cannot expand more than their codec can
+/// (RLE 64:1, ZIP 1032:1, PIZ 512:1, DWAA/DWAB 2¹⁷:1, …; see
+/// `exr::max_expansion`) and none is empty; a Radiance scan line takes at
+/// least 4 bytes. So a small corrupt file cannot make a decoder allocate
+/// (or spend time on) more than a bounded multiple of its own size.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct ImageLimits {
     /// Most pixels (width × height) of one decoded image. Default 2²⁸
