@@ -312,3 +312,24 @@ fn no_mutant_reaches_a_reader_panic() {
     }
     assert!(ok > 300 && refused > 3000, "{ok} loaded, {refused} refused: the mutations should do both");
 }
+
+/// Found by the `gltf` fuzz target: a GLB header declaring a total length
+/// below its own 12 bytes made `gltf` 1.4 overflow a subtraction (a panic
+/// where overflow checks are on). It is a syntax error naming the problem,
+/// not a reader failure.
+#[test]
+fn glb_length_shorter_than_its_header_is_a_syntax_error() {
+    let dir = tempfile::tempdir().unwrap();
+    for declared in [0u32, 11] {
+        let mut b = glb();
+        b[8..12].copy_from_slice(&declared.to_le_bytes());
+        let r = Mesh::from_bytes(probelight_transfer::MeshFormat::Gltf, &b, dir.path(), &MeshLimits::default());
+        match r {
+            Err(MeshErrorKind::Syntax(m)) => assert!(m.contains("GLB header") && m.contains(&declared.to_string()), "{m}"),
+            other => panic!("declared length {declared}: {other:?}"),
+        }
+    }
+    // the fuzzer's own input, minimised by hand to the header and a JSON chunk start
+    let input = b"glTF\x02\0\0\0\x0b\0\0\0\x68\x02\0\0JSON{\"";
+    assert!(matches!(kind(load(dir.path(), "f.glb", input), "f.glb"), MeshErrorKind::Syntax(_)));
+}

@@ -77,6 +77,15 @@ fn check_accessor(a: &gltf::Accessor, buffers: &[Vec<u8>]) -> Result<(), MeshErr
 /// indexes `accessors` by a primitive's POSITION index before checking it
 /// (`primitive_validate_hook`): those indices are checked first.
 fn validated(bytes: &[u8]) -> Result<gltf::Gltf, MeshErrorKind> {
+    // gltf 1.4 subtracts the 12-byte GLB header from the length the header
+    // declares without checking it (`Glb::from_slice`, binary.rs): an
+    // overflow for a length below 12 (found by the `gltf` fuzz target)
+    if bytes.starts_with(b"glTF") {
+        let declared = bytes.get(8..12).map(|b| u32::from_le_bytes([b[0], b[1], b[2], b[3]]));
+        if declared.is_none_or(|n| n < 12) {
+            return Err(syntax(format!("GLB header: declared length {declared:?} is shorter than the 12-byte header")));
+        }
+    }
     let raw = gltf::Gltf::from_slice_without_validation(bytes).map_err(|e| syntax(format!("glTF: {e}")))?;
     let json = raw.document.into_json();
     for (m, mesh) in json.meshes.iter().enumerate() {
