@@ -30,7 +30,7 @@ fn hdr_declared_size_is_checked_before_allocating() {
     // 2^28 pixels exactly (at the limit) in a few bytes: each of the 16384
     // scan lines needs at least 4 bytes
     let at_limit = b"#?RADIANCE\n\n-Y 16384 +X 16384\n\x02\x02\x40\x00\x80\x00";
-    assert!(16384 * 16384 <= DEFAULT_MAX_PIXELS);
+    const { assert!(16384 * 16384 <= DEFAULT_MAX_PIXELS) };
     let e = err_of(hdr::decode(p, at_limit), "data cannot hold it");
     assert!(matches!(e, ProbeError::Truncated { .. }) && e.to_string().contains("16384 scan lines"), "{e}");
     // a valid 12x10 file under a limit of 100 pixels, then 120
@@ -167,4 +167,55 @@ fn exr_dwa_and_piz_declared_sizes_and_empty_chunks() {
         let e = err_of(read_image_with(&path, &ImageLimits { max_pixels: usize::MAX }), name);
         assert!(matches!(e, ProbeError::CorruptHeader { .. }) && e.to_string().contains("134217728x300"), "{name}: {e}");
     }
+}
+
+/// A DWAB file of `lines` × `width` pixels (under the default limit) built
+/// from the header of a valid one: its offset table and `chunks` chunks of
+/// `chunk_bytes` bytes each (a few KB in all).
+fn dwab_with_chunks(width: i32, lines: i32, chunk_bytes: usize) -> Vec<u8> {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("seed.exr");
+    let half = [("R", 0, Store::Half), ("G", 1, Store::Half), ("B", 2, Store::Half)];
+    let enc = Encoding { compression: Compression::DWAB(None), blocks: Blocks::ScanLines, line_order: LineOrder::Increasing };
+    write_channels(&path, &image(8, 6, 5), &half, enc);
+    let good = std::fs::read(&path).unwrap();
+    let header_len = probelight_probe::io::exr::ExrHeader::parse(&path, &good).unwrap().header_len;
+    let mut b = good[..header_len].to_vec();
+    let at = data_window_at(&b);
+    set_i32(&mut b, at + 8, width - 1);
+    set_i32(&mut b, at + 12, lines - 1);
+    let chunks = (lines as usize).div_ceil(256); // DWAB: 256 scan lines per chunk
+    let key = b"chunkCount\0int\0";
+    if let Some(c) = b.windows(key.len()).position(|w| w == key) {
+        set_i32(&mut b, c + key.len() + 4, chunks as i32);
+    }
+    let first = header_len + 8 * chunks;
+    for i in 0..chunks {
+        b.extend(((first + i * (8 + chunk_bytes)) as u64).to_le_bytes());
+    }
+    for i in 0..chunks {
+        b.extend(((i * 256) as i32).to_le_bytes());
+        b.extend((chunk_bytes as i32).to_le_bytes());
+        b.extend(vec![0u8; chunk_bytes]);
+    }
+    b
+}
+
+/// The hang of `probe info` on a DWAB file (issue 11), reconstructed: a
+/// few KB of DWAB header and empty chunks declaring 16384 × 16384 pixels.
+/// The `exr` crate decodes an empty chunk as zeros (877 bytes declaring
+/// 8192 × 8192 take it 1.3 s and 400 MB; the old limit allowed 32 times
+/// that), so the old reader spent minutes and gigabytes producing a black
+/// image; now the empty chunk is refused at once, and so is a file whose
+/// (non-empty) chunks are too small for the size declared.
+#[test]
+fn dwab_of_empty_chunks_is_refused_at_once() {
+    let p = std::path::Path::new("f.dwab.exr");
+    let empty = dwab_with_chunks(16384, 16384, 0);
+    assert!(empty.len() < 4096, "{} bytes", empty.len());
+    let e = err_of(decode_image(p, &empty), "empty chunks");
+    assert!(matches!(e, ProbeError::CorruptData { .. }) && e.to_string().contains("chunk 0 is empty"), "{e}");
+    let tiny = dwab_with_chunks(16384, 16384, 1);
+    let e = err_of(decode_image(p, &tiny), "1-byte chunks");
+    assert!(matches!(e, ProbeError::CorruptHeader { .. }) && e.to_string().contains("16384x16384"), "{e}");
 }
