@@ -17,6 +17,13 @@ fn replay_dir(target: Target, dir: &Path) -> usize {
         let bytes = std::fs::read(&path).unwrap();
         let r = std::panic::catch_unwind(|| target.run(&bytes));
         assert!(r.is_ok(), "{}: {} panics the {} target", target.name(), path.display(), target.name());
+        // a reproducer named refused-* is one the parser must refuse (an
+        // input that made a dependency exhaust memory, say)
+        if path.file_name().unwrap().to_string_lossy().starts_with("refused-") {
+            let r = accepted(target, &bytes, &std::env::temp_dir());
+            assert!(r.is_err(), "{}: {} is accepted", target.name(), path.display());
+            println!("{}: {}", path.display(), r.unwrap_err());
+        }
         n += 1;
     }
     n
@@ -36,8 +43,6 @@ fn committed_corpus_and_regressions_replay_cleanly() {
 /// header checks), and every target has seeds.
 #[test]
 fn every_seed_is_accepted() {
-    use probelight_probe::io::{decode_image, raw};
-    use probelight_transfer::{Mesh, MeshFormat, MeshLimits, PrtScene};
     let seeds = seeds();
     for t in Target::ALL {
         assert!(seeds.iter().any(|(s, _, _)| *s == t), "{}: no seeds", t.name());
@@ -46,37 +51,7 @@ fn every_seed_is_accepted() {
     for (t, name, b) in &seeds {
         let what = format!("{} seed {name}", t.name());
         t.run(b);
-        let ok = match t {
-            Target::Exr | Target::Hdr | Target::Pfm => decode_image(Path::new(name), b).map(|_| ()).map_err(|e| e.to_string()),
-            Target::Raw => {
-                let (w, h) = (1 + (b[0] & 7) as usize, 1 + (b[1] & 7) as usize);
-                let format = if b[0] & 0x80 != 0 { raw::RawFormat::Gbrpf32le } else { raw::RawFormat::Rgb32f };
-                let mut r = raw::RawReader::new(&b[2..], "seed", w, h, format).unwrap();
-                let mut img = probelight_probe::HdrImage::new(0, 0);
-                r.read_into(&mut img).map(|got| assert!(got, "{what}: no frame")).map_err(|e| e.to_string())
-            }
-            Target::Ply | Target::Obj | Target::Gltf => {
-                let format = [(Target::Ply, MeshFormat::Ply), (Target::Obj, MeshFormat::Obj), (Target::Gltf, MeshFormat::Gltf)]
-                    .into_iter()
-                    .find(|(x, _)| x == t)
-                    .unwrap()
-                    .1;
-                Mesh::from_bytes(format, b, &dir, &MeshLimits::default()).map(|_| ()).map_err(|e| e.to_string())
-            }
-            Target::Prt => PrtScene::from_bytes(b).map(|_| ()).map_err(|e| e.to_string()),
-            Target::CoeffsJson => {
-                probelight_coeffs::CoeffsFile::from_bytes(b, probelight_coeffs::Format::Json).map(|_| ()).map_err(|e| e.to_string())
-            }
-            Target::ServerClient => {
-                let text = std::str::from_utf8(b).ok().map(probelight_fuzz_entries::protocol::parse_client);
-                let frame = probelight_fuzz_entries::protocol::decode_frame(b);
-                if text.is_some_and(|r| r.is_ok()) || frame.is_ok() {
-                    Ok(())
-                } else {
-                    Err("neither a client message nor a frame message".into())
-                }
-            }
-        };
+        let ok = accepted(*t, b, &dir);
         assert!(ok.is_ok(), "{what} is not accepted: {}", ok.unwrap_err());
     }
 }
@@ -85,4 +60,42 @@ fn tempfile_dir() -> std::path::PathBuf {
     let d = std::env::temp_dir().join(format!("probelight-replay-{}", std::process::id()));
     std::fs::create_dir_all(&d).unwrap();
     d
+}
+
+/// Whether `t`'s parser accepts `b` (through the crates' own entry points,
+/// with their default limits), or its error.
+fn accepted(t: Target, b: &[u8], dir: &Path) -> Result<(), String> {
+    use probelight_probe::io::{decode_image, raw};
+    use probelight_transfer::{Mesh, MeshFormat, MeshLimits, PrtScene};
+    match t {
+        Target::Exr | Target::Hdr | Target::Pfm => decode_image(Path::new("input"), b).map(|_| ()).map_err(|e| e.to_string()),
+        Target::Raw => {
+            let (w, h) = (1 + (b[0] & 7) as usize, 1 + (b[1] & 7) as usize);
+            let format = if b[0] & 0x80 != 0 { raw::RawFormat::Gbrpf32le } else { raw::RawFormat::Rgb32f };
+            let mut r = raw::RawReader::new(&b[2..], "seed", w, h, format).unwrap();
+            let mut img = probelight_probe::HdrImage::new(0, 0);
+            r.read_into(&mut img).map(|got| assert!(got, "no frame")).map_err(|e| e.to_string())
+        }
+        Target::Ply | Target::Obj | Target::Gltf => {
+            let format = [(Target::Ply, MeshFormat::Ply), (Target::Obj, MeshFormat::Obj), (Target::Gltf, MeshFormat::Gltf)]
+                .into_iter()
+                .find(|(x, _)| *x == t)
+                .unwrap()
+                .1;
+            Mesh::from_bytes(format, b, dir, &MeshLimits::default()).map(|_| ()).map_err(|e| e.to_string())
+        }
+        Target::Prt => PrtScene::from_bytes(b).map(|_| ()).map_err(|e| e.to_string()),
+        Target::CoeffsJson => {
+            probelight_coeffs::CoeffsFile::from_bytes(b, probelight_coeffs::Format::Json).map(|_| ()).map_err(|e| e.to_string())
+        }
+        Target::ServerClient => {
+            let text = std::str::from_utf8(b).ok().map(probelight_fuzz_entries::protocol::parse_client);
+            let frame = probelight_fuzz_entries::protocol::decode_frame(b);
+            if text.is_some_and(|r| r.is_ok()) || frame.is_ok() {
+                Ok(())
+            } else {
+                Err("neither a client message nor a frame message".into())
+            }
+        }
+    }
 }
