@@ -219,3 +219,28 @@ fn dwab_of_empty_chunks_is_refused_at_once() {
     let e = err_of(decode_image(p, &tiny), "1-byte chunks");
     assert!(matches!(e, ProbeError::CorruptHeader { .. }) && e.to_string().contains("16384x16384"), "{e}");
 }
+
+/// Found by the `exr` fuzz target: a tiled file whose chunk names a level
+/// the file does not have tripped an assertion inside the `exr` crate
+/// (caught, but a panic all the same). Every tiled chunk's coordinates are
+/// now checked against the levels and tiles the header declares.
+#[test]
+fn exr_tiles_outside_the_file_are_corrupt() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("f.tiled.exr");
+    let half = [("R", 0, Store::Half), ("G", 1, Store::Half), ("B", 2, Store::Half)];
+    let blocks = Blocks::Tiles(exr::prelude::Vec2(4, 4));
+    write_channels(&path, &image(8, 6, 7), &half, Encoding { compression: Compression::ZIP16, blocks, line_order: LineOrder::Increasing });
+    let good = std::fs::read(&path).unwrap();
+    assert_eq!(read_image(&path).unwrap().pixels.len(), 48);
+    let header_len = probelight_probe::io::exr::ExrHeader::parse(&path, &good).unwrap().header_len;
+    let off = chunk_offset(&good, header_len, 0);
+    // (x, y, level x, level y): a level past the only one, then a tile past the 2 x 2
+    for (field, value) in [(2, 1), (3, 1), (0, 2), (1, -1)] {
+        let mut bad = good.clone();
+        set_i32(&mut bad, off + 4 * field, value);
+        std::fs::write(&path, &bad).unwrap();
+        let e = err_of(read_image(&path), "tile coordinates");
+        assert!(matches!(e, ProbeError::CorruptData { .. }) && e.to_string().contains("chunk 0 names tile"), "{field}={value}: {e}");
+    }
+}

@@ -346,34 +346,77 @@ impl ExrHeader {
 
     /// Number of chunks (entries of the offset table) of a single-part file.
     pub fn chunks(&self) -> usize {
+        let Some(g) = self.tile_grid() else {
+            return self.size().1.div_ceil(lines_per_block(self.compression));
+        };
+        match g.mode {
+            1 => (0..g.levels.0).map(|l| g.tiles(l, l).0 * g.tiles(l, l).1).sum(),
+            2 => (0..g.levels.0).map(|l| g.tiles(l, 0).0).sum::<usize>() * (0..g.levels.1).map(|l| g.tiles(0, l).1).sum::<usize>(),
+            _ => g.tiles(0, 0).0 * g.tiles(0, 0).1,
+        }
+    }
+
+    /// The levels and tiles of a tiled file.
+    fn tile_grid(&self) -> Option<TileGrid> {
+        let t = self.tiles.filter(|_| self.is_tiled())?;
         let (w, h) = self.size();
-        let Some(t) = self.tiles.filter(|_| self.is_tiled()) else {
-            return h.div_ceil(lines_per_block(self.compression));
-        };
-        let (tw, th) = (t.x_size.max(1) as usize, t.y_size.max(1) as usize);
         let round_up = t.rounding_mode == 1;
-        // OpenEXR ImfTiledMisc.cpp: levelSize and roundLog2.
+        // OpenEXR ImfTiledMisc.cpp: roundLog2.
         let log2 = |x: usize| {
-            let floor = usize::BITS - 1 - x.leading_zeros();
-            if round_up && !x.is_power_of_two() {
-                floor + 1
-            } else {
-                floor
-            }
+            let floor = (usize::BITS - 1 - x.leading_zeros()) as usize;
+            floor + usize::from(round_up && !x.is_power_of_two())
         };
-        let level_size = |size: usize, l: u32| {
-            let mut s = size >> l;
-            if round_up && (s << l) < size {
-                s += 1;
-            }
-            s.max(1)
+        let levels = match t.level_mode {
+            1 => (log2(w.max(h)) + 1, log2(w.max(h)) + 1),
+            2 => (log2(w) + 1, log2(h) + 1),
+            _ => (1, 1),
         };
-        let tiles_x = |l: u32| level_size(w, l).div_ceil(tw);
-        let tiles_y = |l: u32| level_size(h, l).div_ceil(th);
-        match t.level_mode {
-            1 => (0..=log2(w.max(h))).map(|l| tiles_x(l) * tiles_y(l)).sum(),
-            2 => (0..=log2(w)).map(tiles_x).sum::<usize>() * (0..=log2(h)).map(tiles_y).sum::<usize>(),
-            _ => tiles_x(0) * tiles_y(0),
+        Some(TileGrid { size: (w, h), tile: (t.x_size.max(1) as usize, t.y_size.max(1) as usize), round_up, mode: t.level_mode, levels })
+    }
+}
+
+/// Levels and tiles of a tiled file (OpenEXR `ImfTiledMisc.cpp`).
+struct TileGrid {
+    size: (usize, usize),
+    tile: (usize, usize),
+    round_up: bool,
+    /// 0 one level, 1 mip-map, 2 rip-map (others: one level).
+    mode: u8,
+    /// Number of levels in x and y.
+    levels: (usize, usize),
+}
+
+impl TileGrid {
+    /// OpenEXR `levelSize`: `size` at level `l`, rounded as the file says.
+    fn level_size(&self, size: usize, l: usize) -> usize {
+        let l = l as u32;
+        let mut s = size.checked_shr(l).unwrap_or(0);
+        if self.round_up && (s << l) < size {
+            s += 1;
+        }
+        s.max(1)
+    }
+
+    /// Tiles across and down level `(lx, ly)`.
+    fn tiles(&self, lx: usize, ly: usize) -> (usize, usize) {
+        (self.level_size(self.size.0, lx).div_ceil(self.tile.0), self.level_size(self.size.1, ly).div_ceil(self.tile.1))
+    }
+
+    /// Whether a chunk's tile coordinates `(x, y, level x, level y)` name a
+    /// tile of the file: the level exists (mip-maps: equal levels) and the
+    /// tile lies inside it. The `exr` crate trusts them (a debug assertion).
+    fn contains(&self, [x, y, lx, ly]: [i32; 4]) -> bool {
+        let (Ok(x), Ok(y), Ok(lx), Ok(ly)) = (usize::try_from(x), usize::try_from(y), usize::try_from(lx), usize::try_from(ly)) else {
+            return false;
+        };
+        let level_ok = match self.mode {
+            1 => lx == ly && lx < self.levels.0,
+            2 => lx < self.levels.0 && ly < self.levels.1,
+            _ => lx == 0 && ly == 0,
+        };
+        level_ok && {
+            let (nx, ny) = self.tiles(lx, ly);
+            x < nx && y < ny
         }
     }
 }
@@ -537,6 +580,7 @@ fn check_expansion(path: &Path, h: &ExrHeader, stored: u64) -> Result<(), ProbeE
 fn check_chunks(path: &Path, bytes: &[u8], h: &ExrHeader) -> Result<u64, ProbeError> {
     let table = offset_table(path, bytes, h)?;
     let head = if h.is_tiled() { 20 } else { 8 };
+    let grid = h.tile_grid();
     let mut stored = 0u64;
     for (i, e) in table.chunks_exact(8).enumerate() {
         let off = u64::from_le_bytes(e.try_into().unwrap());
@@ -550,6 +594,16 @@ fn check_chunks(path: &Path, bytes: &[u8], h: &ExrHeader) -> Result<u64, ProbeEr
         }
         if off.saturating_add(head) > bytes.len() {
             return Err(truncated(format!("starts at byte {off}")));
+        }
+        if let Some(g) = &grid {
+            let c = |k: usize| i32::from_le_bytes(bytes[off + 4 * k..off + 4 * k + 4].try_into().unwrap());
+            let coords = [c(0), c(1), c(2), c(3)];
+            if !g.contains(coords) {
+                return Err(corrupt_data(
+                    path,
+                    format!("chunk {i} names tile {coords:?} (x, y, level x, level y), which the file does not have"),
+                ));
+            }
         }
         let size = i32::from_le_bytes(bytes[off + head - 4..off + head].try_into().unwrap());
         let size = usize::try_from(size).map_err(|_| corrupt_data(path, format!("chunk {i} has negative size {size}")))?;
