@@ -67,7 +67,8 @@ pub enum Target {
     Obj,
     /// glTF JSON and GLB through [`Mesh::from_bytes`].
     Gltf,
-    /// `.prt` scenes: [`PrtScene::from_bytes`].
+    /// `.prt` scenes: [`PrtScene::from_bytes`], as given and with the
+    /// checksum fixed up.
     Prt,
     /// Coefficient JSON: [`probelight_coeffs::CoeffsFile::from_bytes`].
     CoeffsJson,
@@ -251,9 +252,21 @@ fn run_mesh(format: MeshFormat, data: &[u8]) {
     }
 }
 
+/// The bytes as given, then with their last 4 bytes replaced by the
+/// CRC-32 of the rest, so that mutations reach the checks behind the
+/// checksum (as given, almost every mutant stops at it).
 fn run_prt(data: &[u8]) {
-    if let Ok(scene) = PrtScene::from_bytes(data) {
-        assert_eq!(scene.to_bytes(), data, "an accepted .prt does not write back byte for byte");
+    let check = |b: &[u8]| {
+        if let Ok(scene) = PrtScene::from_bytes(b) {
+            assert_eq!(scene.to_bytes(), b, "an accepted .prt does not write back byte for byte");
+        }
+    };
+    check(data);
+    if let Some(body) = data.len().checked_sub(4) {
+        let mut fixed = data.to_vec();
+        let crc = crc32fast::hash(&data[..body]);
+        fixed[body..].copy_from_slice(&crc.to_le_bytes());
+        check(&fixed);
     }
 }
 
