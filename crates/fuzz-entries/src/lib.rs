@@ -43,6 +43,14 @@ pub use seeds::seeds;
 #[allow(dead_code)]
 pub mod protocol;
 
+/// The protocol's unit tests use the server's test vectors; they run in
+/// the server crate (this library's own test target is off), but
+/// `clippy --all-targets` compiles them here too.
+#[cfg(test)]
+#[path = "../../server/src/vectors.rs"]
+#[allow(dead_code)]
+mod vectors;
+
 /// Pixel limit of the image entries: the same check as the default
 /// [`ImageLimits`], lower so that a header the fuzzer makes up cannot make a
 /// legitimate 3 GiB allocation (libFuzzer's default RSS limit is 2 GiB).
