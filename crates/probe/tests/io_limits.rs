@@ -244,3 +244,33 @@ fn exr_tiles_outside_the_file_are_corrupt() {
         assert!(matches!(e, ProbeError::CorruptData { .. }) && e.to_string().contains("chunk 0 names tile"), "{field}={value}: {e}");
     }
 }
+
+/// Found by the `exr` fuzz target: in a multi-part file only the first
+/// part's size was checked, and the exr crate sized a later part of
+/// 327688 × 65532 pixels (an 85 GB allocation). Every part is checked now.
+#[test]
+fn every_part_of_a_multipart_exr_is_checked() {
+    use exr::prelude::{Image, ImageAttributes, IntegerBounds, Layer, LayerAttributes, SpecificChannels, Vec2, WritableImage};
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("f.multipart.exr");
+    let enc = Encoding { compression: Compression::ZIP16, blocks: Blocks::ScanLines, line_order: LineOrder::Increasing };
+    let layer = |name: &str| {
+        let ch = SpecificChannels::rgb(|p: Vec2<usize>| (p.0 as f32, p.1 as f32, 0.5f32));
+        Layer::new((8, 6), LayerAttributes::named(name), enc, ch)
+    };
+    let attrs = ImageAttributes::new(IntegerBounds::from_dimensions((8, 6)));
+    Image::from_layers(attrs, vec![layer("a"), layer("b")]).write().to_file(&path).unwrap();
+    let good = std::fs::read(&path).unwrap();
+    assert_eq!(read_image(&path).unwrap().pixels.len(), 48);
+    let parts = probelight_probe::io::exr::ExrHeader::parse_parts(&path, &good).unwrap();
+    assert_eq!(parts.len(), 2);
+    // the second part's dataWindow
+    let key = b"dataWindow\0box2i\0";
+    let second = good.windows(key.len()).enumerate().filter(|(_, w)| w == key).nth(1).expect("two data windows").0;
+    let mut bad = good.clone();
+    set_i32(&mut bad, second + key.len() + 4 + 8, 327_687);
+    set_i32(&mut bad, second + key.len() + 4 + 12, 65_531);
+    std::fs::write(&path, &bad).unwrap();
+    let e = err_of(read_image(&path), "second part");
+    assert!(matches!(e, ProbeError::TooLarge { .. }) && e.to_string().contains("327688x65532"), "{e}");
+}

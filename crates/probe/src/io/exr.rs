@@ -234,6 +234,43 @@ impl ExrHeader {
             return Err(corrupt_header(path, format!("file format version {} (expected 2)", version & 0xff)));
         }
         let flags = version & !0xff;
+        Self::parse_part(path, bytes, r.pos, flags)
+    }
+
+    /// Every part's header: the one header of a single-part file, or all
+    /// those of a multi-part file (they follow one another, ended by an
+    /// empty header, a lone null byte). Each is checked as [`parse`](Self::parse)
+    /// checks the first, so no part's size escapes the limits.
+    pub fn parse_parts(path: &Path, bytes: &[u8]) -> Result<Vec<Self>, ProbeError> {
+        let first = Self::parse(path, bytes)?;
+        let flags = first.flags;
+        let mut pos = first.header_len;
+        let mut parts = vec![first];
+        if flags & FLAG_MULTIPART == 0 {
+            return Ok(parts);
+        }
+        loop {
+            match bytes.get(pos) {
+                Some(0) => return Ok(parts),
+                Some(_) => {
+                    // each header takes bytes, so the loop ends with the file
+                    let h = Self::parse_part(path, bytes, pos, flags)?;
+                    pos = h.header_len;
+                    parts.push(h);
+                }
+                None => {
+                    return Err(ProbeError::Truncated {
+                        path: path.to_path_buf(),
+                        reason: format!("the file ends after the header of part {} of a multi-part file", parts.len() - 1),
+                    })
+                }
+            }
+        }
+    }
+
+    /// The attributes of one header starting at byte `at`.
+    fn parse_part(path: &Path, bytes: &[u8], at: usize, flags: u32) -> Result<Self, ProbeError> {
+        let mut r = Bytes { b: bytes, pos: at, path };
         let mut channels = None;
         let mut compression = None;
         let mut data_window = None;
@@ -491,6 +528,13 @@ fn check(path: &Path, bytes: &[u8], limits: &ImageLimits) -> Result<(ExrHeader, 
     let h = ExrHeader::parse(path, bytes)?;
     let (w, ht) = h.size();
     limits.check(path, w, ht)?;
+    if h.flags & FLAG_MULTIPART != 0 {
+        // the exr crate reads the first part it can use, and sizes them all
+        for part in ExrHeader::parse_parts(path, bytes)?.iter().skip(1) {
+            let (w, ht) = part.size();
+            limits.check(path, w, ht)?;
+        }
+    }
     if h.flags & FLAG_NON_IMAGE != 0 {
         return Err(ProbeError::Unsupported { path: path.to_path_buf(), reason: "deep data".into() });
     }
