@@ -52,6 +52,7 @@ use half::f16;
 use half::slice::{HalfBitsSliceExt, HalfFloatSliceExt};
 use rayon::prelude::*;
 
+use super::ImageLimits;
 use crate::sanitize::{sanitize, sanitize_samples, SanitizeStats};
 use crate::{HdrImage, ProbeError};
 
@@ -61,6 +62,9 @@ pub const MAGIC: [u8; 4] = [0x76, 0x2f, 0x31, 0x01];
 const FLAG_TILED: u32 = 0x200;
 const FLAG_NON_IMAGE: u32 = 0x800;
 const FLAG_MULTIPART: u32 = 0x1000;
+
+/// Largest data window [`ExrHeader::parse`] accepts at all (2⁴⁸ pixels).
+const MAX_WINDOW_PIXELS: u64 = 1 << 48;
 
 /// The compression codes of the `compression` attribute.
 const NO_COMPRESSION: u8 = 0;
@@ -230,6 +234,43 @@ impl ExrHeader {
             return Err(corrupt_header(path, format!("file format version {} (expected 2)", version & 0xff)));
         }
         let flags = version & !0xff;
+        Self::parse_part(path, bytes, r.pos, flags)
+    }
+
+    /// Every part's header: the one header of a single-part file, or all
+    /// those of a multi-part file (they follow one another, ended by an
+    /// empty header, a lone null byte). Each is checked as [`parse`](Self::parse)
+    /// checks the first, so no part's size escapes the limits.
+    pub fn parse_parts(path: &Path, bytes: &[u8]) -> Result<Vec<Self>, ProbeError> {
+        let first = Self::parse(path, bytes)?;
+        let flags = first.flags;
+        let mut pos = first.header_len;
+        let mut parts = vec![first];
+        if flags & FLAG_MULTIPART == 0 {
+            return Ok(parts);
+        }
+        loop {
+            match bytes.get(pos) {
+                Some(0) => return Ok(parts),
+                Some(_) => {
+                    // each header takes bytes, so the loop ends with the file
+                    let h = Self::parse_part(path, bytes, pos, flags)?;
+                    pos = h.header_len;
+                    parts.push(h);
+                }
+                None => {
+                    return Err(ProbeError::Truncated {
+                        path: path.to_path_buf(),
+                        reason: format!("the file ends after the header of part {} of a multi-part file", parts.len() - 1),
+                    })
+                }
+            }
+        }
+    }
+
+    /// The attributes of one header starting at byte `at`.
+    fn parse_part(path: &Path, bytes: &[u8], at: usize, flags: u32) -> Result<Self, ProbeError> {
+        let mut r = Bytes { b: bytes, pos: at, path };
         let mut channels = None;
         let mut compression = None;
         let mut data_window = None;
@@ -314,7 +355,15 @@ impl ExrHeader {
         if x1 < x0 || y1 < y0 {
             return Err(corrupt_header(path, format!("data window {data_window:?} is empty")));
         }
-        super::check_size(path, (x1 - x0 + 1) as usize, (y1 - y0 + 1) as usize)?;
+        // Sizes this large are corrupt whatever the limits (and would
+        // overflow the chunk arithmetic); ImageLimits is applied by `check`.
+        let (w, h) = ((x1 - x0 + 1) as u64, (y1 - y0 + 1) as u64);
+        if w.checked_mul(h).is_none_or(|n| n > MAX_WINDOW_PIXELS) {
+            return Err(ProbeError::TooLarge {
+                path: path.to_path_buf(),
+                reason: format!("the data window {data_window:?} is {w}x{h} pixels, beyond any image"),
+            });
+        }
         if flags & FLAG_TILED != 0 && flags & FLAG_MULTIPART == 0 && tiles.is_none() {
             return Err(missing("tiles"));
         }
@@ -334,34 +383,77 @@ impl ExrHeader {
 
     /// Number of chunks (entries of the offset table) of a single-part file.
     pub fn chunks(&self) -> usize {
+        let Some(g) = self.tile_grid() else {
+            return self.size().1.div_ceil(lines_per_block(self.compression));
+        };
+        match g.mode {
+            1 => (0..g.levels.0).map(|l| g.tiles(l, l).0 * g.tiles(l, l).1).sum(),
+            2 => (0..g.levels.0).map(|l| g.tiles(l, 0).0).sum::<usize>() * (0..g.levels.1).map(|l| g.tiles(0, l).1).sum::<usize>(),
+            _ => g.tiles(0, 0).0 * g.tiles(0, 0).1,
+        }
+    }
+
+    /// The levels and tiles of a tiled file.
+    fn tile_grid(&self) -> Option<TileGrid> {
+        let t = self.tiles.filter(|_| self.is_tiled())?;
         let (w, h) = self.size();
-        let Some(t) = self.tiles.filter(|_| self.is_tiled()) else {
-            return h.div_ceil(lines_per_block(self.compression));
-        };
-        let (tw, th) = (t.x_size.max(1) as usize, t.y_size.max(1) as usize);
         let round_up = t.rounding_mode == 1;
-        // OpenEXR ImfTiledMisc.cpp: levelSize and roundLog2.
+        // OpenEXR ImfTiledMisc.cpp: roundLog2.
         let log2 = |x: usize| {
-            let floor = usize::BITS - 1 - x.leading_zeros();
-            if round_up && !x.is_power_of_two() {
-                floor + 1
-            } else {
-                floor
-            }
+            let floor = (usize::BITS - 1 - x.leading_zeros()) as usize;
+            floor + usize::from(round_up && !x.is_power_of_two())
         };
-        let level_size = |size: usize, l: u32| {
-            let mut s = size >> l;
-            if round_up && (s << l) < size {
-                s += 1;
-            }
-            s.max(1)
+        let levels = match t.level_mode {
+            1 => (log2(w.max(h)) + 1, log2(w.max(h)) + 1),
+            2 => (log2(w) + 1, log2(h) + 1),
+            _ => (1, 1),
         };
-        let tiles_x = |l: u32| level_size(w, l).div_ceil(tw);
-        let tiles_y = |l: u32| level_size(h, l).div_ceil(th);
-        match t.level_mode {
-            1 => (0..=log2(w.max(h))).map(|l| tiles_x(l) * tiles_y(l)).sum(),
-            2 => (0..=log2(w)).map(tiles_x).sum::<usize>() * (0..=log2(h)).map(tiles_y).sum::<usize>(),
-            _ => tiles_x(0) * tiles_y(0),
+        Some(TileGrid { size: (w, h), tile: (t.x_size.max(1) as usize, t.y_size.max(1) as usize), round_up, mode: t.level_mode, levels })
+    }
+}
+
+/// Levels and tiles of a tiled file (OpenEXR `ImfTiledMisc.cpp`).
+struct TileGrid {
+    size: (usize, usize),
+    tile: (usize, usize),
+    round_up: bool,
+    /// 0 one level, 1 mip-map, 2 rip-map (others: one level).
+    mode: u8,
+    /// Number of levels in x and y.
+    levels: (usize, usize),
+}
+
+impl TileGrid {
+    /// OpenEXR `levelSize`: `size` at level `l`, rounded as the file says.
+    fn level_size(&self, size: usize, l: usize) -> usize {
+        let l = l as u32;
+        let mut s = size.checked_shr(l).unwrap_or(0);
+        if self.round_up && (s << l) < size {
+            s += 1;
+        }
+        s.max(1)
+    }
+
+    /// Tiles across and down level `(lx, ly)`.
+    fn tiles(&self, lx: usize, ly: usize) -> (usize, usize) {
+        (self.level_size(self.size.0, lx).div_ceil(self.tile.0), self.level_size(self.size.1, ly).div_ceil(self.tile.1))
+    }
+
+    /// Whether a chunk's tile coordinates `(x, y, level x, level y)` name a
+    /// tile of the file: the level exists (mip-maps: equal levels) and the
+    /// tile lies inside it. The `exr` crate trusts them (a debug assertion).
+    fn contains(&self, [x, y, lx, ly]: [i32; 4]) -> bool {
+        let (Ok(x), Ok(y), Ok(lx), Ok(ly)) = (usize::try_from(x), usize::try_from(y), usize::try_from(lx), usize::try_from(ly)) else {
+            return false;
+        };
+        let level_ok = match self.mode {
+            1 => lx == ly && lx < self.levels.0,
+            2 => lx < self.levels.0 && ly < self.levels.1,
+            _ => lx == 0 && ly == 0,
+        };
+        level_ok && {
+            let (nx, ny) = self.tiles(lx, ly);
+            x < nx && y < ny
         }
     }
 }
@@ -417,8 +509,14 @@ pub fn decode(path: &Path, bytes: &[u8]) -> Result<HdrImage, ProbeError> {
 
 /// [`decode`] into an existing image, reusing its memory on the fast path.
 pub fn decode_into(path: &Path, bytes: &[u8], out: &mut HdrImage) -> Result<(), ProbeError> {
-    if !decode_fast_into(path, bytes, out)? {
-        *out = decode_exr_crate(path, bytes)?;
+    decode_into_with(path, bytes, out, &ImageLimits::default())
+}
+
+/// [`decode_into`] under explicit limits (see [`ImageLimits`]: the pixel
+/// count, and the declared size against the chunks' bytes).
+pub fn decode_into_with(path: &Path, bytes: &[u8], out: &mut HdrImage, limits: &ImageLimits) -> Result<(), ProbeError> {
+    if decode_fast_impl(path, bytes, out, false, limits)?.is_none() {
+        *out = decode_exr_crate_with(path, bytes, limits)?;
     }
     Ok(())
 }
@@ -426,8 +524,17 @@ pub fn decode_into(path: &Path, bytes: &[u8], out: &mut HdrImage) -> Result<(), 
 /// Header checks common to both paths: the header parses, the file is not
 /// deep, the compression is known, the channels can be picked, and (for
 /// single-part files) every chunk lies inside the file.
-fn check(path: &Path, bytes: &[u8]) -> Result<(ExrHeader, Pick), ProbeError> {
+fn check(path: &Path, bytes: &[u8], limits: &ImageLimits) -> Result<(ExrHeader, Pick), ProbeError> {
     let h = ExrHeader::parse(path, bytes)?;
+    let (w, ht) = h.size();
+    limits.check(path, w, ht)?;
+    if h.flags & FLAG_MULTIPART != 0 {
+        // the exr crate reads the first part it can use, and sizes them all
+        for part in ExrHeader::parse_parts(path, bytes)?.iter().skip(1) {
+            let (w, ht) = part.size();
+            limits.check(path, w, ht)?;
+        }
+    }
     if h.flags & FLAG_NON_IMAGE != 0 {
         return Err(ProbeError::Unsupported { path: path.to_path_buf(), reason: "deep data".into() });
     }
@@ -446,7 +553,8 @@ fn check(path: &Path, bytes: &[u8]) -> Result<(ExrHeader, Pick), ProbeError> {
     }
     let pick = pick_channels(path, &h.channels)?;
     if h.flags & FLAG_MULTIPART == 0 {
-        check_chunks(path, bytes, &h)?;
+        let stored = check_chunks(path, bytes, &h)?;
+        check_expansion(path, &h, stored)?;
     }
     Ok((h, pick))
 }
@@ -464,10 +572,60 @@ fn offset_table<'a>(path: &Path, bytes: &'a [u8], h: &ExrHeader) -> Result<&'a [
     }
 }
 
-/// Checks that each chunk's header and data lie inside the file.
-fn check_chunks(path: &Path, bytes: &[u8], h: &ExrHeader) -> Result<(), ProbeError> {
+/// The most bytes one stored byte of chunk data can decode to under
+/// compression `c` (upper bounds from each codec's stages, OpenEXR
+/// `Imf*Compressor.cpp`): NONE 1; RLE 64 (a 2-byte run gives at most 128
+/// bytes, `ImfRle.cpp`); ZIPS/ZIP 1032 (deflate's limit: a 258-byte match
+/// in 2 bits); PXR24 1400 (zlib of 24-bit floats widened to 32); B44/B44A
+/// 11 (a flat 4×4 block of halves, 32 bytes, in 3); PIZ 512 (a Huffman
+/// run code, ≥ 9 bits, repeats a 16-bit value at most 255 times);
+/// DWAA/DWAB 2¹⁷ (zlib, 1032, of run-length tokens, at most 128 bytes per
+/// 2, or of DC values that each stand for an 8×8 block; the AC end-of-block
+/// token stands for 63 coefficients).
+fn max_expansion(c: u8) -> u64 {
+    match c {
+        NO_COMPRESSION => 1,
+        RLE_COMPRESSION => 64,
+        ZIPS_COMPRESSION | ZIP_COMPRESSION => 1032,
+        4 => 512,
+        5 => 1400,
+        6 | 7 => 11,
+        _ => 1 << 17,
+    }
+}
+
+/// Checks that the chunks' `stored` bytes can hold the full-resolution
+/// image the header declares ([`max_expansion`]): a small file declaring a
+/// huge image is refused before anything is allocated. (The chunks of
+/// lower mip levels only add bytes, so the bound holds for tiled files.)
+fn check_expansion(path: &Path, h: &ExrHeader, stored: u64) -> Result<(), ProbeError> {
+    let ratio = max_expansion(h.compression);
+    let (w, ht) = h.size();
+    let declared: u64 = h
+        .channels
+        .iter()
+        .map(|c| (w / c.x_sampling as usize) as u64 * (ht / c.y_sampling as usize) as u64 * c.sample_type.bytes() as u64)
+        .sum();
+    if declared > stored.saturating_mul(ratio) {
+        return Err(corrupt_header(
+            path,
+            format!(
+                "it declares {w}x{ht} pixels ({declared} bytes of samples), but its {} chunks hold {stored} bytes (at most {ratio}:1 for {})",
+                h.chunks(),
+                compression_name(h.compression)
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// Checks that each chunk's header and data lie inside the file; returns
+/// the chunks' total data bytes.
+fn check_chunks(path: &Path, bytes: &[u8], h: &ExrHeader) -> Result<u64, ProbeError> {
     let table = offset_table(path, bytes, h)?;
     let head = if h.is_tiled() { 20 } else { 8 };
+    let grid = h.tile_grid();
+    let mut stored = 0u64;
     for (i, e) in table.chunks_exact(8).enumerate() {
         let off = u64::from_le_bytes(e.try_into().unwrap());
         let truncated = |what: String| ProbeError::Truncated {
@@ -481,13 +639,30 @@ fn check_chunks(path: &Path, bytes: &[u8], h: &ExrHeader) -> Result<(), ProbeErr
         if off.saturating_add(head) > bytes.len() {
             return Err(truncated(format!("starts at byte {off}")));
         }
+        if let Some(g) = &grid {
+            let c = |k: usize| i32::from_le_bytes(bytes[off + 4 * k..off + 4 * k + 4].try_into().unwrap());
+            let coords = [c(0), c(1), c(2), c(3)];
+            if !g.contains(coords) {
+                return Err(corrupt_data(
+                    path,
+                    format!("chunk {i} names tile {coords:?} (x, y, level x, level y), which the file does not have"),
+                ));
+            }
+        }
         let size = i32::from_le_bytes(bytes[off + head - 4..off + head].try_into().unwrap());
         let size = usize::try_from(size).map_err(|_| corrupt_data(path, format!("chunk {i} has negative size {size}")))?;
+        // every codec stores at least one byte for a chunk of pixels (the
+        // exr crate would decode an empty chunk as zeros, so a file of
+        // empty chunks could declare any size)
+        if size == 0 {
+            return Err(corrupt_data(path, format!("chunk {i} is empty")));
+        }
         if (off + head).saturating_add(size) > bytes.len() {
             return Err(truncated(format!("at byte {off} needs {} bytes", head + size)));
         }
+        stored += size as u64;
     }
-    Ok(())
+    Ok(stored)
 }
 
 /// The fast path: `Ok(None)` when the file is not a single-part scan-line
@@ -504,7 +679,7 @@ pub fn decode_fast(path: &Path, bytes: &[u8]) -> Result<Option<HdrImage>, ProbeE
 /// `Ok(false)`, leaving `out` untouched, where the fast path does not
 /// apply; on error `out` holds partial data.
 pub fn decode_fast_into(path: &Path, bytes: &[u8], out: &mut HdrImage) -> Result<bool, ProbeError> {
-    Ok(decode_fast_impl(path, bytes, out, false)?.is_some())
+    Ok(decode_fast_impl(path, bytes, out, false, &ImageLimits::default())?.is_some())
 }
 
 /// [`decode_into`] followed by the pixel policy of [`crate::sanitize`]
@@ -518,10 +693,20 @@ pub fn decode_fast_into(path: &Path, bytes: &[u8], out: &mut HdrImage) -> Result
 /// decodes, then calls [`sanitize`]. Both give exactly the image and counts
 /// of `decode_into` + `sanitize` (tested in `tests/io_exr.rs`).
 pub fn decode_sanitized_into(path: &Path, bytes: &[u8], out: &mut HdrImage) -> Result<SanitizeStats, ProbeError> {
-    match decode_fast_impl(path, bytes, out, true)? {
+    decode_sanitized_into_with(path, bytes, out, &ImageLimits::default())
+}
+
+/// [`decode_sanitized_into`] under explicit limits.
+pub fn decode_sanitized_into_with(
+    path: &Path,
+    bytes: &[u8],
+    out: &mut HdrImage,
+    limits: &ImageLimits,
+) -> Result<SanitizeStats, ProbeError> {
+    match decode_fast_impl(path, bytes, out, true, limits)? {
         Some(stats) => Ok(stats),
         None => {
-            *out = decode_exr_crate(path, bytes)?;
+            *out = decode_exr_crate_with(path, bytes, limits)?;
             Ok(sanitize(out))
         }
     }
@@ -529,8 +714,14 @@ pub fn decode_sanitized_into(path: &Path, bytes: &[u8], out: &mut HdrImage) -> R
 
 /// The fast path: `None` where it does not apply, else the counts of the
 /// samples replaced when `sanitize_lines` (all zero otherwise).
-fn decode_fast_impl(path: &Path, bytes: &[u8], out: &mut HdrImage, sanitize_lines: bool) -> Result<Option<SanitizeStats>, ProbeError> {
-    let (h, pick) = check(path, bytes)?;
+fn decode_fast_impl(
+    path: &Path,
+    bytes: &[u8],
+    out: &mut HdrImage,
+    sanitize_lines: bool,
+    limits: &ImageLimits,
+) -> Result<Option<SanitizeStats>, ProbeError> {
+    let (h, pick) = check(path, bytes, limits)?;
     let fast_compression = matches!(h.compression, NO_COMPRESSION | RLE_COMPRESSION | ZIPS_COMPRESSION | ZIP_COMPRESSION);
     let full_res = h.channels.iter().all(|c| c.x_sampling == 1 && c.y_sampling == 1);
     if h.flags & FLAG_MULTIPART != 0 || h.is_tiled() || !fast_compression || !full_res {
@@ -706,8 +897,13 @@ fn unpredict_deinterleave(packed: &mut [u8], out: &mut Vec<u8>) {
 /// supports; level 0 of mip-/rip-maps; first part). The reference for
 /// [`decode_fast`].
 pub fn decode_exr_crate(path: &Path, bytes: &[u8]) -> Result<HdrImage, ProbeError> {
+    decode_exr_crate_with(path, bytes, &ImageLimits::default())
+}
+
+/// [`decode_exr_crate`] under explicit limits.
+fn decode_exr_crate_with(path: &Path, bytes: &[u8], limits: &ImageLimits) -> Result<HdrImage, ProbeError> {
     use exr::prelude::{read, FlatSamples, ReadChannels, ReadLayers};
-    let (_, _) = check(path, bytes)?;
+    let (_, _) = check(path, bytes, limits)?;
     // The exr crate asserts on some malformed inputs; a panic there must not
     // take the caller down.
     let result = std::panic::catch_unwind(|| {
