@@ -21,7 +21,7 @@ Condon-Shortley phase, index l(l+1)+m, +Y up, -Z forward; pixel-centre
 directions; exact solid angles). The numpy coefficients are checked against
 probelight's output on every frame (max |diff| / max |L00|).
 
-    python3 bench/raw_vs_numpy.py BIN [--frames 30] [--dir DIR]
+    python3 bench/raw_vs_numpy.py BIN [--frames 30] [--repeat 3] [--dir DIR]
 """
 import argparse
 import json
@@ -41,6 +41,7 @@ ap.add_argument("bin")
 ap.add_argument("--frames", type=int, default=30)
 ap.add_argument("--dir", default=None)
 ap.add_argument("--order", type=int, default=4)
+ap.add_argument("--repeat", type=int, default=3, help="rounds; each contender's best time is reported")
 args = ap.parse_args()
 sys.argv = sys.argv[:1]  # numpy_baseline parses its own arguments on import
 import numpy_baseline as nb  # noqa: E402  (basis, equirect, to_world_from_local)
@@ -157,21 +158,29 @@ def main():
     n = args.frames
     d = args.dir or tempfile.mkdtemp(prefix="raw_vs_numpy.")
     cases = [("lat-long", "equirect", 2400, 1200), ("mirror ball", "mirror-ball", 1700, 1700)]
-    print(f"numpy {np.__version__}, python {sys.version.split()[0]}, {n} frames per file, order {ORDER}")
+    print(f"numpy {np.__version__}, python {sys.version.split()[0]}, {n} frames per file, order {ORDER}, best of {args.repeat} interleaved rounds")
     rows = []
     for name, mapping, w, h in cases:
         path = os.path.join(d, f"{mapping}_{w}x{h}.rgbf32le")
         write_frames(path, h, w, n)
         subprocess.run(["cat", path], stdout=subprocess.DEVNULL, check=True)  # page cache warm
-        t1, c1 = run_probelight(path, w, h, mapping, 1)
-        ta, ca = run_probelight(path, w, h, mapping, None)
-        if mapping == "equirect":
-            tn, cn = numpy_latlong(path, w, h, n)
-            what = "numpy separable"
-        else:
-            tn, cn, total = numpy_ball(path, w, n)
-            what = "numpy table"
-            assert abs(total - 4 * np.pi) < 1e-9, total
+        # best of --repeat rounds, the three contenders interleaved in each
+        # round, so that a burst of load on this shared machine hits one
+        # round rather than one contender
+        t1 = ta = tn = float("inf")
+        for _ in range(args.repeat):
+            t, c1 = run_probelight(path, w, h, mapping, 1)
+            t1 = min(t1, t)
+            t, ca = run_probelight(path, w, h, mapping, None)
+            ta = min(ta, t)
+            if mapping == "equirect":
+                t, cn = numpy_latlong(path, w, h, n)
+                what = "numpy separable"
+            else:
+                t, cn, total = numpy_ball(path, w, n)
+                what = "numpy table"
+                assert abs(total - 4 * np.pi) < 1e-9, total
+            tn = min(tn, t)
         l00 = np.abs(c1[:, 0]).max()
         err = max(np.abs(c1 - cn).max(), np.abs(ca - cn).max()) / l00
         mpix = w * h * n / 1e6
