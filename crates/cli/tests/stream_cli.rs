@@ -23,7 +23,7 @@ fn raw_frame(w: usize, h: usize, k: usize) -> HdrImage {
     for (i, p) in im.pixels.iter_mut().enumerate() {
         let (x, y) = ((i % w) as f32 / w as f32, (i / w) as f32 / h as f32);
         let t = k as f32 * 0.05;
-        *p = [1.0 + (x * 6.283 + t).sin() * 0.5, 1.0 - y * 0.5, 0.5 + (t + y).cos() * 0.25];
+        *p = [1.0 + (x * std::f32::consts::TAU + t).sin() * 0.5, 1.0 - y * 0.5, 0.5 + (t + y).cos() * 0.25];
     }
     im
 }
