@@ -281,9 +281,10 @@ fn run_prt(data: &[u8]) {
 fn run_coeffs_json(data: &[u8]) {
     use probelight_coeffs::{CoeffsFile, Format};
     if let Ok(file) = CoeffsFile::from_bytes(data, Format::Json) {
-        let written = file.to_bytes(Format::Json);
+        // what the reader accepts (finite values only) the writer must write
+        let written = file.to_bytes(Format::Json).expect("an accepted coefficient file writes");
         let again = CoeffsFile::from_bytes(&written, Format::Json).expect("a written coefficient file reads back");
-        assert_eq!(again.to_bytes(Format::Json), written, "coefficient JSON does not round-trip");
+        assert_eq!(again.to_bytes(Format::Json).expect("and writes again"), written, "coefficient JSON does not round-trip");
     }
 }
 

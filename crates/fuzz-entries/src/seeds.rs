@@ -58,7 +58,7 @@ pub fn seeds() -> Vec<(Target, String, Vec<u8>)> {
     for (name, scene) in prt_seeds() {
         add(Target::Prt, &name, scene.to_bytes());
     }
-    add(Target::CoeffsJson, "order2", coeffs_json().to_bytes(probelight_coeffs::Format::Json));
+    add(Target::CoeffsJson, "order2", coeffs_json().to_bytes(probelight_coeffs::Format::Json).expect("finite seed coefficients"));
     for (name, text) in [
         ("subscribe", r#"{"type":"subscribe","convention":"threejs","kind":"irradiance"}"#),
         ("subscribe-default-kind", r#"{"type":"subscribe","convention":"probelight"}"#),
