@@ -270,10 +270,15 @@ impl CoeffsFile {
     }
 
     /// Reads a coefficient file, format from the extension. Errors name the
-    /// file.
+    /// file. Only a regular file is read: a device (`/dev/zero`), a
+    /// directory or a pipe is refused before it is opened.
     pub fn read(path: &Path) -> Result<Self, CoeffsError> {
         let format = Format::from_path(path)?;
-        let bytes = std::fs::read(path).map_err(|source| CoeffsError::Io { path: path.to_path_buf(), source })?;
+        let io = |source| CoeffsError::Io { path: path.to_path_buf(), source };
+        if !std::fs::metadata(path).map_err(io)?.is_file() {
+            return Err(io(std::io::Error::new(std::io::ErrorKind::InvalidInput, "not a regular file (a device, directory or pipe)")));
+        }
+        let bytes = std::fs::read(path).map_err(io)?;
         Self::from_bytes(&bytes, format).map_err(|e| CoeffsError::InFile { path: path.to_path_buf(), problem: Box::new(e) })
     }
 
@@ -686,7 +691,25 @@ fn npy_header(shape: &[usize]) -> Vec<u8> {
 
 #[cfg(test)]
 mod tests {
+
     use super::*;
+
+    #[test]
+    fn a_device_or_directory_is_refused_before_reading() {
+        // a directory, and /dev/zero through a .json link (the extension picks the format)
+        let d = tempfile::tempdir().unwrap();
+        let dir = d.path().join("frames.json");
+        std::fs::create_dir(&dir).unwrap();
+        let e = CoeffsFile::read(&dir).unwrap_err().to_string();
+        assert!(e.contains("not a regular file") && e.contains("frames.json"), "{e}");
+        #[cfg(unix)]
+        {
+            let link = d.path().join("zero.json");
+            std::os::unix::fs::symlink("/dev/zero", &link).unwrap();
+            let e = CoeffsFile::read(&link).unwrap_err().to_string();
+            assert!(e.contains("not a regular file"), "{e}");
+        }
+    }
 
     fn sample(order: usize, convention: Convention, kind: Kind) -> CoeffsFile {
         CoeffsFile {
