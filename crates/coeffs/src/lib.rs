@@ -794,10 +794,10 @@ mod tests {
             let mut cat = Vec::new();
             for (i, f) in whole.frames.iter().enumerate() {
                 let one = CoeffsFile { frames: vec![f.clone()], ..whole.clone() };
-                cat.extend(one.part_bytes(format, i, usize::MAX));
+                cat.extend(one.part_bytes(format, i, usize::MAX).unwrap());
             }
             cat.extend(CoeffsFile::stream_tail(format));
-            assert!(cat == whole.to_bytes(format), "{format:?}:\n{}", String::from_utf8_lossy(&cat));
+            assert!(cat == whole.to_bytes(format).unwrap(), "{format:?}:\n{}", String::from_utf8_lossy(&cat));
         }
     }
 
