@@ -58,7 +58,8 @@ fn listing(dir: &Path) -> (Vec<PathBuf>, Vec<String>) {
     (visible, hidden)
 }
 
-/// A 32×32 grid of quads (1089 vertices) as OBJ: a bake of minutes at 10⁵ samples.
+/// A 32×32 grid of quads (1089 vertices) as OBJ: a shadowed bake of ~12 s on two quiet vCPUs at
+/// 10⁶ samples (test profile), so a signal after 1.5 s always finds it working.
 fn grid_obj(dir: &Path) -> PathBuf {
     let n = 32;
     let mut t = String::new();
@@ -89,7 +90,7 @@ fn bake_and_project_killed_or_interrupted_leave_the_old_file() {
         let json = out_dir.join("c.json");
         std::fs::write(&prt, OLD).unwrap();
         std::fs::write(&json, OLD).unwrap();
-        let bake = bin().args(["bake", s(&mesh), "--samples", "100000", "-q", "-o", s(&prt)]).stderr(Stdio::piped()).spawn().unwrap();
+        let bake = bin().args(["bake", s(&mesh), "--samples", "1000000", "-q", "-o", s(&prt)]).stderr(Stdio::piped()).spawn().unwrap();
         let t0 = Instant::now();
         let st = interrupt(&mut { bake }, signal, &|| t0.elapsed() > Duration::from_millis(1500));
         assert!(!st.success(), "bake {signal}");
