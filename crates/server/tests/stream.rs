@@ -270,9 +270,12 @@ async fn churn_leaves_the_server_healthy() {
     for t in tasks {
         t.await.unwrap();
     }
-    let m = wait_metrics(addr, &[], |m| metric(m, "probelight_clients") == 0.0).await;
+    // the last upgrades may still be on their way into the server when the client side is done
+    // (a client that drops at once is gone before its server task has counted it): wait for both
+    let done = |m: &str| metric(m, "probelight_clients") == 0.0 && metric(m, "probelight_connections_total") >= 2200.0;
+    let m = wait_metrics(addr, &[], done).await;
     assert_eq!(metric(&m, "probelight_clients"), 0.0, "{m}");
-    assert!(metric(&m, "probelight_connections_total") >= 2200.0);
+    assert!(metric(&m, "probelight_connections_total") >= 2200.0, "{m}");
     assert_eq!(get(addr, "/health", &[]).await.status, 200);
     let mut ws = connect(addr, "/ws", &[]).await.unwrap();
     hello(&mut ws).await;
