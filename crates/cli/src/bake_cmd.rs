@@ -334,12 +334,9 @@ fn bake_scene(
             let rays = progress.rays_cast.load(Ordering::Relaxed) as f64;
             bar.set_prefix(format!("{:.2} Mrays/s", rays / t2.elapsed().as_secs_f64() / 1e6));
         }
-        job.join()
+        // `bake` catches its own panics; this is the last line for one outside it
+        job.join().unwrap_or_else(|p| Err(BakeError::from_panic("bake thread", p)))
     });
-    let result = result.map_err(|panic| {
-        let what = panic.downcast_ref::<&str>().map(|s| s.to_string()).or_else(|| panic.downcast_ref::<String>().cloned());
-        anyhow::anyhow!("the bake failed: {} (a bug in probelight: please report it)", what.as_deref().unwrap_or("a worker panicked"))
-    })?;
     bar.finish_and_clear();
     let t_bake = t2.elapsed();
     let transfer = match result {

@@ -90,7 +90,7 @@ pub enum BakeError {
     /// probelight or a dependency): the message is the panic's.
     #[error("internal error in the {stage}: {message}")]
     Panicked {
-        /// `bake` or `ray-caster build`.
+        /// `bake`, `ray-caster build`, or a caller's stage (the CLI's `bake thread`).
         stage: &'static str,
         /// The panic message.
         message: String,
