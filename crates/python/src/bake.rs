@@ -164,19 +164,24 @@ struct Options {
     backend: Backend,
 }
 
-#[allow(clippy::too_many_arguments)]
-fn options(
-    transfer: &str,
+/// The bake keyword arguments shared by `bake` and `bake_files`, as the
+/// Python caller gave them (strings unparsed).
+struct OptionsArgs<'a> {
+    transfer: &'a str,
     samples: usize,
     order: usize,
     ground_plane: bool,
     ground_cells: u32,
     albedo: Option<Vec<f32>>,
-    sampling: &str,
+    sampling: &'a str,
     bounces: Option<usize>,
     seed: u64,
-    backend: Option<&str>,
-) -> PyResult<Options> {
+    backend: Option<&'a str>,
+}
+
+/// Parses and checks [`OptionsArgs`] into the bake's options.
+fn options(a: OptionsArgs<'_>) -> PyResult<Options> {
+    let OptionsArgs { transfer, samples, order, ground_plane, ground_cells, albedo, sampling, bounces, seed, backend } = a;
     let max = probelight_transfer::bake::MAX_TRANSFER_ORDER;
     if !(1..=max).contains(&order) {
         return Err(config(format!("order {order} is out of range: 1..={max} bands")));
@@ -297,7 +302,7 @@ pub fn bake<'py>(
     backend: Option<&str>,
     threads: Option<usize>,
 ) -> PyResult<Transfer> {
-    let o = options(transfer, samples, order, ground_plane, ground_cells, albedo, sampling, bounces, seed, backend)?;
+    let o = options(OptionsArgs { transfer, samples, order, ground_plane, ground_cells, albedo, sampling, bounces, seed, backend })?;
     let positions = rows3(&vertices, "vertices")?;
     let triangles = rows3(&faces, "faces")?
         .into_iter()
@@ -335,7 +340,7 @@ pub fn bake_files(
     backend: Option<&str>,
     threads: Option<usize>,
 ) -> PyResult<Transfer> {
-    let o = options(transfer, samples, order, ground_plane, ground_cells, albedo, sampling, bounces, seed, backend)?;
+    let o = options(OptionsArgs { transfer, samples, order, ground_plane, ground_cells, albedo, sampling, bounces, seed, backend })?;
     if paths.is_empty() {
         return Err(config("no mesh files given"));
     }

@@ -26,19 +26,24 @@ struct Settings {
     fps: f64,
 }
 
-#[allow(clippy::too_many_arguments)]
-fn settings(
-    mapping: Option<&str>,
+/// The lighting keyword arguments shared by `project`, `Projector` and
+/// `project_sequence`, as the Python caller gave them (strings unparsed).
+struct SettingsArgs<'a> {
+    mapping: Option<&'a str>,
     order: usize,
-    window: &str,
+    window: &'a str,
     ball: Option<(f64, f64, f64)>,
-    frame: &str,
-    filter: &str,
+    frame: &'a str,
+    filter: &'a str,
     downsample: usize,
-    convention: &str,
-    kind: &str,
+    convention: &'a str,
+    kind: &'a str,
     fps: f64,
-) -> PyResult<Settings> {
+}
+
+/// Parses and checks [`SettingsArgs`] into the stage's settings.
+fn settings(a: SettingsArgs<'_>) -> PyResult<Settings> {
+    let SettingsArgs { mapping, order, window, ball, frame, filter, downsample, convention, kind, fps } = a;
     if !(fps.is_finite() && fps > 0.0) {
         return Err(config(format!("fps must be a positive number, got {fps}")));
     }
@@ -257,7 +262,7 @@ impl Projector {
         kind: &str,
         fps: f64,
     ) -> PyResult<Self> {
-        let s = settings(mapping, order, window, ball, frame, filter, downsample, convention, kind, fps)?;
+        let s = settings(SettingsArgs { mapping, order, window, ball, frame, filter, downsample, convention, kind, fps })?;
         if !s.lighting.filter.is_streaming() {
             return Err(config(format!(
                 "filter {}: a zero-phase filter needs the whole sequence: use project_sequence() or Projector.sequence()",
@@ -378,7 +383,7 @@ pub fn project<'py>(
     convention: &str,
     kind: &str,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    let s = settings(mapping, order, window, ball, frame, "none", downsample, convention, kind, 30.0)?;
+    let s = settings(SettingsArgs { mapping, order, window, ball, frame, filter: "none", downsample, convention, kind, fps: 30.0 })?;
     let img = image_from_array(&image, "image")?;
     drop(image);
     let mut core = Core { settings: s, stage: None };
@@ -437,7 +442,7 @@ pub fn project_sequence(
     convention: &str,
     kind: &str,
 ) -> PyResult<SequenceIter> {
-    let s = settings(mapping, order, window, ball, frame, filter, downsample, convention, kind, fps)?;
+    let s = settings(SettingsArgs { mapping, order, window, ball, frame, filter, downsample, convention, kind, fps })?;
     let run = Run::open(py, inputs.0, fps)?;
     Ok(SequenceIter { inner: Mutex::new((Core { settings: s, stage: None }, run)) })
 }
