@@ -48,9 +48,10 @@ use probelight_gpu::GpuContext;
 use probelight_probe::mapping::{MappingSpec, ProbeAxes};
 use probelight_probe::HdrImage;
 use probelight_sh::RadianceSh;
-use probelight_transfer::PrtScene;
+use probelight_transfer::{PrtScene, Surface};
 
 use crate::camera::{Camera, CameraSpec};
+use crate::glossy::GlossyLighting;
 use crate::output::RgbaImage;
 use crate::scene::PreparedScene;
 use crate::{Backdrop, CpuRenderer, RenderError, RenderSettings, Renderer};
@@ -95,6 +96,23 @@ pub trait RenderBackend: Send {
 
     /// Changes the backdrop.
     fn set_backdrop(&mut self, backdrop: Backdrop);
+
+    /// Shades the objects with the scene's materials (`surface`, as a
+    /// version-2 `.prt` file holds them: [`probelight_transfer::PrtFile`])
+    /// once glossy lighting is set too ([`crate::glossy`]); `None` returns to
+    /// the diffuse PRT + `k_s` reflection shading. A surface that does not
+    /// fit the scene (or that the backend cannot hold) is an error and
+    /// changes nothing.
+    fn set_materials(&mut self, surface: Option<&Surface>) -> Result<(), RenderError>;
+
+    /// Sets the frame's GGX chain and the DFG table of the glossy path
+    /// (`None`: the diffuse shading), shared, not copied.
+    fn set_glossy_lighting(&mut self, lighting: Option<GlossyLighting>) -> Result<(), RenderError>;
+
+    /// Whether the objects are shaded with their materials (both
+    /// [`set_materials`](Self::set_materials) and
+    /// [`set_glossy_lighting`](Self::set_glossy_lighting) set).
+    fn glossy(&self) -> bool;
 
     /// The camera `spec` gives for this scene and output aspect.
     fn camera(&self, spec: &CameraSpec) -> Camera {

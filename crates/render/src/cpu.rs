@@ -315,6 +315,16 @@ impl RenderBackend for CpuRenderer {
     fn set_backdrop(&mut self, backdrop: Backdrop) {
         CpuRenderer::set_backdrop(self, backdrop)
     }
+    fn set_materials(&mut self, surface: Option<&Surface>) -> Result<(), RenderError> {
+        CpuRenderer::set_materials(self, surface)
+    }
+    fn set_glossy_lighting(&mut self, lighting: Option<GlossyLighting>) -> Result<(), RenderError> {
+        CpuRenderer::set_glossy_lighting(self, lighting);
+        Ok(())
+    }
+    fn glossy(&self) -> bool {
+        CpuRenderer::glossy(self)
+    }
     fn draw(&mut self, camera: &Camera) -> Result<(), RenderError> {
         self.frame = Some(CpuRenderer::render(self, camera));
         Ok(())

@@ -51,10 +51,11 @@ use probelight_gpu::{DeviceHealth, GpuContext, GpuError, MappingUniform};
 use probelight_probe::mapping::{MappingKind, MappingSpec, ProbeAxes};
 use probelight_probe::HdrImage;
 use probelight_sh::RadianceSh;
-use probelight_transfer::PrtScene;
+use probelight_transfer::{PrtScene, Surface};
 
 use crate::backend::RenderBackend;
 use crate::camera::Camera;
+use crate::glossy::GlossyLighting;
 use crate::output::RgbaImage;
 use crate::scene::{pack_lighting, PreparedScene};
 use crate::RenderError;
@@ -470,6 +471,18 @@ impl RenderBackend for Renderer {
     }
     fn set_backdrop(&mut self, backdrop: Backdrop) {
         Renderer::set_backdrop(self, backdrop)
+    }
+    fn set_materials(&mut self, surface: Option<&Surface>) -> Result<(), RenderError> {
+        match surface {
+            None => Ok(()),
+            Some(_) => Err(RenderError::BadOption("the GPU renderer does not shade materials yet: use the CPU renderer (--cpu)".into())),
+        }
+    }
+    fn set_glossy_lighting(&mut self, _lighting: Option<GlossyLighting>) -> Result<(), RenderError> {
+        Ok(())
+    }
+    fn glossy(&self) -> bool {
+        false
     }
     fn draw(&mut self, camera: &Camera) -> Result<(), RenderError> {
         self.render_to_texture(camera);
