@@ -94,9 +94,22 @@ impl EmbreeCaster {
     }
 }
 
+/// A 16-wide packet's valid mask, 64-byte aligned as Embree requires of it
+/// (`rtcIntersect16` loads it as one AVX-512 vector: a mask on a plain
+/// `[i32; 16]`, aligned to 4 bytes, crashes wherever the stack puts it off
+/// a 64-byte boundary).
+#[repr(C, align(64))]
+struct Valid16([i32; 16]);
+
+impl Valid16 {
+    fn as_ptr(&self) -> *const i32 {
+        self.0.as_ptr()
+    }
+}
+
 /// Fills the ray part of a 16-wide packet; returns the valid mask.
-fn fill(ray: &mut sys::RTCRay16, origin: [f32; 3], dirs: &[[f32; 3]], tnear: f32) -> [i32; 16] {
-    let mut valid = [0i32; 16];
+fn fill(ray: &mut sys::RTCRay16, origin: [f32; 3], dirs: &[[f32; 3]], tnear: f32) -> Valid16 {
+    let mut valid = Valid16([0i32; 16]);
     for (k, d) in dirs.iter().enumerate() {
         ray.org_x[k] = origin[0];
         ray.org_y[k] = origin[1];
@@ -110,7 +123,7 @@ fn fill(ray: &mut sys::RTCRay16, origin: [f32; 3], dirs: &[[f32; 3]], tnear: f32
         ray.mask[k] = u32::MAX;
         ray.id[k] = k as u32;
         ray.flags[k] = 0;
-        valid[k] = -1;
+        valid.0[k] = -1;
     }
     valid
 }
@@ -126,7 +139,7 @@ impl RayCaster for EmbreeCaster {
         let mut ctx = Self::context();
         for (d, o) in dirs.chunks(16).zip(out.chunks_mut(16)) {
             let valid = fill(&mut ray, origin, d, tnear);
-            // SAFETY: valid scene, 64-byte aligned packet (the type's alignment).
+            // SAFETY: valid scene, 64-byte aligned packet and mask (the types' alignment).
             unsafe { (self.api.occluded16)(valid.as_ptr(), self.scene, &mut ctx, &mut ray) };
             for (k, r) in o.iter_mut().enumerate() {
                 // Embree sets tfar = -inf for occluded rays
@@ -154,5 +167,16 @@ impl RayCaster for EmbreeCaster {
                 });
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    /// The valid mask meets `rtcIntersect16`'s alignment wherever it lives.
+    #[test]
+    fn the_valid_mask_is_64_byte_aligned() {
+        assert_eq!(std::mem::align_of::<super::Valid16>(), 64);
+        let masks: Vec<super::Valid16> = (0..3).map(|_| super::Valid16([0; 16])).collect();
+        assert!(masks.iter().all(|m| m.as_ptr() as usize % 64 == 0));
     }
 }
