@@ -46,6 +46,9 @@ use rayon::prelude::*;
 
 use super::ggx::{hammersley, sample_ggx_half};
 
+/// [`DfgLut::standard`]'s texels.
+const STANDARD_TABLE: &[u8] = include_bytes!("dfg_128.bin");
+
 /// How the DFG table is computed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct DfgConfig {
@@ -103,6 +106,38 @@ pub fn integrate(nov: f64, roughness: f64, samples: u32) -> [f64; 2] {
 }
 
 impl DfgLut {
+    /// The table at [`DfgConfig::default`] (128², 4096 samples per texel),
+    /// shared by every renderer of the glossy path: decoded once per
+    /// process from the copy embedded at build time (`dfg_128.bin`: the
+    /// texels of [`DfgLut::new`] at the defaults as little-endian `f32`
+    /// pairs, row by row, written by `cargo run -p probelight-lighting
+    /// --example dfg_table`; a test recomputes texels of it), so no
+    /// process spends the seconds of 67 million integrand samples.
+    pub fn standard() -> std::sync::Arc<DfgLut> {
+        static TABLE: std::sync::OnceLock<std::sync::Arc<DfgLut>> = std::sync::OnceLock::new();
+        std::sync::Arc::clone(TABLE.get_or_init(|| std::sync::Arc::new(DfgLut::from_le_bytes(STANDARD_TABLE, DfgConfig::default().size))))
+    }
+
+    /// The table from [`to_le_bytes`](Self::to_le_bytes)'s layout (`size²`
+    /// texels; a length that does not match is a build defect).
+    fn from_le_bytes(bytes: &[u8], size: usize) -> DfgLut {
+        assert_eq!(bytes.len(), size * size * 8, "the embedded DFG table has size² texels of two f32");
+        let data = bytes
+            .chunks_exact(8)
+            .map(|t| {
+                let f = |k: usize| f32::from_le_bytes([t[k], t[k + 1], t[k + 2], t[k + 3]]);
+                [f(0), f(4)]
+            })
+            .collect();
+        DfgLut { size, data }
+    }
+
+    /// The texels as little-endian `f32` pairs, row by row (the embedded
+    /// table's layout).
+    pub fn to_le_bytes(&self) -> Vec<u8> {
+        self.data.iter().flat_map(|t| t.iter().flat_map(|v| v.to_le_bytes())).collect()
+    }
+
     /// Computes the table (texels in parallel).
     pub fn new(config: &DfgConfig) -> Result<Self, crate::LightingError> {
         if !(2..=4096).contains(&config.size) || config.samples == 0 {
@@ -209,6 +244,31 @@ pub fn albedo_by_quadrature(nov: f64, roughness: f64, m_theta: usize) -> [f64; 2
 mod tests {
     use super::*;
 
+    /// The embedded table is [`DfgLut::new`]'s at the defaults: 256 texels
+    /// spread over it (every row and column) recomputed from the integral
+    /// within 1e-6 (the same code; the slack is for a libm that rounds a
+    /// last bit differently).
+    #[test]
+    fn the_embedded_table_is_the_integral() {
+        let lut = DfgLut::standard();
+        let (n, samples) = (DfgConfig::default().size, DfgConfig::default().samples);
+        assert_eq!(lut.size(), n);
+        for k in 0..256 {
+            let (i, j) = ((k * 37) % n, (k * 91 + k / n) % n);
+            let want = integrate((i as f64 + 0.5) / n as f64, (j as f64 + 0.5) / n as f64, samples);
+            let got = lut.data()[j * n + i];
+            for c in 0..2 {
+                assert!(
+                    (f64::from(got[c]) - want[c]).abs() < 1e-6,
+                    "texel ({i}, {j}) channel {c}: embedded {} integral {}",
+                    got[c],
+                    want[c]
+                );
+            }
+        }
+        assert_eq!(DfgLut::from_le_bytes(&lut.to_le_bytes(), n), *lut, "the byte layout round-trips");
+    }
+
     /// The table against the direct quadrature of the albedo integral
     /// (another parameterisation, no sampling) at off-grid points: within
     /// 5e-3 in `A` and `B` for `r ≥ 0.3` (the 4096-sample estimate per texel,
@@ -216,7 +276,7 @@ mod tests {
     /// table; at 1024 samples it was 8e-3 at `n·v = 0.07`).
     #[test]
     fn table_matches_the_direct_integral() {
-        let lut = DfgLut::new(&DfgConfig::default()).unwrap();
+        let lut = DfgLut::standard();
         let mut worst = 0.0f64;
         for &mu in &[0.07, 0.23, 0.5, 0.81, 0.99] {
             for &r in &[0.31, 0.47, 0.66, 0.9, 1.0] {
@@ -237,7 +297,7 @@ mod tests {
     /// Hammersley points, not the table's 1024) at off-grid points.
     #[test]
     fn table_matches_a_dense_estimate_at_low_roughness() {
-        let lut = DfgLut::new(&DfgConfig::default()).unwrap();
+        let lut = DfgLut::standard();
         for &mu in &[0.07, 0.5, 0.99] {
             for &r in &[0.03, 0.1, 0.2] {
                 let q = integrate(mu, r, 65536);
