@@ -5,6 +5,7 @@
 
 use anyhow::Result;
 use probelight_gpu::UploadFormat;
+use probelight_lighting::prefilter::PrefilterConfig;
 use probelight_lighting::{Backend, GpuOptions, LightingConfig};
 use probelight_probe::io::raw::RawFormat;
 use probelight_probe::mapping::MappingKind;
@@ -84,6 +85,49 @@ impl LightingArgs {
         };
         config.check().map_err(|e| anyhow::anyhow!("{e}"))?;
         Ok(config)
+    }
+}
+
+/// How a baked scene's surfaces are shaded (`render`, `view`, `demo`).
+#[derive(clap::Args, Debug, Clone)]
+pub struct ShadingArgs {
+    /// materials: a scene baked with materials (a version-2 .prt: glTF metallic-roughness, OBJ
+    /// .mtl, bake --base-color/--metallic/--roughness) is shaded with them, glossy and metallic
+    /// surfaces lit by each frame's GGX prefilter (split sum); diffuse: its albedo and the --specular
+    /// mirror reflection only, as a version-1 file always is.
+    #[arg(long, value_enum, default_value_t = Shading::Materials)]
+    pub shading: Shading,
+    /// Face size of each frame's prefiltered specular cube (a power of two, 8 ..= 1024); the GGX
+    /// chain has 5 levels (perceptual roughness 0, 0.13, 0.29, 0.5, 1), fewer below 64 (the
+    /// smallest face stays 4 texels).
+    #[arg(long, default_value_t = 128, value_name = "N")]
+    pub specular_size: usize,
+}
+
+/// [`ShadingArgs::shading`].
+#[derive(clap::ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Shading {
+    /// The scene's materials, where it has them.
+    Materials,
+    /// Albedo + `--specular` mirror reflection.
+    Diffuse,
+}
+
+impl ShadingArgs {
+    /// The GGX prefilter of the glossy path (`None` for `--shading
+    /// diffuse`); checked.
+    pub fn prefilter(&self) -> Result<Option<PrefilterConfig>> {
+        if self.shading == Shading::Diffuse {
+            return Ok(None);
+        }
+        let n = self.specular_size;
+        anyhow::ensure!(
+            n.is_power_of_two() && (8..=1024).contains(&n),
+            "--specular-size {n}: the face size must be a power of two in 8 ..= 1024"
+        );
+        let config = PrefilterConfig { face_size: n, levels: (n.trailing_zeros() as usize - 1).min(5), ..PrefilterConfig::default() };
+        config.check().map_err(|e| anyhow::anyhow!("--specular-size {n}: {e}"))?;
+        Ok(Some(config))
     }
 }
 

@@ -19,9 +19,9 @@ use probelight_live::{LightingConfig, LivePipeline, LiveSettings, LiveSource, Pa
 use probelight_probe::mapping::{MappingKind, MappingSpec};
 use probelight_probe::synth::SynthParams;
 use probelight_transfer::bake::TransferKind;
-use probelight_transfer::PrtScene;
+use probelight_transfer::PrtFile;
 
-use crate::args::named;
+use crate::args::{named, ShadingArgs};
 use crate::demo_scene::{cache_dir, DemoScene};
 use crate::util::Size;
 
@@ -46,7 +46,9 @@ pub struct DemoArgs {
     /// Headless: the transfer to render (the viewer loads all three).
     #[arg(long, default_value = "interreflected", value_parser = named(&TransferKind::ALL, TransferKind::name))]
     pub transfer: TransferKind,
-    /// Specular weight k_s.
+    #[command(flatten)]
+    pub shading: ShadingArgs,
+    /// Specular weight k_s of the mirror reflection (objects shaded diffuse: --shading diffuse).
     #[arg(long, default_value_t = 0.15)]
     pub specular: f32,
     /// Exposure in stops.
@@ -67,7 +69,7 @@ pub struct DemoArgs {
 }
 
 /// The cached bake of `kind` (baking it first when missing), saying so on stderr.
-pub(crate) fn load(demo: &DemoScene, kind: TransferKind, dir: &std::path::Path) -> Result<PrtScene> {
+pub(crate) fn load(demo: &DemoScene, kind: TransferKind, dir: &std::path::Path) -> Result<PrtFile> {
     let verts = demo.scene().num_vertices();
     let c = demo
         .load_or_bake(kind, dir, &mut |k| eprintln!("baking the demo scene: {} transfer, {verts} vertices …", k.name()))
@@ -87,8 +89,12 @@ pub fn demo(a: DemoArgs) -> Result<()> {
         None => bail!("no cache directory: set XDG_CACHE_HOME or HOME, or pass --cache-dir"),
     };
     let Size(sw, sh) = a.synth_size;
-    let lighting =
-        LightingConfig { order: demo.order, mapping: Some(MappingSpec::new(MappingKind::Equirect)), ..LightingConfig::default() };
+    let lighting = LightingConfig {
+        order: demo.order,
+        mapping: Some(MappingSpec::new(MappingKind::Equirect)),
+        specular: a.shading.prefilter()?,
+        ..LightingConfig::default()
+    };
     let settings = LiveSettings { specular: a.specular, exposure: a.exposure, lighting, ..LiveSettings::default() };
     let display = probelight_viewer::display_available();
     if let (false, Err(_)) = (a.headless, &display) {

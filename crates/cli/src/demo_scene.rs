@@ -5,7 +5,10 @@
 //! The knot hovers over a sphere it shadows; coloured albedo (gold knot,
 //! red and blue spheres, grey ground) makes the interreflected transfer
 //! show colour bleeding, and the spheres' contact shadows on the ground show
-//! self-shadowing. Everything is procedural
+//! self-shadowing. The objects carry glTF metallic-roughness materials
+//! (`.prt` version 2): a rough-gold knot, a chrome sphere, glossy red and
+//! semi-gloss blue plastic, which `--shading materials` (the default) lights
+//! with each frame's GGX prefilter. Everything is procedural
 //! ([`probelight_transfer::procedural`]): nothing is downloaded.
 //!
 //! # Cache
@@ -16,7 +19,7 @@
 //! [`DemoScene::fingerprint`] — every scene and bake parameter, the `.prt`
 //! format version and [`CACHE_VERSION`] — so a change of any parameter bakes
 //! anew instead of reading a stale file. Files are written atomically
-//! ([`PrtScene::write`]); a corrupt cached file (bad checksum) is re-baked.
+//! ([`PrtFile::write`]); a corrupt cached file (bad checksum) is re-baked.
 //! The bake uses a fixed seed and the fixed-order reductions of
 //! [`probelight_transfer::bake()`], so it is deterministic.
 
@@ -25,13 +28,13 @@ use std::time::Instant;
 
 use probelight_transfer::bake::{BakeOptions, Progress, TransferKind};
 use probelight_transfer::procedural::{uv_sphere, TorusKnot};
-use probelight_transfer::{Backend, GroundPlane, Mesh, PrtScene, SamplePattern, Scene};
+use probelight_transfer::{Backend, GroundPlane, Material, Mesh, PrtFile, SamplePattern, Scene, SceneMaterials, Surface};
 
 use anyhow::Context;
 
 /// Bumped when the demo's geometry or bake code changes in a way its parameters
-/// do not capture (2: unshadowed transfer in closed form).
-pub const CACHE_VERSION: u32 = 2;
+/// do not capture (2: unshadowed transfer in closed form; 3: materials).
+pub const CACHE_VERSION: u32 = 3;
 
 /// A sphere of the demo scene.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -40,8 +43,12 @@ pub struct DemoSphere {
     pub centre: [f64; 3],
     /// Radius.
     pub radius: f64,
-    /// Linear RGB albedo.
+    /// Linear RGB albedo (the base colour).
     pub albedo: [f32; 3],
+    /// glTF metallic factor.
+    pub metallic: f32,
+    /// glTF (perceptual) roughness factor.
+    pub roughness: f32,
 }
 
 /// Parameters of the demo scene and its bake.
@@ -51,8 +58,10 @@ pub struct DemoScene {
     pub knot: TorusKnot,
     /// Height of the knot's centre above the ground.
     pub knot_height: f64,
-    /// Linear RGB albedo of the knot.
+    /// Linear RGB albedo (base colour) of the knot.
     pub knot_albedo: [f32; 3],
+    /// The knot's glTF metallic and roughness factors.
+    pub knot_metallic_roughness: [f32; 2],
     /// Spheres standing on the ground (`y = 0`).
     pub spheres: Vec<DemoSphere>,
     /// Sphere tessellation: stacks (slices are twice as many).
@@ -78,11 +87,16 @@ impl Default for DemoScene {
         DemoScene {
             knot: TorusKnot::default(),
             knot_height: 1.25,
-            knot_albedo: [0.80, 0.55, 0.20],
+            // gold's F0 (linear), rough
+            knot_albedo: [1.0, 0.71, 0.29],
+            knot_metallic_roughness: [1.0, 0.35],
             spheres: vec![
-                DemoSphere { centre: [0.0, 0.45, 0.0], radius: 0.45, albedo: [0.75, 0.75, 0.75] },
-                DemoSphere { centre: [2.05, 0.5, 0.9], radius: 0.5, albedo: [0.80, 0.12, 0.10] },
-                DemoSphere { centre: [-1.9, 0.38, 1.1], radius: 0.38, albedo: [0.12, 0.25, 0.80] },
+                // chrome
+                DemoSphere { centre: [0.0, 0.45, 0.0], radius: 0.45, albedo: [0.90, 0.90, 0.90], metallic: 1.0, roughness: 0.05 },
+                // glossy red plastic
+                DemoSphere { centre: [2.05, 0.5, 0.9], radius: 0.5, albedo: [0.80, 0.12, 0.10], metallic: 0.0, roughness: 0.2 },
+                // semi-gloss blue plastic
+                DemoSphere { centre: [-1.9, 0.38, 1.1], radius: 0.38, albedo: [0.12, 0.25, 0.80], metallic: 0.0, roughness: 0.5 },
             ],
             sphere_stacks: 32,
             ground: GroundPlane { cells: 128, scale: 2.5 },
@@ -115,22 +129,51 @@ impl DemoScene {
         probelight_render::CameraSpec::Orbit { az_deg: 25.0, el_deg: 24.0, distance: Some(6.6), fov_y_deg: 40.0 }
     }
 
-    /// The meshes (knot first, then the spheres), without the ground plane.
+    /// The meshes (knot first, then the spheres), without the ground plane
+    /// and without vertex colours (their colour is their material's base
+    /// colour, [`materials`](Self::materials)).
     pub fn meshes(&self) -> Vec<Mesh> {
-        let mut knot = self.knot.mesh(Some(self.knot_albedo));
+        let mut knot = self.knot.mesh(None);
         for p in &mut knot.positions {
             p[1] += self.knot_height as f32;
         }
         let mut meshes = vec![knot];
         for s in &self.spheres {
-            meshes.push(uv_sphere(s.centre, s.radius, self.sphere_stacks, 2 * self.sphere_stacks, Some(s.albedo)));
+            meshes.push(uv_sphere(s.centre, s.radius, self.sphere_stacks, 2 * self.sphere_stacks, None));
         }
         meshes
     }
 
-    /// The scene to bake: meshes, then the ground plane at `y = 0`.
+    /// The materials of [`meshes`](Self::meshes), in order.
+    pub fn materials(&self) -> Vec<Material> {
+        let mut knot = Material::diffuse("gold", self.knot_albedo);
+        [knot.metallic, knot.roughness] = self.knot_metallic_roughness;
+        let mut out = vec![knot];
+        for (i, s) in self.spheres.iter().enumerate() {
+            let mut m = Material::diffuse(&format!("sphere{i}"), s.albedo);
+            (m.metallic, m.roughness) = (s.metallic, s.roughness);
+            out.push(m);
+        }
+        out
+    }
+
+    /// The scene to bake: meshes with their materials, then the ground
+    /// plane at `y = 0` (diffuse, `ground_albedo`).
     pub fn scene(&self) -> Scene {
-        Scene::build(&self.meshes(), None, self.ground_albedo, Some(self.ground))
+        let inputs: Vec<(Mesh, Surface)> = self
+            .meshes()
+            .into_iter()
+            .zip(self.materials())
+            .map(|(m, mat)| {
+                let n = m.positions.len();
+                (m, Surface::uniform(n, mat))
+            })
+            .collect();
+        let config = SceneMaterials {
+            ground: probelight_transfer::MaterialOverride { base_color: Some(self.ground_albedo), ..Default::default() },
+            ..Default::default()
+        };
+        Scene::build_with_materials(&inputs, &config, Some(self.ground)).expect("the demo's materials are valid")
     }
 
     /// Bake options for `kind` (stratified samples, the fixed seed).
@@ -158,7 +201,7 @@ impl DemoScene {
 
     /// Bakes `kind` (on the global rayon pool). Returns the scene and the
     /// bake time in seconds.
-    pub fn bake(&self, kind: TransferKind) -> anyhow::Result<(PrtScene, f64)> {
+    pub fn bake(&self, kind: TransferKind) -> anyhow::Result<(PrtFile, f64)> {
         let t0 = Instant::now();
         let scene = self.scene();
         let caster = if kind.needs_rays() { Some(Backend::best_available().build(&scene.positions, &scene.triangles)?) } else { None };
@@ -169,7 +212,7 @@ impl DemoScene {
             env!("CARGO_PKG_VERSION"),
             self.cache_name(kind)
         );
-        Ok((PrtScene::new(&scene, transfer, meta), t0.elapsed().as_secs_f64()))
+        Ok((PrtFile::new(&scene, transfer, meta), t0.elapsed().as_secs_f64()))
     }
 
     /// The cached bake of `kind` in `dir`, baking and writing it first if
@@ -178,7 +221,7 @@ impl DemoScene {
     pub fn load_or_bake(&self, kind: TransferKind, dir: &Path, on_bake: &mut dyn FnMut(TransferKind)) -> anyhow::Result<Cached> {
         let path = dir.join(self.cache_name(kind));
         if path.is_file() {
-            if let Ok(scene) = PrtScene::read(&path) {
+            if let Ok(scene) = PrtFile::read(&path) {
                 return Ok(Cached { scene, path, baked_seconds: None });
             }
         }
@@ -193,8 +236,8 @@ impl DemoScene {
 /// A demo bake, loaded from or written to the cache.
 #[derive(Debug)]
 pub struct Cached {
-    /// The baked scene.
-    pub scene: PrtScene,
+    /// The baked scene and its materials.
+    pub scene: PrtFile,
     /// Its cache file.
     pub path: PathBuf,
     /// `Some(seconds)` when it was baked now, `None` when read from the cache.
@@ -249,6 +292,7 @@ mod tests {
             DemoScene { knot_height: 1.3, ..d.clone() },
             DemoScene { knot: TorusKnot { q: 5, ..d.knot }, ..d.clone() },
             DemoScene { ground: GroundPlane { cells: 49, ..d.ground }, ..d.clone() },
+            DemoScene { knot_metallic_roughness: [1.0, 0.4], ..d.clone() },
         ];
         for v in variants {
             assert_ne!(v.cache_name(k), base, "{v:?}");
@@ -272,5 +316,11 @@ mod tests {
         }
         assert!(knot.iter().all(|p| p[1] > 0.5), "the knot hovers");
         assert!(!s.albedo_is_grey(), "coloured albedo: interreflection bakes three channels");
+        // each object's albedo is its material's base colour, once (not squared by vertex colours)
+        let surface = s.surface.as_ref().expect("materials");
+        assert_eq!(surface.materials.len(), d.spheres.len() + 2, "knot, spheres, ground");
+        assert_eq!(s.albedo[0], d.knot_albedo);
+        assert_eq!(s.albedo[s.mesh_starts[1] as usize], d.spheres[0].albedo);
+        assert_eq!(surface.materials[surface.vertex_materials[s.mesh_starts[1] as usize] as usize].metallic, 1.0, "chrome");
     }
 }

@@ -20,9 +20,9 @@ use clap::{Args, ValueEnum};
 use probelight_live::headless::{render_sequence, OutputSpec, Plates};
 use probelight_live::render::{Backdrop, CameraSpec, ToneCurve};
 use probelight_live::{LivePipeline, LiveSettings, Pacing, PipelineParts, RenderSize, Scheduling};
-use probelight_transfer::PrtScene;
+use probelight_transfer::PrtFile;
 
-use crate::args::{LightingArgs, ProbeArgs};
+use crate::args::{LightingArgs, ProbeArgs, ShadingArgs};
 use crate::util::Size;
 
 /// Backdrop on the command line.
@@ -58,6 +58,8 @@ pub struct RenderArgs {
     pub probe: ProbeArgs,
     #[command(flatten)]
     pub lighting: LightingArgs,
+    #[command(flatten)]
+    pub shading: ShadingArgs,
     /// Output size WIDTHxHEIGHT in pixels.
     #[arg(long, default_value = "640x480")]
     pub size: Size,
@@ -118,8 +120,9 @@ pub fn render(a: RenderArgs) -> anyhow::Result<()> {
         check(&inputs, &[Output::Pattern(std::path::Path::new(written.as_str()))])?;
     }
 
-    let scene = PrtScene::read(&a.scene).with_context(|| format!("reading scene {}", a.scene.display()))?;
-    let lighting = a.lighting.config(scene.transfer.order, None)?;
+    let scene = PrtFile::read(&a.scene).with_context(|| format!("reading scene {}", a.scene.display()))?;
+    let mut lighting = a.lighting.config(scene.scene.transfer.order, None)?;
+    lighting.specular = a.shading.prefilter()?;
     let source = crate::source::open(&a.probe, lighting.mapping, &lighting.frame, (256, 128), 120)?;
     let frames = source.len().unwrap_or(usize::MAX);
     let gpu = crate::gpu_choice::headless_gpu("rendering", a.quiet);

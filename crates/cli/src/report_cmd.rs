@@ -139,7 +139,7 @@ fn demo_scenes(cache: Option<&PathBuf>) -> Result<Vec<NamedScene>> {
     };
     [TransferKind::Interreflected, TransferKind::Shadowed, TransferKind::Unshadowed]
         .into_iter()
-        .map(|k| Ok(NamedScene { name: "demo scene".into(), scene: crate::demo_cmd::load(&demo, k, &dir)? }))
+        .map(|k| Ok(NamedScene { name: "demo scene".into(), scene: crate::demo_cmd::load(&demo, k, &dir)?.scene }))
         .collect()
 }
 

@@ -127,7 +127,7 @@ fn load_scene(a: &ServeArgs) -> Result<PrtScene> {
         .load_or_bake(kind, &dir, &mut |k| eprintln!("baking the demo scene: {} transfer, {verts} vertices …", k.name()))
         .with_context(|| format!("baking the {} demo scene into {}", kind.name(), dir.display()))?;
     eprintln!("scene: the demo scene, {} transfer ({})", kind.name(), c.path.display());
-    Ok(c.scene)
+    Ok(c.scene.scene)
 }
 
 /// Waits for SIGINT or SIGTERM.

@@ -19,9 +19,9 @@ use anyhow::{Context, Result};
 use clap::Args;
 use probelight_live::render::{Backdrop, CameraSpec};
 use probelight_live::{LivePipeline, LiveSettings, LiveSource, Pacing, PipelineParts, RenderSize, Scheduling};
-use probelight_transfer::PrtScene;
+use probelight_transfer::PrtFile;
 
-use crate::args::{LightingArgs, ProbeArgs};
+use crate::args::{LightingArgs, ProbeArgs, ShadingArgs};
 use crate::util::Size;
 
 /// Arguments of `probelight view`.
@@ -36,6 +36,8 @@ pub struct ViewArgs {
     pub probe: ProbeArgs,
     #[command(flatten)]
     pub lighting: LightingArgs,
+    #[command(flatten)]
+    pub shading: ShadingArgs,
     /// Specular weight k_s.
     #[arg(long, default_value_t = 0.0)]
     pub specular: f32,
@@ -69,14 +71,14 @@ pub struct ViewArgs {
 }
 
 /// Reads the scene and its alternatives; names them `kind (file)`.
-pub fn load_scenes(a: &ViewArgs) -> Result<(Vec<PrtScene>, Vec<String>)> {
+pub fn load_scenes(a: &ViewArgs) -> Result<(Vec<PrtFile>, Vec<String>)> {
     let mut scenes = Vec::new();
     let mut names = Vec::new();
     for p in std::iter::once(&a.scene).chain(&a.alt) {
-        let s = PrtScene::read(p).with_context(|| format!("reading scene {}", p.display()))?;
+        let s = PrtFile::read(p).with_context(|| format!("reading scene {}", p.display()))?;
         names.push(format!(
             "{} ({})",
-            s.transfer.kind.name(),
+            s.scene.transfer.kind.name(),
             p.file_name().map_or_else(|| p.display().to_string(), |f| f.to_string_lossy().into_owned())
         ));
         scenes.push(s);
@@ -89,8 +91,9 @@ pub fn view(a: ViewArgs) -> Result<()> {
     // fail early and clearly without a display, before reading anything large
     probelight_viewer::display_available()?;
     let (scenes, names) = load_scenes(&a)?;
-    let mut lighting = a.lighting.config(scenes[0].transfer.order, None)?;
+    let mut lighting = a.lighting.config(scenes[0].scene.transfer.order, None)?;
     lighting.gpu.timing = a.gpu_timing;
+    lighting.specular = a.shading.prefilter()?;
     probelight_lighting::check_filter(&lighting.filter, Pacing::RealTime, false).context("--filter")?;
     let source = crate::source::open(&a.probe, lighting.mapping, &lighting.frame, (256, 128), 240)?;
     let settings = LiveSettings {
@@ -122,7 +125,7 @@ pub fn view(a: ViewArgs) -> Result<()> {
 /// Opens the viewer on `scenes` lit by `source` (shared with `probelight demo`).
 pub fn run_viewer(
     options: probelight_viewer::ViewerOptions,
-    scenes: Vec<PrtScene>,
+    scenes: Vec<PrtFile>,
     source: LiveSource,
     settings: LiveSettings,
 ) -> Result<()> {

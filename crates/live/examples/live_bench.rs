@@ -237,7 +237,7 @@ fn main() -> Result<()> {
             let size = RenderSize { width: a.size.0, height: a.size.1, supersample: 1 };
             let parts = PipelineParts {
                 gpu: Some(Arc::clone(&ctx)),
-                scenes: vec![scene.clone()],
+                scenes: vec![scene.clone().into()],
                 source,
                 settings,
                 pacing: Pacing::EveryFrame,

@@ -15,6 +15,12 @@
 //!    `t = serial / fps` ([`Pacer::frame_time`]: the serial unwrapped across
 //!    loops, so a loop does not restart the filter, and dropped frames are
 //!    seen as a longer time step) and, if set, the change detector;
+//!    With [`LightingConfig::specular`] set and a scene that has materials
+//!    (a version-2 `.prt`: [`PrtFile::surface`]) the stage also prefilters
+//!    the frame into its GGX chain (the same frame as the SH), and the
+//!    renderer shades the scene's metallic-roughness materials with it
+//!    (`probelight_render::glossy`); a scene without materials is drawn
+//!    diffuse and no frame is prefiltered for it;
 //! 3. **render** — the PRT renderer ([`Renderer`] on the GPU, or
 //!    [`CpuRenderer`](probelight_render::CpuRenderer) where no GPU adapter
 //!    could be opened, behind [`RenderBackend`]): the lighting written,
@@ -66,13 +72,15 @@ use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use probelight_gpu::GpuContext;
+use probelight_lighting::prefilter::dfg::DfgLut;
+use probelight_lighting::prefilter::SpecularCube;
 use probelight_lighting::{
     Backend, LightingConfig, LightingStage, LitFrame, LitSequence, ResolvedBackend, SequenceConfig, SequenceError, Wait,
 };
 use probelight_probe::HdrImage;
-use probelight_render::{open_renderer, Backdrop, Camera, CameraSpec, RenderBackend, RenderSettings, Renderer, RgbaImage};
+use probelight_render::{open_renderer, Backdrop, Camera, CameraSpec, GlossyLighting, RenderBackend, RenderSettings, Renderer, RgbaImage};
 use probelight_sh::RadianceSh;
-use probelight_transfer::PrtScene;
+use probelight_transfer::PrtFile;
 
 use crate::pacer::{Pacer, Pacing, Tick};
 use crate::LiveError;
@@ -152,6 +160,9 @@ pub struct StageTimings {
     pub downsample: f64,
     /// SH projection, including reading the coefficients back.
     pub project: f64,
+    /// The GGX prefilter of the glossy path (CPU: the chain; GPU: reading
+    /// it back), 0 without it.
+    pub prefilter: f64,
     /// Window and temporal filter.
     pub filter: f64,
     /// Drawing the scene (submitted and waited for).
@@ -171,7 +182,7 @@ pub struct StageTimings {
 impl StageTimings {
     /// Sum of the stages on the pipeline's thread (all but `decode`).
     pub fn total(&self) -> f64 {
-        self.wait + self.upload + self.downsample + self.project + self.filter + self.render + self.readback
+        self.wait + self.upload + self.downsample + self.project + self.prefilter + self.filter + self.render + self.readback
     }
 
     /// Adds `s ×` each stage of `other` (sums and means over frames);
@@ -184,6 +195,7 @@ impl StageTimings {
             (&mut self.upload, other.upload),
             (&mut self.downsample, other.downsample),
             (&mut self.project, other.project),
+            (&mut self.prefilter, other.prefilter),
             (&mut self.filter, other.filter),
             (&mut self.render, other.render),
             (&mut self.readback, other.readback),
@@ -202,13 +214,14 @@ impl StageTimings {
     }
 
     /// `(name, ms)` pairs in pipeline order, for display.
-    pub fn stages(&self) -> [(&'static str, f64); 8] {
+    pub fn stages(&self) -> [(&'static str, f64); 9] {
         [
             ("decode", self.decode),
             ("wait", self.wait),
             ("upload", self.upload),
             ("downsample", self.downsample),
             ("project", self.project),
+            ("prefilter", self.prefilter),
             ("filter", self.filter),
             ("render", self.render),
             ("readback", self.readback),
@@ -251,8 +264,9 @@ pub struct PipelineParts {
     /// The GPU context for projection and rendering; `None` renders on the
     /// CPU (no adapter) and projects there.
     pub gpu: Option<Arc<GpuContext>>,
-    /// The switchable transfers (at least one; [`LiveSettings::transfer`] picks).
-    pub scenes: Vec<PrtScene>,
+    /// The switchable baked scenes, with their materials where the file
+    /// has them (at least one; [`LiveSettings::transfer`] picks).
+    pub scenes: Vec<PrtFile>,
     /// The probe frames.
     pub source: LiveSource,
     /// The settings to start with.
@@ -277,7 +291,7 @@ pub struct RenderSize {
 /// The live pipeline (module docs).
 pub struct LivePipeline {
     ctx: Option<Arc<GpuContext>>,
-    scenes: Vec<PrtScene>,
+    scenes: Vec<PrtFile>,
     /// The source, pacer and lighting stage: the frame lit now and the one submitted ahead.
     seq: LitSequence,
     settings: LiveSettings,
@@ -292,6 +306,8 @@ pub struct LivePipeline {
     redraw: bool,
     last_camera: Option<Camera>,
     epoch: Instant,
+    /// The split sum's DFG table, once the glossy path is used.
+    dfg: Option<Arc<DfgLut>>,
 }
 
 fn ms(d: Duration) -> f64 {
@@ -306,7 +322,7 @@ impl LivePipeline {
             return Err(LiveError::BadSetting("the live pipeline needs at least one baked scene".into()));
         }
         check(&settings, scenes.len())?;
-        let config = SequenceConfig { lighting: stage_config(&settings), pacing, looping: false, shard: None };
+        let config = SequenceConfig { lighting: stage_config(&settings, &scenes), pacing, looping: false, shard: None };
         let seq = LitSequence::new(config, source, gpu.clone())?;
         settings.lighting.mapping = Some(seq.mapping());
         settings.lighting.backend = match seq.stage().backend() {
@@ -329,6 +345,7 @@ impl LivePipeline {
             redraw: true,
             last_camera: None,
             epoch,
+            dfg: None,
         })
     }
 
@@ -343,7 +360,7 @@ impl LivePipeline {
     }
 
     /// The switchable scenes.
-    pub fn scenes(&self) -> &[PrtScene] {
+    pub fn scenes(&self) -> &[PrtFile] {
         &self.scenes
     }
 
@@ -430,7 +447,7 @@ impl LivePipeline {
             new.lighting.mapping = self.settings.lighting.mapping;
         }
         let old = self.settings.clone();
-        let config = stage_config(&new);
+        let config = stage_config(&new, &self.scenes);
         if config != *self.seq.stage().config() {
             // (a frame in flight, which belongs to the projector about to change, is dropped)
             let rebuilt = self.seq.reconfigure(config)?;
@@ -457,6 +474,12 @@ impl LivePipeline {
             self.draw = build_draw(self.ctx.as_deref(), &self.scenes[new.transfer], &new, self.size)?;
             self.rebuilds.renderer += 1;
             self.restore_renderer()?;
+        } else if new.lighting.specular.is_some() != old.lighting.specular.is_some() {
+            // the glossy path switched on or off: the renderer's materials follow
+            let surface = self.scenes[new.transfer].surface.as_ref().filter(|_| new.lighting.specular.is_some());
+            self.draw.set_materials(surface)?;
+            self.draw.set_glossy_lighting(None)?;
+            self.relight = true;
         }
         self.draw.set_specular(new.specular)?;
         self.draw.set_backdrop(new.backdrop);
@@ -488,9 +511,11 @@ impl LivePipeline {
             return Ok(());
         };
         let (slot, image) = (c.lighting.slot, paced_image(c)?);
+        let chain = c.lighting.specular.clone();
         let spec = self.seq.mapping();
         let frame = self.seq.stage().config().frame;
         self.draw.set_lighting(&self.lighting);
+        set_glossy(self.draw.as_mut(), &mut self.dfg, chain)?;
         // a GPU projector implies the GPU renderer (both on `ctx`)
         match (self.seq.stage().gpu_projector(), self.draw.gpu_mut()) {
             (Some(p), Some(r)) if slot < p.slots() => r.set_probe_view(p.frame_view(slot), p.mapping_uniform()),
@@ -588,6 +613,7 @@ impl LivePipeline {
             upload: lt.upload,
             downsample: lt.downsample,
             project: lt.project + lt.detect,
+            prefilter: lt.specular,
             filter: lt.filter,
             ..StageTimings::default()
         };
@@ -596,6 +622,7 @@ impl LivePipeline {
         let frame = self.seq.stage().config().frame;
         let image = paced_image(&lit)?;
         self.draw.set_lighting(&lit.lighting.lighting);
+        set_glossy(self.draw.as_mut(), &mut self.dfg, lit.lighting.specular.clone())?;
         match (self.seq.stage().gpu_projector(), self.draw.gpu_mut()) {
             (Some(p), Some(r)) => r.set_probe_view(p.frame_view(lit.lighting.slot), p.mapping_uniform()),
             _ => {
@@ -613,6 +640,16 @@ impl LivePipeline {
     }
 }
 
+/// Gives the renderer a frame's GGX chain (the glossy path), with the DFG
+/// table taken on first use; nothing where the stage made none (no
+/// materials, or the glossy path off).
+fn set_glossy(draw: &mut dyn RenderBackend, dfg: &mut Option<Arc<DfgLut>>, chain: Option<Arc<SpecularCube>>) -> Result<(), LiveError> {
+    let Some(cube) = chain else { return Ok(()) };
+    let dfg = Arc::clone(dfg.get_or_insert_with(DfgLut::standard));
+    draw.set_glossy_lighting(Some(GlossyLighting { cube, dfg }))?;
+    Ok(())
+}
+
 /// The image of a paced frame (which always keeps it: only frames in
 /// order under an offline filter give theirs back early).
 fn paced_image(f: &LitFrame) -> Result<&Arc<HdrImage>, LiveError> {
@@ -620,10 +657,14 @@ fn paced_image(f: &LitFrame) -> Result<&Arc<HdrImage>, LiveError> {
 }
 
 /// The lighting stage's configuration for `s`: two GPU frame slots when
-/// overlapped (module docs, "Scheduling"), one otherwise.
-fn stage_config(s: &LiveSettings) -> LightingConfig {
+/// overlapped (module docs, "Scheduling"), one otherwise; the GGX
+/// prefilter only for a scene with materials.
+fn stage_config(s: &LiveSettings, scenes: &[PrtFile]) -> LightingConfig {
     let mut c = s.lighting.clone();
     c.gpu.slots = if s.scheduling == Scheduling::Overlapped { 2 } else { 1 };
+    if scenes.get(s.transfer).is_none_or(|f| f.surface.is_none()) {
+        c.specular = None;
+    }
     c
 }
 
@@ -646,7 +687,8 @@ fn check(s: &LiveSettings, scenes: usize) -> Result<(), LiveError> {
     Ok(())
 }
 
-fn build_draw(ctx: Option<&GpuContext>, scene: &PrtScene, s: &LiveSettings, size: RenderSize) -> Result<Draw, LiveError> {
+/// The renderer of `file`, with its materials where the glossy path is on.
+fn build_draw(ctx: Option<&GpuContext>, file: &PrtFile, s: &LiveSettings, size: RenderSize) -> Result<Draw, LiveError> {
     let settings = RenderSettings {
         width: size.width,
         height: size.height,
@@ -654,9 +696,12 @@ fn build_draw(ctx: Option<&GpuContext>, scene: &PrtScene, s: &LiveSettings, size
         specular: s.specular,
         backdrop: s.backdrop,
     };
-    let mut draw = open_renderer(ctx, scene, settings)?;
+    let mut draw = open_renderer(ctx, &file.scene, settings)?;
     if let (Some(r), Some(ctx)) = (draw.gpu_mut(), ctx) {
         r.set_timing(ctx, s.lighting.gpu.timing);
+    }
+    if s.lighting.specular.is_some() {
+        draw.set_materials(file.surface.as_ref())?;
     }
     Ok(draw)
 }

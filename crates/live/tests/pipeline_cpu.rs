@@ -23,7 +23,7 @@ fn cpu_pipeline(frames: usize, settings: LiveSettings, size: (u32, u32)) -> Live
     let (_, source) = synth(frames);
     let parts = PipelineParts {
         gpu: None,
-        scenes: vec![common::scene(TransferKind::Shadowed)],
+        scenes: vec![common::scene(TransferKind::Shadowed).into()],
         source,
         settings,
         pacing: Pacing::EveryFrame,
@@ -79,7 +79,7 @@ fn cpu_and_gpu_renderers_draw_the_same_frame() {
         let (_, source) = synth(2);
         let parts = PipelineParts {
             gpu,
-            scenes: vec![common::scene(TransferKind::Shadowed)],
+            scenes: vec![common::scene(TransferKind::Shadowed).into()],
             source,
             settings: settings.clone(),
             pacing: Pacing::EveryFrame,
@@ -131,4 +131,67 @@ fn looping_keeps_ema_and_one_euro_state_across_the_wrap() {
             }
         }
     }
+}
+
+/// The glossy path through the pipeline: with `LightingConfig::specular`
+/// set and a scene with materials, each frame is the CPU renderer's glossy
+/// image for the GGX chain the lighting stage makes of that same frame, bit
+/// for bit (the pipeline adds nothing of its own); switched off live, the
+/// same scene is drawn diffuse, as a scene without materials always is,
+/// and then no frame is prefiltered.
+#[test]
+fn materials_are_lit_by_the_prefilter_of_the_same_frame() {
+    use probelight_lighting::prefilter::dfg::DfgLut;
+    use probelight_lighting::prefilter::PrefilterConfig;
+    use probelight_render::{CpuRenderer, GlossyLighting, RenderBackend, RenderSettings};
+
+    let small = PrefilterConfig { face_size: 16, levels: 3, samples: 8 };
+    let file = common::glossy_scene();
+    let lighting = LightingConfig { backend: Backend::Cpu, specular: Some(small), ..LightingConfig::default() };
+    let settings = LiveSettings { lighting, ..LiveSettings::default() };
+    let (params, source) = synth(3);
+    let size = RenderSize { width: 48, height: 32, supersample: 1 };
+    let parts =
+        PipelineParts { gpu: None, scenes: vec![file.clone()], source, settings: settings.clone(), pacing: Pacing::EveryFrame, size };
+    let mut p = LivePipeline::new(parts).unwrap();
+    let cam = p.camera(&common::camera());
+
+    let m = MappingSpec::new(MappingKind::Equirect).build(128, 64, &ProbeAxes::Default).unwrap();
+    let mut stage = LightingStage::new(p.lighting_stage().config().clone(), (128, 64), None).unwrap();
+    let rs = RenderSettings { width: 48, height: 32, supersample: 1, ..RenderSettings::default() };
+    let mut own = CpuRenderer::new(&file.scene, rs).unwrap();
+    own.set_materials(file.surface.as_ref()).unwrap();
+    for k in 0..2 {
+        assert!(p.step(p.now(), &cam).unwrap().lit);
+        let got = p.read_back().unwrap();
+        assert!(p.timings().prefilter >= 0.0 && p.timings().prefilter.is_finite());
+        let frame = params.render_frame(m.as_ref(), k);
+        let lit = stage.process(&frame, k as f64 / params.fps).unwrap();
+        own.set_lighting(&lit.lighting);
+        own.set_probe_frame(&frame, &MappingSpec::new(MappingKind::Equirect), &ProbeAxes::Default).unwrap();
+        own.set_glossy_lighting(Some(GlossyLighting { cube: lit.specular.expect("the stage prefilters"), dfg: DfgLut::standard() }));
+        assert!(own.glossy());
+        assert_eq!(got.pixels, own.render(&cam).pixels, "frame {k}");
+    }
+
+    // off: the diffuse image of the same scene, and no chain made
+    let glossy = p.read_back().unwrap();
+    let mut off = settings.clone();
+    off.lighting.specular = None;
+    p.set_settings(off).unwrap();
+    assert!(p.lighting_stage().config().specular.is_none());
+    p.step(p.now(), &cam).unwrap();
+    let diffuse = p.read_back().unwrap();
+    let mut plain = CpuRenderer::new(&file.scene, rs).unwrap();
+    plain.set_lighting(p.lighting());
+    plain.set_probe_frame(&params.render_frame(m.as_ref(), 2), &MappingSpec::new(MappingKind::Equirect), &ProbeAxes::Default).unwrap();
+    assert!(!RenderBackend::glossy(&plain));
+    assert_eq!(diffuse.pixels, plain.render(&cam).pixels);
+    assert_ne!(diffuse.pixels, glossy.pixels, "the materials change the image");
+
+    // a scene without materials never prefilters
+    let mut q = cpu_pipeline(1, settings, (16, 16));
+    assert!(q.lighting_stage().config().specular.is_none(), "no materials: no prefilter");
+    let cam = q.camera(&common::camera());
+    q.step(q.now(), &cam).unwrap();
 }

@@ -41,7 +41,7 @@ fn size(width: u32, height: u32) -> RenderSize {
 fn pipeline(ctx: &Arc<probelight_gpu::GpuContext>, scenes: Vec<PrtScene>, settings: LiveSettings, frames: usize) -> LivePipeline {
     let parts = PipelineParts {
         gpu: Some(Arc::clone(ctx)),
-        scenes,
+        scenes: scenes.into_iter().map(Into::into).collect(),
         source: synth_source(frames),
         settings,
         pacing: Pacing::EveryFrame,
@@ -284,7 +284,7 @@ fn wrong_size_frame_mid_sequence_names_the_file() {
         let settings = LiveSettings { scheduling, ..on_gpu(|l| l.mapping = Some(MappingSpec::new(MappingKind::Equirect))) };
         let parts = PipelineParts {
             gpu: Some(Arc::clone(&ctx)),
-            scenes: vec![scene.clone()],
+            scenes: vec![scene.clone().into()],
             source,
             settings,
             pacing: Pacing::EveryFrame,
@@ -352,7 +352,7 @@ fn real_time_overlap_drops_skipped_frames_and_lights_the_due_one() {
         let settings = LiveSettings { scheduling, ..on_gpu(|_| {}) };
         let parts = PipelineParts {
             gpu: Some(Arc::clone(&ctx)),
-            scenes: vec![scene.clone()],
+            scenes: vec![scene.clone().into()],
             source: synth_source(8),
             settings,
             pacing: Pacing::RealTime,

@@ -6,7 +6,7 @@ use std::time::Duration;
 
 use numpy::ndarray::{Array2, Array3};
 use numpy::{AllowTypeChange, IntoPyArray, PyArray2, PyArrayLike2, PyUntypedArray};
-use probelight_transfer::{Backend, BakeError, BakeOptions, GroundPlane, Mesh, Progress, PrtScene, SamplePattern, Scene, TransferKind};
+use probelight_transfer::{Backend, BakeError, BakeOptions, GroundPlane, Mesh, Progress, PrtFile, SamplePattern, Scene, TransferKind};
 use pyo3::prelude::*;
 
 use crate::convert::rows3;
@@ -22,7 +22,9 @@ const DEFAULT_ALBEDO: [f32; 3] = [0.8; 3];
 /// unoccluded vertex has ``T_00 = √π/2``.
 #[pyclass(module = "probelight._native", frozen)]
 pub struct Transfer {
-    pub(crate) scene: PrtScene,
+    /// The scene, and its materials where the file has them (a version-2
+    /// `.prt`, read by :func:`load_prt`).
+    pub(crate) file: PrtFile,
 }
 
 #[pymethods]
@@ -31,7 +33,7 @@ impl Transfer {
     /// ``(V, 3, n²)`` when coloured interreflection is baked per channel.
     #[getter]
     fn coefficients<'py>(&self, py: Python<'py>) -> Bound<'py, PyUntypedArray> {
-        let t = &self.scene.transfer;
+        let t = &self.file.scene.transfer;
         let (v, nc) = (t.num_vertices(), t.order * t.order);
         if t.channels == 1 {
             Array2::from_shape_vec((v, nc), t.data.clone())
@@ -52,69 +54,67 @@ impl Transfer {
     /// Vertex positions ``(V, 3)`` float32 (the ground plane's last, if any).
     #[getter]
     fn positions<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f32>> {
-        rows_f32(py, &self.scene.positions)
+        rows_f32(py, &self.file.scene.positions)
     }
     /// Unit vertex normals ``(V, 3)`` float32.
     #[getter]
     fn normals<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f32>> {
-        rows_f32(py, &self.scene.normals)
+        rows_f32(py, &self.file.scene.normals)
     }
     /// Linear RGB albedo per vertex ``(V, 3)`` float32.
     #[getter]
     fn albedo<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f32>> {
-        rows_f32(py, &self.scene.albedo)
+        rows_f32(py, &self.file.scene.albedo)
     }
     /// Triangles ``(F, 3)`` uint32, counter-clockwise seen from outside.
     #[getter]
     fn faces<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<u32>> {
-        let n = self.scene.triangles.len();
-        Array2::from_shape_vec((n, 3), self.scene.triangles.iter().flatten().copied().collect()).expect("F × 3").into_pyarray(py)
+        let n = self.file.scene.triangles.len();
+        Array2::from_shape_vec((n, 3), self.file.scene.triangles.iter().flatten().copied().collect()).expect("F × 3").into_pyarray(py)
     }
     /// SH order (bands) of the transfer.
     #[getter]
     fn order(&self) -> usize {
-        self.scene.transfer.order
+        self.file.scene.transfer.order
     }
     /// ``"unshadowed"``, ``"shadowed"`` or ``"interreflected"``.
     #[getter]
     fn kind(&self) -> &'static str {
-        self.scene.transfer.kind.name()
+        self.file.scene.transfer.kind.name()
     }
     /// Sphere samples used per vertex (0: closed form).
     #[getter]
     fn samples(&self) -> usize {
-        self.scene.transfer.samples
+        self.file.scene.transfer.samples
     }
     /// Interreflection bounces (0 unless interreflected).
     #[getter]
     fn bounces(&self) -> usize {
-        self.scene.transfer.bounces
+        self.file.scene.transfer.bounces
     }
     /// Seed of the sample set.
     #[getter]
     fn seed(&self) -> u64 {
-        self.scene.transfer.seed
+        self.file.scene.transfer.seed
     }
     /// Number of vertices.
     #[getter]
     fn num_vertices(&self) -> usize {
-        self.scene.num_vertices()
+        self.file.scene.num_vertices()
     }
     /// Index of the first ground-plane vertex, or ``None``.
     #[getter]
     fn ground_start(&self) -> Option<u32> {
-        self.scene.ground_start
+        self.file.scene.ground_start
     }
     /// Informative JSON (tool, inputs, backend).
     #[getter]
     fn metadata(&self) -> &str {
-        &self.scene.metadata
+        &self.file.scene.metadata
     }
     /// Writes the ``.prt`` file (atomically).
     fn save(&self, py: Python<'_>, path: PathBuf) -> PyResult<()> {
-        Ok(py
-            .detach(|| self.scene.write(&path))
-            .map_err(|e| PyProbelightErr::from(e).context(format!("writing \"{}\"", path.display())))?)
+        Ok(py.detach(|| self.file.write(&path)).map_err(|e| PyProbelightErr::from(e).context(format!("writing \"{}\"", path.display())))?)
     }
     /// Exports the transfer like ``probelight export``: ``.npy`` (float32)
     /// or glTF (``.glb``, ``.gltf``) with ``_PRT_k`` vertex attributes.
@@ -122,13 +122,13 @@ impl Transfer {
         let format = probelight_transfer::export::ExportFormat::from_path(&path).ok_or_else(|| {
             config(format!("cannot tell the export format of \"{}\": use a .glb, .gltf or .npy extension", path.display()))
         })?;
-        py.detach(|| probelight_transfer::prt::write_atomic(&path, &format.bytes(&self.scene)))
+        py.detach(|| probelight_transfer::prt::write_atomic(&path, &format.bytes(&self.file.scene)))
             .map_err(|e| PyProbelightErr::from(e).context(format!("writing \"{}\"", path.display())))?;
         Ok(())
     }
     /// The ``.prt`` file's bytes (what :meth:`save` writes).
     fn to_bytes<'py>(&self, py: Python<'py>) -> Bound<'py, pyo3::types::PyBytes> {
-        pyo3::types::PyBytes::new(py, &self.scene.to_bytes())
+        pyo3::types::PyBytes::new(py, &self.file.to_bytes())
     }
     /// Pickling (e.g. to and from Ray workers) through the ``.prt`` bytes.
     fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, (Bound<'py, pyo3::types::PyBytes>,))> {
@@ -136,8 +136,8 @@ impl Transfer {
         Ok((f, (self.to_bytes(py),)))
     }
     fn __repr__(&self) -> String {
-        let t = &self.scene.transfer;
-        format!("Transfer(kind={:?}, order={}, vertices={}, samples={})", t.kind.name(), t.order, self.scene.num_vertices(), t.samples)
+        let t = &self.file.scene.transfer;
+        format!("Transfer(kind={:?}, order={}, vertices={}, samples={})", t.kind.name(), t.order, self.file.scene.num_vertices(), t.samples)
     }
 }
 
@@ -148,16 +148,16 @@ fn rows_f32<'py>(py: Python<'py>, rows: &[[f32; 3]]) -> Bound<'py, PyArray2<f32>
 /// A transfer from the bytes of a ``.prt`` file (:meth:`Transfer.to_bytes`).
 #[pyfunction]
 pub fn transfer_from_bytes(data: &[u8]) -> PyResult<Transfer> {
-    let scene = PrtScene::from_bytes(data).map_err(PyProbelightErr::from)?;
-    Ok(Transfer { scene })
+    let file = PrtFile::from_bytes(data).map_err(PyProbelightErr::from)?;
+    Ok(Transfer { file })
 }
 
 /// Reads a ``.prt`` file.
 #[pyfunction]
 pub fn load_prt(py: Python<'_>, path: PathBuf) -> PyResult<Transfer> {
-    let scene =
-        py.detach(|| PrtScene::read(&path)).map_err(|e| PyProbelightErr::from(e).context(format!("reading \"{}\"", path.display())))?;
-    Ok(Transfer { scene })
+    let file =
+        py.detach(|| PrtFile::read(&path)).map_err(|e| PyProbelightErr::from(e).context(format!("reading \"{}\"", path.display())))?;
+    Ok(Transfer { file })
 }
 
 /// The bake options of `probelight bake`, checked like the CLI checks them.
@@ -270,7 +270,7 @@ fn run_bake(py: Python<'_>, meshes: &[Mesh], o: &Options, inputs: Vec<String>, t
         "ray_offset_of_diagonal": o.opts.offset,
         "ground_cells": o.ground.map(|g| g.cells),
     });
-    Ok(Transfer { scene: PrtScene::new(&scene, result, meta.to_string()) })
+    Ok(Transfer { file: PrtFile::new(&scene, result, meta.to_string()) })
 }
 
 /// Bakes precomputed radiance transfer for a mesh given as arrays: what

@@ -84,7 +84,7 @@ pub fn reference<'py>(
     let frame = cv::frame(frame)?;
     let cfg = probelight_lighting::LightingConfig { mapping: cv::mapping(mapping, ball)?, ..Default::default() };
     let spec = cfg.resolve_mapping(image.width, image.height).map_err(config)?;
-    let scene = &transfer.scene;
+    let scene = &transfer.file.scene;
     let settings = ReferenceSettings {
         width: size.0,
         height: size.1,

@@ -7,7 +7,9 @@ use std::sync::{Arc, OnceLock};
 use numpy::ndarray::Array3;
 use numpy::{AllowTypeChange, IntoPyArray, PyArray3, PyArrayLike2, PyArrayLike3};
 use probelight_gpu::GpuContext;
-use probelight_render::{open_renderer, Backdrop, CameraSpec, RenderSettings, RgbaImage};
+use probelight_lighting::prefilter::dfg::DfgLut;
+use probelight_lighting::prefilter::{Prefilter, PrefilterConfig};
+use probelight_render::{open_renderer, Backdrop, CameraSpec, GlossyLighting, RenderSettings, RgbaImage};
 use pyo3::prelude::*;
 
 use crate::bake::Transfer;
@@ -43,8 +45,16 @@ pub fn gpu_adapter(py: Python<'_>) -> Option<String> {
 /// ``(width, height)`` in pixels, ``supersample`` samples per pixel per
 /// axis (default 2, as the CLI). ``device``: ``"auto"`` (GPU when an adapter opens, else CPU),
 /// ``"gpu"`` or ``"cpu"``. The GIL is released while rendering.
+///
+/// ``shading``: ``"materials"`` shades a transfer loaded with materials (a
+/// version-2 ``.prt``: glTF metallic-roughness, ``.mtl``, ``bake
+/// --base-color/--metallic/--roughness``) with them, the glossy and metallic
+/// surfaces lit by the probe's GGX prefilter (``specular_size`` faces, as
+/// ``probelight render --specular-size``; needs ``probe``); ``"diffuse"``
+/// the albedo and ``specular`` reflection only; ``None`` (default):
+/// ``"materials"`` when the transfer has materials and ``probe`` is given.
 #[pyfunction]
-#[pyo3(signature = (transfer, lighting, *, camera=None, size=(640, 480), specular=0.0, backdrop="transparent", probe=None, mapping=None, ball=None, frame="default", supersample=2, device="auto"))]
+#[pyo3(signature = (transfer, lighting, *, camera=None, size=(640, 480), specular=0.0, backdrop="transparent", probe=None, mapping=None, ball=None, frame="default", supersample=2, device="auto", shading=None, specular_size=128))]
 #[allow(clippy::too_many_arguments)]
 pub fn render<'py>(
     py: Python<'py>,
@@ -60,6 +70,8 @@ pub fn render<'py>(
     frame: &str,
     supersample: u32,
     device: &str,
+    shading: Option<&str>,
+    specular_size: usize,
 ) -> PyResult<Bound<'py, PyArray3<f32>>> {
     let sh = sh_from_array(&lighting)?;
     let backdrop = cv::backdrop(backdrop)?;
@@ -93,13 +105,44 @@ pub fn render<'py>(
         ),
         other => return Err(config(format!("device {other:?}: expected auto, gpu or cpu"))),
     };
-    let scene = &transfer.scene;
+    let surface = transfer.file.surface.as_ref();
+    let glossy = match shading {
+        Some("diffuse") => false,
+        Some("materials") if surface.is_none() => {
+            return Err(config("shading=\"materials\": this transfer has no materials (a version-1 .prt, or baked from arrays)"))
+        }
+        Some("materials") if probe.is_none() => return Err(config("shading=\"materials\" needs the probe image (probe=...)")),
+        Some("materials") => true,
+        None => surface.is_some() && probe.is_some(),
+        Some(other) => return Err(config(format!("shading {other:?}: expected \"materials\" or \"diffuse\""))),
+    };
+    let prefilter = if glossy {
+        if !(specular_size.is_power_of_two() && (8..=1024).contains(&specular_size)) {
+            return Err(config(format!("specular_size {specular_size}: a power of two in 8 ..= 1024")));
+        }
+        Some(PrefilterConfig {
+            face_size: specular_size,
+            levels: (specular_size.trailing_zeros() as usize - 1).min(5),
+            ..Default::default()
+        })
+    } else {
+        None
+    };
+    let scene = &transfer.file.scene;
     let image: RgbaImage = py
         .detach(|| {
             let mut r = open_renderer(ctx.as_deref(), scene, settings)?;
             r.set_lighting(&sh);
             if let (Some(p), Some(s)) = (&probe, &spec) {
                 r.set_probe_frame(p, s, &frame)?;
+                if let Some(config) = &prefilter {
+                    let mapping = s.build(p.width, p.height, &frame).map_err(probelight_render::RenderError::from)?;
+                    let mut pre =
+                        Prefilter::new(config, mapping.as_ref()).map_err(|e| probelight_render::RenderError::BadOption(e.to_string()))?;
+                    let cube = Arc::new(pre.prefilter(p).map_err(|e| probelight_render::RenderError::BadOption(e.to_string()))?.clone());
+                    r.set_materials(surface)?;
+                    r.set_glossy_lighting(Some(GlossyLighting { cube, dfg: DfgLut::standard() }))?;
+                }
             }
             let cam = r.camera(&camera);
             r.render(&cam)

@@ -61,6 +61,7 @@ pub use backend::{open_renderer, RenderBackend};
 pub use camera::{BoundingSphere, Camera, CameraSpec};
 pub use cpu::CpuRenderer;
 pub use cpu_shade::plate_texel;
+pub use glossy::GlossyLighting;
 pub use output::RgbaImage;
 pub use renderer::{
     check_specular, shader_source, Backdrop, GlobalsUniform, RenderSettings, Renderer, COLOR_FORMAT, DEPTH_FORMAT, RENDER_WGSL,

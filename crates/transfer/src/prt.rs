@@ -292,6 +292,13 @@ pub struct PrtFile {
     pub surface: Option<Surface>,
 }
 
+/// A scene without materials (as a version-1 file holds it).
+impl From<PrtScene> for PrtFile {
+    fn from(scene: PrtScene) -> Self {
+        PrtFile { scene, surface: None }
+    }
+}
+
 impl PrtFile {
     /// Pairs a scene (with the materials of
     /// [`Scene::build_with_materials`], if any) with its baked transfer.

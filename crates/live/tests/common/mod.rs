@@ -30,3 +30,27 @@ pub fn scene(kind: TransferKind) -> PrtScene {
 pub fn camera() -> CameraSpec {
     CameraSpec::Orbit { az_deg: 25.0, el_deg: 20.0, distance: Some(3.0), fov_y_deg: 40.0 }
 }
+
+/// [`scene`]'s sphere and ground with materials: a chrome-like sphere
+/// (metallic 1, roughness 0.25) on the diffuse ground, shadowed transfer
+/// (a version-2 `.prt` in memory).
+pub fn glossy_scene() -> probelight_transfer::PrtFile {
+    use probelight_transfer::{Material, MaterialOverride, SceneMaterials, Surface};
+    let sphere = uv_sphere([0.0, 0.5, 0.0], 0.5, 12, 24, None);
+    let n = sphere.positions.len();
+    let chrome = Material { metallic: 1.0, roughness: 0.25, ..Material::diffuse("chrome", [0.9, 0.9, 0.9]) };
+    let config = SceneMaterials { ground: MaterialOverride { base_color: Some([0.6; 3]), ..Default::default() }, ..Default::default() };
+    let scene = Scene::build_with_materials(&[(sphere, Surface::uniform(n, chrome))], &config, Some(GroundPlane { cells: 24, scale: 2.0 }))
+        .unwrap();
+    let caster = Backend::best_available().build(&scene.positions, &scene.triangles).unwrap();
+    let opts = BakeOptions {
+        kind: TransferKind::Shadowed,
+        order: 4,
+        samples: 64,
+        pattern: SamplePattern::Stratified,
+        seed: 7,
+        ..BakeOptions::default()
+    };
+    let transfer = probelight_transfer::bake(&scene, Some(caster.as_ref()), &opts, &Progress::default()).unwrap();
+    probelight_transfer::PrtFile::new(&scene, transfer, "{\"tool\":\"probelight-live tests\"}".into())
+}
