@@ -1,6 +1,7 @@
 // probelight renderer: diffuse PRT + reflection-mapped specular, probe or
 // plate backdrop, shadow-catcher ground plane. Linear radiance out, alpha =
-// object coverage.
+// object coverage. The glossy path (materials under the GGX chain) is
+// glossy.wgsl, appended to this file.
 //
 // The CPU specification of every formula here is crates/render/src/scene.rs
 // (vertex stage) and crates/render/src/reference.rs (fragment stage); the
@@ -137,15 +138,20 @@ struct VsOut {
 
 @vertex
 fn vs_scene(in: VsIn) -> VsOut {
+    return scene_vertex(in.vi, in.position, in.normal, in.albedo);
+}
+
+// vs_scene's outputs for vertex vi (shared with glossy.wgsl's vs_glossy)
+fn scene_vertex(vi: u32, position: vec3<f32>, normal: vec3<f32>, albedo: vec3<f32>) -> VsOut {
     var out: VsOut;
-    out.clip = globals.clip_from_world * vec4<f32>(in.position, 1.0);
-    out.world = in.position;
-    out.normal = in.normal;
-    let e = transfer_dot(in.vi);
-    if in.vi >= globals.ground_start {
+    out.clip = globals.clip_from_world * vec4<f32>(position, 1.0);
+    out.world = position;
+    out.normal = normal;
+    let e = transfer_dot(vi);
+    if vi >= globals.ground_start {
         out.ground = 1u;
         let n = globals.num_coeffs;
-        let base = (in.vi - globals.ground_start) * n;
+        let base = (vi - globals.ground_start) * n;
         var eu = vec3<f32>(0.0);
         for (var j = 0u; j < n; j++) {
             let u = ground_unshadowed[base + j];
@@ -155,7 +161,7 @@ fn vs_scene(in: VsIn) -> VsOut {
         out.shade = select(eu, e, globals.ground_shadows != 0u);
     } else {
         out.ground = 0u;
-        out.shade = in.albedo * INV_PI * e;
+        out.shade = albedo * INV_PI * e;
         out.unshadowed = vec3<f32>(0.0);
     }
     return out;
@@ -168,16 +174,22 @@ fn shadow_ratio(es: vec3<f32>, eu: vec3<f32>) -> vec3<f32> {
     return select(vec3<f32>(1.0), max(es / eu, vec3<f32>(0.0)), ok);
 }
 
+// The ground (shadow catcher) at framebuffer point frag with interpolated
+// E_s = shade and E_u = unshadowed (shared with glossy.wgsl's fs_glossy).
+fn ground_fragment(shade: vec3<f32>, unshadowed: vec3<f32>, frag: vec2<f32>) -> vec4<f32> {
+    let ratio = shadow_ratio(shade, unshadowed);
+    if globals.backdrop == BACKDROP_TRANSPARENT {
+        // black shadow matte: over(plate) = plate * (1 - A)
+        let r = clamp((ratio.x + ratio.y + ratio.z) / 3.0, 0.0, 1.0);
+        return vec4<f32>(0.0, 0.0, 0.0, 1.0 - r);
+    }
+    return vec4<f32>(backdrop(frag) * ratio, 0.0);
+}
+
 @fragment
 fn fs_scene(in: VsOut) -> @location(0) vec4<f32> {
     if in.ground != 0u {
-        let ratio = shadow_ratio(in.shade, in.unshadowed);
-        if globals.backdrop == BACKDROP_TRANSPARENT {
-            // black shadow matte: over(plate) = plate * (1 - A)
-            let r = clamp((ratio.x + ratio.y + ratio.z) / 3.0, 0.0, 1.0);
-            return vec4<f32>(0.0, 0.0, 0.0, 1.0 - r);
-        }
-        return vec4<f32>(backdrop(in.clip.xy) * ratio, 0.0);
+        return ground_fragment(in.shade, in.unshadowed, in.clip.xy);
     }
     // the thesis' eq. 3.1: C = C_diffuse + k_s C_reflection
     let n = normalize(in.normal);

@@ -18,6 +18,20 @@
 //!   where the adapter needs one, except silhouette pixels (a sample
 //!   within rounding of an edge: the rasteriser's tie rule against the
 //!   BVH's) and texel-edge lookups, each at most 1 % of the frame.
+//! * **The same glossy frame.** With materials and glossy lighting set
+//!   ([`set_materials`](RenderBackend::set_materials),
+//!   [`set_glossy_lighting`](RenderBackend::set_glossy_lighting)) the objects
+//!   are shaded as [`crate::glossy`] specifies, within the same tolerance:
+//!   the GPU reads the textures (RGBA8, decoded through the CPU's tables),
+//!   the GGX chain and the DFG table from storage buffers in f32 and repeats
+//!   the CPU's filtering (wrap modes, `NEAREST`, face clamping, the level
+//!   blend), so the texel-edge allowance also covers a `NEAREST` texel or a
+//!   face edge decided by a rasterised UV against the BVH's barycentrics.
+//!   `set_materials(None)` or `set_glossy_lighting(None)` gives the diffuse
+//!   frame bit for bit as before. A backend may refuse a surface it cannot
+//!   hold ([`RenderError::TooLarge`]: the GPU holds all textures in one
+//!   storage-buffer binding, at least 128 MiB), never one the CPU would
+//!   shade differently.
 //! * **The same checks.** Settings, probes and plates are refused by the
 //!   same rules with the same [`RenderError`] variants (a probe whose size
 //!   does not fit its mapping is [`RenderError::Mapping`], an empty image

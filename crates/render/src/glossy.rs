@@ -75,8 +75,9 @@ pub struct GlossyLighting {
     pub dfg: Arc<DfgLut>,
 }
 
-/// sRGB-encoded byte → linear (IEC 61966-2-1), as a table.
-fn srgb_table() -> [f32; 256] {
+/// sRGB-encoded byte → linear (IEC 61966-2-1), as a table (the GPU
+/// renderer decodes texels through the same table).
+pub(crate) fn srgb_table() -> [f32; 256] {
     std::array::from_fn(|i| probelight_transfer::mesh::srgb_to_linear(i as f32 / 255.0))
 }
 
@@ -146,6 +147,12 @@ impl LinearTexture {
     }
 }
 
+/// Checks `surface` against a scene of `vertices` vertices and `triangles`
+/// ([`Surface::check`]), as both renderers do.
+pub(crate) fn check_surface(surface: &Surface, vertices: usize, triangles: &[[u32; 3]]) -> Result<(), RenderError> {
+    surface.check(vertices, triangles).map_err(|e| RenderError::InvalidScene(format!("materials: {e}")))
+}
+
 /// The materials of a scene prepared for shading: the surface's per-vertex
 /// data, its materials and their textures decoded (module docs).
 #[derive(Debug, Clone)]
@@ -163,7 +170,7 @@ impl PreparedSurface {
     /// Checks `surface` against a scene of `vertices` vertices and
     /// `triangles` ([`Surface::check`]) and decodes the textures.
     pub fn new(surface: &Surface, vertices: usize, triangles: &[[u32; 3]]) -> Result<Self, RenderError> {
-        surface.check(vertices, triangles).map_err(|e| RenderError::InvalidScene(format!("materials: {e}")))?;
+        check_surface(surface, vertices, triangles)?;
         let table = srgb_table();
         let n = surface.textures.len();
         let (mut srgb_use, mut linear_use) = (vec![false; n], vec![false; n]);

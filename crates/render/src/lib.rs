@@ -21,7 +21,7 @@
 //! * [`glossy`](mod@glossy): glTF metallic-roughness materials (base colour
 //!   texture per pixel, metallic workflow) lit by the frame's prefiltered
 //!   GGX chain and the split sum's DFG table with multiple-scattering
-//!   compensation; on the CPU renderer ([`CpuRenderer::set_materials`]).
+//!   compensation; on both renderers ([`RenderBackend::set_materials`]).
 //! * [`RenderBackend`]: the one interface over both ([`backend`](mod@backend):
 //!   what a backend guarantees, the CPU renderer being the specification);
 //!   [`open_renderer`] opens the GPU renderer on a context, else the CPU one.
@@ -63,7 +63,8 @@ pub use cpu::CpuRenderer;
 pub use cpu_shade::plate_texel;
 pub use output::RgbaImage;
 pub use renderer::{
-    check_specular, shader_source, Backdrop, GlobalsUniform, RenderSettings, Renderer, COLOR_FORMAT, DEPTH_FORMAT, RENDER_WGSL,
+    check_specular, shader_source, Backdrop, GlobalsUniform, GlossyUniform, RenderSettings, Renderer, COLOR_FORMAT, DEPTH_FORMAT,
+    GLOSSY_WGSL, MAX_CHAIN_LEVELS, RENDER_WGSL,
 };
 pub use scene::PreparedScene;
 pub use tonemap::{DisplayTransform, ToneCurve};

@@ -37,12 +37,17 @@
 //!
 //! # Parts
 //!
-//! A [`Renderer`] is its settings and prepared scene plus four parts, each
+//! A [`Renderer`] is its settings and prepared scene plus five parts, each
 //! with one job: the scene's buffers on the device (`buffers`: geometry,
 //! transfer, lighting, the globals uniform), the probe binding (`binding`:
 //! the probe and plate textures, the mapping uniform, the bind group and
-//! its cache), the pipelines (`pipelines`) and the target with its
-//! read-back (`target`). It is one of the two [`RenderBackend`]s; the CPU
+//! its cache), the pipelines (`pipelines`), the target with its
+//! read-back (`target`) and the glossy path (`glossy`: the materials,
+//! textures, GGX chain and DFG table in storage buffers, bind group 1 and
+//! the `vs_glossy` / `fs_glossy` pipeline that replaces the scene pipeline
+//! while [`Renderer::glossy`] is on; [`crate::glossy`] is its
+//! specification, `renderer/glossy.rs` says why storage buffers and what
+//! the limits are). It is one of the two [`RenderBackend`]s; the CPU
 //! renderer is the specification it is tested against.
 
 use std::sync::Arc;
@@ -62,13 +67,16 @@ use crate::RenderError;
 
 mod binding;
 mod buffers;
+mod glossy;
 mod pipelines;
 mod target;
 
 pub use buffers::GlobalsUniform;
+pub use glossy::{GlossyUniform, MAX_CHAIN_LEVELS};
 
 use binding::ProbeBinding;
 use buffers::SceneBuffers;
+use glossy::GlossyBinding;
 use pipelines::Pipelines;
 use target::Target;
 
@@ -76,10 +84,21 @@ use target::Target;
 /// functions it calls; [`shader_source`] is the complete module.
 pub const RENDER_WGSL: &str = include_str!("../shaders/render.wgsl");
 
-/// The complete shader module: `probelight_gpu`'s mapping functions
-/// followed by [`RENDER_WGSL`].
+/// The WGSL of the glossy path (`shaders/glossy.wgsl`), appended to
+/// [`RENDER_WGSL`] in [`shader_source`].
+pub const GLOSSY_WGSL: &str = include_str!("../shaders/glossy.wgsl");
+
+/// The complete shader module: `probelight_gpu`'s mapping functions and
+/// the prefilter cube's face constants
+/// ([`probelight_gpu::prefilter::face_constants_wgsl`]) followed by
+/// [`RENDER_WGSL`] and [`GLOSSY_WGSL`].
 pub fn shader_source() -> String {
-    format!("{}\n{}", probelight_gpu::mapping::MAPPING_WGSL, RENDER_WGSL)
+    probelight_gpu::wgsl::compose(&[
+        probelight_gpu::mapping::MAPPING_WGSL,
+        &probelight_gpu::prefilter::face_constants_wgsl(),
+        RENDER_WGSL,
+        GLOSSY_WGSL,
+    ])
 }
 
 /// The preferred colour target format: linear f32 radiance + alpha. The
@@ -177,6 +196,8 @@ pub struct Renderer {
     binding: ProbeBinding,
     pipelines: Pipelines,
     target: Target,
+    /// The glossy path: materials, GGX chain, DFG table, its pipeline.
+    glossy: GlossyBinding,
     /// GPU timestamps of the render pass.
     timer: Option<probelight_gpu::PassTimer>,
 }
@@ -215,8 +236,9 @@ impl Renderer {
             let binding = ProbeBinding::new(device, image_format, &buffers);
             let pipelines = Pipelines::new(device, binding.layout(), color_format);
             let target = Target::new(device, (tw, th), color_format)?;
+            let glossy = GlossyBinding::new(device);
             let gpu = DeviceHandles { device: ctx.device.clone(), queue: ctx.queue.clone(), health: Arc::clone(ctx.health()) };
-            let mut r = Self { gpu, settings, scene, lighting_order: 0, buffers, binding, pipelines, target, timer: None };
+            let mut r = Self { gpu, settings, scene, lighting_order: 0, buffers, binding, pipelines, target, glossy, timer: None };
             r.set_probe_frame(&HdrImage::new(2, 1), &MappingSpec::new(MappingKind::Equirect), &ProbeAxes::Default)?;
             r.binding.probe_uploads = 0;
             Ok(r)
@@ -318,6 +340,52 @@ impl Renderer {
         Ok(())
     }
 
+    /// Shades the objects with the scene's materials (`surface`, as a
+    /// version-2 `.prt` file holds them) once glossy lighting is set too
+    /// ([`crate::glossy`]: the same shading as the CPU renderer's, on the
+    /// device: [`RenderBackend`] module docs); `None` returns to the
+    /// diffuse PRT + `k_s` reflection shading. A surface that does not fit
+    /// the scene ([`RenderError::InvalidScene`]) or that the device cannot
+    /// hold ([`RenderError::TooLarge`]: all textures together beyond one
+    /// storage-buffer binding, or fewer than 5 storage buffers per shader
+    /// stage) is refused and changes nothing. The glossy pipeline is built
+    /// by the first call with a surface.
+    pub fn set_materials(&mut self, surface: Option<&Surface>) -> Result<(), RenderError> {
+        let Some(surface) = surface else {
+            self.glossy.clear_surface();
+            return Ok(());
+        };
+        crate::glossy::check_surface(surface, self.scene.num_vertices(), &self.scene.triangles)?;
+        let device = &self.gpu.device;
+        GlossyBinding::check_device(device)?;
+        let (glossy, layout, format) = (&mut self.glossy, self.binding.layout(), self.target.format);
+        scoped(device, &self.gpu.health, "the glossy pipeline and the materials' buffers", || {
+            if !glossy.has_pipeline() {
+                glossy.set_pipeline(pipelines::glossy_pipeline(device, layout, glossy.layout(), format));
+            }
+            glossy.set_surface(device, surface)
+        })
+    }
+
+    /// Sets the frame's GGX chain and the DFG table of the glossy path
+    /// (`None`: the diffuse shading): copied into the renderer's storage
+    /// buffers, which are reused while the chain's face size and level
+    /// count and the table's size stay the same (the DFG table is written
+    /// again only when it is another table). A malformed chain (a level
+    /// whose face is not `n / 2^ℓ`, more than [`MAX_CHAIN_LEVELS`]) is
+    /// refused with [`RenderError::BadOption`] and changes nothing.
+    pub fn set_glossy_lighting(&mut self, lighting: Option<GlossyLighting>) -> Result<(), RenderError> {
+        let (glossy, gpu) = (&mut self.glossy, &self.gpu);
+        scoped(&gpu.device, &gpu.health, "the glossy lighting's buffers", || glossy.set_lighting(gpu.pair(), lighting.as_ref()))
+    }
+
+    /// Whether the objects are shaded with their materials (both
+    /// [`set_materials`](Self::set_materials) and
+    /// [`set_glossy_lighting`](Self::set_glossy_lighting) set).
+    pub fn glossy(&self) -> bool {
+        self.glossy.active()
+    }
+
     /// Renders one frame with `camera` into the internal target
     /// ([`Renderer::target`]); returns once the work is submitted.
     pub fn render_to_texture(&mut self, camera: &Camera) {
@@ -358,7 +426,14 @@ impl Renderer {
             pass.set_bind_group(0, self.binding.bind_group(), &[]);
             // the scene first, then the backdrop where the depth buffer is
             // still clear: no backdrop lookup is shaded under the geometry
-            pass.set_pipeline(&self.pipelines.scene);
+            match self.glossy.prepare(queue) {
+                Some((pipeline, group, vertices)) => {
+                    pass.set_pipeline(pipeline);
+                    pass.set_bind_group(1, group, &[]);
+                    pass.set_vertex_buffer(1, vertices.slice(..));
+                }
+                None => pass.set_pipeline(&self.pipelines.scene),
+            }
             pass.set_vertex_buffer(0, self.buffers.vertices.slice(..));
             pass.set_index_buffer(self.buffers.indices.slice(..), wgpu::IndexFormat::Uint32);
             pass.draw_indexed(0..self.buffers.num_indices, 0, 0..1);
@@ -473,16 +548,13 @@ impl RenderBackend for Renderer {
         Renderer::set_backdrop(self, backdrop)
     }
     fn set_materials(&mut self, surface: Option<&Surface>) -> Result<(), RenderError> {
-        match surface {
-            None => Ok(()),
-            Some(_) => Err(RenderError::BadOption("the GPU renderer does not shade materials yet: use the CPU renderer (--cpu)".into())),
-        }
+        Renderer::set_materials(self, surface)
     }
-    fn set_glossy_lighting(&mut self, _lighting: Option<GlossyLighting>) -> Result<(), RenderError> {
-        Ok(())
+    fn set_glossy_lighting(&mut self, lighting: Option<GlossyLighting>) -> Result<(), RenderError> {
+        Renderer::set_glossy_lighting(self, lighting)
     }
     fn glossy(&self) -> bool {
-        false
+        Renderer::glossy(self)
     }
     fn draw(&mut self, camera: &Camera) -> Result<(), RenderError> {
         self.render_to_texture(camera);
@@ -499,6 +571,47 @@ impl RenderBackend for Renderer {
     }
     fn gpu_mut(&mut self) -> Option<&mut Renderer> {
         Some(self)
+    }
+}
+
+/// `f` inside wgpu error scopes on `device` ([`GpuContext::scoped`]'s
+/// rules, for a renderer that holds no context): a validation, internal or
+/// out-of-memory error of what `f` creates is returned as
+/// [`RenderError::Gpu`] naming `what`, else `f`'s result.
+fn scoped<T>(
+    device: &wgpu::Device,
+    health: &DeviceHealth,
+    what: &str,
+    f: impl FnOnce() -> Result<T, RenderError>,
+) -> Result<T, RenderError> {
+    health.check_lost()?;
+    let oom = device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
+    let internal = device.push_error_scope(wgpu::ErrorFilter::Internal);
+    let validation = device.push_error_scope(wgpu::ErrorFilter::Validation);
+    let out = f();
+    // innermost first
+    let (v, i, o) = (ready(validation.pop()), ready(internal.pop()), ready(oom.pop()));
+    health.check_lost()?;
+    let what = what.to_string();
+    let message = |d: &str| d.lines().map(str::trim).filter(|l| !l.is_empty()).collect::<Vec<_>>().join(": ");
+    match v.or(i).or(o) {
+        Some(wgpu::Error::Validation { description, .. }) => Err(GpuError::Validation { what, message: message(&description) }.into()),
+        Some(wgpu::Error::Internal { description, .. }) => Err(GpuError::Internal { what, message: message(&description) }.into()),
+        Some(wgpu::Error::OutOfMemory { .. }) => Err(GpuError::OutOfMemory { what }.into()),
+        None => out,
+    }
+}
+
+/// The value of a future that is ready at once (wgpu's native error-scope
+/// pops resolve synchronously), polled with a no-op waker.
+fn ready<F: std::future::Future>(f: F) -> F::Output {
+    let mut f = std::pin::pin!(f);
+    let mut cx = std::task::Context::from_waker(std::task::Waker::noop());
+    loop {
+        if let std::task::Poll::Ready(v) = f.as_mut().poll(&mut cx) {
+            return v;
+        }
+        std::thread::yield_now();
     }
 }
 
@@ -525,8 +638,8 @@ mod tests {
     use super::*;
 
     /// The complete shader parses and validates with naga (no adapter
-    /// needed), and `GlobalsUniform` matches naga's layout of `Globals`
-    /// member by member.
+    /// needed), and `GlobalsUniform` / `GlossyUniform` match naga's layout
+    /// of `Globals` / `GlossyParams` member by member.
     #[test]
     fn shader_validates_and_globals_layout_matches() {
         let expected = [
@@ -545,6 +658,16 @@ mod tests {
             ("_pad0", std::mem::offset_of!(GlobalsUniform, pad)),
         ];
         probelight_gpu::assert_struct_layout(&shader_source(), "Globals", std::mem::size_of::<GlobalsUniform>(), &expected);
+        let glossy = [
+            ("material_start", std::mem::offset_of!(GlossyUniform, material_start)),
+            ("texture_start", std::mem::offset_of!(GlossyUniform, texture_start)),
+            ("dfg_size", std::mem::offset_of!(GlossyUniform, dfg_size)),
+            ("levels", std::mem::offset_of!(GlossyUniform, levels)),
+            ("face", std::mem::offset_of!(GlossyUniform, face)),
+            ("_pad0", std::mem::offset_of!(GlossyUniform, pad)),
+            ("level_offset", std::mem::offset_of!(GlossyUniform, level_offset)),
+        ];
+        probelight_gpu::assert_struct_layout(&shader_source(), "GlossyParams", std::mem::size_of::<GlossyUniform>(), &glossy);
         // the shader's epsilon is the CPU's
         assert!(RENDER_WGSL.contains(&format!("const RATIO_EPSILON: f32 = {:e};", crate::scene::RATIO_EPSILON)));
     }

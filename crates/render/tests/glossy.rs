@@ -1,7 +1,12 @@
 //! The CPU renderer's glossy path (`probelight_render::glossy`): the white
 //! furnace for metals and dielectrics, a chrome sphere's reflection of a
 //! lamp at the analytic mirror direction, a base-colour texture reaching the
-//! pixel, and the diffuse path unchanged without glossy lighting.
+//! pixel, and the diffuse path unchanged without glossy lighting. Then the
+//! GPU renderer's glossy path on every GPU backend
+//! ([`probelight_gpu::test_contexts`]: lavapipe and llvmpipe through GL in
+//! CI; a missing one is a visible skip locally, a failure under CI=true):
+//! equal to the CPU frame within the tolerance of `tests/backends.rs`, the
+//! white furnace, the diffuse frame again bit for bit, refusals.
 use std::sync::Arc;
 
 use probelight_lighting::prefilter::dfg::{DfgConfig, DfgLut};
@@ -15,7 +20,8 @@ use probelight_transfer::procedural::uv_sphere;
 use probelight_transfer::{bake, unshadowed_transfer, BakeOptions, Progress, PrtScene, Scene, Surface, Transfer, TransferKind};
 
 use probelight_render::glossy::GlossyLighting;
-use probelight_render::{BoundingSphere, Camera, CameraSpec, CpuRenderer, RenderSettings};
+use probelight_render::{open_renderer, BoundingSphere, Camera, CameraSpec, CpuRenderer, RenderBackend, RenderSettings};
+use probelight_testkit::compare::{compare_linear_rgba, LinearTolerance};
 
 fn constant_sh(order: usize, c: [f32; 3]) -> RadianceSh {
     let mut sh = RadianceSh::zeros(order);
@@ -274,4 +280,209 @@ fn without_glossy_lighting_the_diffuse_path_is_unchanged() {
     assert_eq!(plain.render(&cam), before);
     // a surface for another vertex count is refused
     assert!(plain.set_materials(Some(&Surface::uniform(3, material([1.0; 3], 0.0, 1.0)))).is_err());
+}
+
+// ---- the GPU renderer's glossy path against the CPU specification ----
+
+/// A lat-long sky with a bright patch and a checker, so that the chain's
+/// levels and the reflections are not flat.
+fn sky(w: usize) -> HdrImage {
+    let h = w / 2;
+    let mut im = HdrImage::new(w, h);
+    for j in 0..h {
+        for i in 0..w {
+            let (u, v) = ((i as f32 + 0.5) / w as f32, (j as f32 + 0.5) / h as f32);
+            let mut c = if v < 0.5 { [0.4 + 0.6 * v, 0.6 + 0.4 * v, 1.0] } else { [0.3, 0.25, 0.2] };
+            if (u - 0.3).abs() < 0.08 && (v - 0.3).abs() < 0.1 {
+                c = [20.0, 16.0, 10.0];
+            }
+            c[1] *= 1.0 + 0.2 * ((i / 3 + j / 3) % 2) as f32;
+            *im.get_mut(i, j) = c;
+        }
+    }
+    im
+}
+
+/// The glossy lighting of `probe` with a small chain (16² faces, 5 levels,
+/// 8 samples: cheap, and still five distinct levels).
+fn small_glossy_lighting(probe: &HdrImage, dfg: &Arc<DfgLut>) -> GlossyLighting {
+    let map = MappingSpec::new(MappingKind::Equirect).build(probe.width, probe.height, &ProbeAxes::Default).unwrap();
+    let config = PrefilterConfig { face_size: 16, levels: 5, samples: 8 };
+    let mut p = Prefilter::new(&config, map.as_ref()).unwrap();
+    GlossyLighting { cube: Arc::new(p.prefilter(probe).unwrap().clone()), dfg: Arc::clone(dfg) }
+}
+
+fn texture(w: u32, h: u32, seed: u32, sampler: Sampler) -> Texture {
+    let pixels = (0..w * h * 4).map(|k| ((k * 97 + seed * 31 + (k / 4) * (k / 4) * 13) % 256) as u8).collect();
+    Texture { name: format!("t{seed}"), image: Rgba8 { width: w, height: h, pixels }, sampler }
+}
+
+/// Four spheres of four materials (a rough gold metal; a dielectric with a
+/// bilinear REPEAT base-colour texture; a metal whose metallic and
+/// roughness come from a NEAREST MIRRORED_REPEAT texture; a rough
+/// dielectric with a NEAREST CLAMP base colour and a bilinear
+/// MIRRORED/CLAMP emissive texture), UVs from longitude and latitude
+/// stretched to `[-1, 2] × [-0.5, 1.5]` so that every wrap mode acts.
+fn four_spheres() -> (PrtScene, Surface) {
+    let colours = [[1.0, 0.8, 0.4], [0.9, 0.9, 0.9], [0.9, 0.9, 0.95], [0.7, 0.8, 0.6]];
+    let centres = [[-0.6, 0.6, 0.0], [0.6, 0.6, 0.0], [-0.6, -0.6, 0.0], [0.6, -0.6, 0.0]];
+    let meshes: Vec<_> = centres.iter().zip(colours).map(|(c, rgb)| uv_sphere(*c, 0.5, 8, 16, Some(rgb))).collect();
+    let counts: Vec<usize> = meshes.iter().map(|m| m.positions.len()).collect();
+    let scene = Scene::build(&meshes, None, [1.0; 3], None);
+    let opts = BakeOptions { kind: TransferKind::Unshadowed, order: 3, ..BakeOptions::default() };
+    let prt = PrtScene::new(&scene, bake(&scene, None, &opts, &Progress::default()).unwrap(), "{}".into());
+    assert_eq!(prt.num_vertices(), counts.iter().sum::<usize>());
+    let uvs = prt
+        .normals
+        .iter()
+        .map(|n| {
+            let u = n[2].atan2(n[0]) / (2.0 * std::f32::consts::PI) + 0.5;
+            let v = n[1].clamp(-1.0, 1.0).acos() / std::f32::consts::PI;
+            [3.0 * u - 1.0, 2.0 * v - 0.5]
+        })
+        .collect();
+    let vertex_materials = counts.iter().enumerate().flat_map(|(m, &n)| std::iter::repeat_n(m as u32, n)).collect();
+    let (repeat, mirror, clamp) = (10497, 33648, 33071);
+    let (nearest, linear) = (9728, 9729);
+    let textures = vec![
+        texture(4, 4, 1, Sampler { wrap_s: repeat, wrap_t: repeat, mag_filter: linear, min_filter: linear }),
+        texture(3, 2, 2, Sampler { wrap_s: mirror, wrap_t: mirror, mag_filter: nearest, min_filter: nearest }),
+        texture(5, 3, 3, Sampler { wrap_s: clamp, wrap_t: clamp, mag_filter: nearest, min_filter: nearest }),
+        texture(2, 2, 4, Sampler { wrap_s: mirror, wrap_t: clamp, mag_filter: linear, min_filter: 0 }),
+    ];
+    let materials = vec![
+        material(colours[0], 1.0, 0.15),
+        Material { base_color_texture: Some(0), ..material(colours[1], 0.0, 0.45) },
+        Material { metallic_roughness_texture: Some(1), ..material(colours[2], 1.0, 1.0) },
+        Material { base_color_texture: Some(2), emissive: [0.5, 0.3, 0.1], emissive_texture: Some(3), ..material(colours[3], 0.0, 0.85) },
+    ];
+    (prt, Surface { uvs, vertex_materials, materials, textures })
+}
+
+/// The tolerance of `tests/backends.rs` (GPU against CPU): 2e-4 relative
+/// plus 1e-5 absolute, plus the unit roundoff of an f16 target and probe
+/// texture where the adapter needs them; coverage mismatches (silhouette
+/// samples) and value mismatches (texel-edge lookups: a NEAREST texel or a
+/// cube-face / level boundary decided differently by a rasterised UV than
+/// by the BVH's barycentrics) each at most 1 % of the frame.
+fn backends_tolerance(g: &probelight_render::Renderer) -> LinearTolerance {
+    let u = probelight_gpu::caps::unit_roundoff(g.color_format()) + probelight_gpu::caps::unit_roundoff(g.image_format());
+    LinearTolerance { relative: 2e-4 + u, absolute: 1e-5, coverage: 0.01 }
+}
+
+/// The GPU renderer's glossy frame equals the CPU renderer's within the
+/// backends tolerance (above) on every GPU backend, for metal,
+/// dielectric and textured materials at several roughnesses (the four
+/// spheres, through the one trait), with the environment backdrop.
+#[test]
+fn gpu_glossy_matches_the_cpu_specification() {
+    let (scene, surface) = four_spheres();
+    let probe = sky(64);
+    let map = MappingSpec::new(MappingKind::Equirect);
+    let sh = probelight_project::project_reference(map.build(64, 32, &ProbeAxes::Default).unwrap().as_ref(), 3, &probe).unwrap();
+    let dfg = Arc::new(DfgLut::new(&DfgConfig { size: 32, samples: 64 }).unwrap());
+    let lighting = small_glossy_lighting(&probe, &dfg);
+    let settings = RenderSettings { width: 64, height: 48, ..Default::default() };
+    let setup = |r: &mut dyn RenderBackend| {
+        r.set_lighting(&sh);
+        r.set_probe_frame(&probe, &map, &ProbeAxes::Default).unwrap();
+        r.set_materials(Some(&surface)).unwrap();
+        r.set_glossy_lighting(Some(lighting.clone())).unwrap();
+        assert!(r.glossy());
+    };
+    let mut cpu = open_renderer(None, &scene, settings).unwrap();
+    setup(cpu.as_mut());
+    let cam = cpu.camera(&CameraSpec::default());
+    let want = cpu.render(&cam).unwrap();
+    assert!(want.pixels.iter().filter(|p| p[3] == 1.0).count() > 800, "the spheres cover the frame");
+    for ctx in probelight_gpu::test_contexts() {
+        let what = ctx.describe();
+        let mut gpu = open_renderer(Some(&ctx), &scene, settings).unwrap();
+        setup(gpu.as_mut());
+        let got = gpu.render(&cam).unwrap();
+        let tol = backends_tolerance(gpu.gpu().unwrap());
+        let d = compare_linear_rgba(&got.pixels, &want.pixels, &tol);
+        eprintln!("{what}: glossy GPU vs CPU: {d}");
+        assert!(d.within(0.01), "{what}: {d}");
+    }
+}
+
+/// White furnace on the GPU: a white metal and a white dielectric under a
+/// constant environment `c` return `c` within 1 % at every covered pixel,
+/// at roughness 0, 0.5 and 1 (the CPU test's claim, on every backend).
+#[test]
+fn gpu_white_furnace() {
+    let c = [1.5f32, 1.0, 0.75];
+    let scene = sphere([1.0; 3], 10);
+    let mut probe = HdrImage::new(32, 16);
+    probe.pixels.iter_mut().for_each(|p| *p = c);
+    let dfg = Arc::new(DfgLut::new(&DfgConfig { size: 32, samples: 64 }).unwrap());
+    let lighting = small_glossy_lighting(&probe, &dfg);
+    for ctx in probelight_gpu::test_contexts() {
+        let what = ctx.describe();
+        let mut r = probelight_render::Renderer::new(&ctx, &scene, RenderSettings { width: 32, height: 32, ..Default::default() }).unwrap();
+        r.set_lighting(&constant_sh(3, c));
+        r.set_probe_frame(&probe, &MappingSpec::new(MappingKind::Equirect), &ProbeAxes::Default).unwrap();
+        r.set_glossy_lighting(Some(lighting.clone())).unwrap();
+        let cam = r.camera(&CameraSpec::default());
+        for metallic in [1.0f32, 0.0] {
+            for roughness in [0.0f32, 0.5, 1.0] {
+                r.set_materials(Some(&Surface::uniform(scene.num_vertices(), material([1.0; 3], metallic, roughness)))).unwrap();
+                let frame = r.render(&cam).unwrap();
+                let covered: Vec<_> = frame.pixels.iter().filter(|p| p[3] == 1.0).collect();
+                assert!(covered.len() > 150, "{what}: {} pixels covered", covered.len());
+                let worst = covered.iter().flat_map(|p| (0..3).map(move |k| (p[k] / c[k] - 1.0).abs())).fold(0.0f32, f32::max);
+                assert!(worst < 0.01, "{what}: metallic {metallic} roughness {roughness}: worst relative error {worst}");
+            }
+        }
+    }
+}
+
+/// On the GPU, `set_materials(None)` (or `set_glossy_lighting(None)`)
+/// returns the diffuse image bit for bit, and refused inputs (a surface
+/// for another vertex count, a material naming a missing texture, a
+/// malformed chain) leave the glossy frame as it was.
+#[test]
+fn gpu_diffuse_again_and_refusals_change_nothing() {
+    let scene = sphere([0.6, 0.5, 0.4], 10);
+    let probe = sky(32);
+    let eq = MappingSpec::new(MappingKind::Equirect);
+    let dfg = Arc::new(DfgLut::new(&DfgConfig { size: 16, samples: 32 }).unwrap());
+    let lighting = small_glossy_lighting(&probe, &dfg);
+    let surface = Surface::uniform(scene.num_vertices(), material([0.6, 0.5, 0.4], 1.0, 0.2));
+    for ctx in probelight_gpu::test_contexts() {
+        let what = ctx.describe();
+        let settings = RenderSettings { width: 24, height: 24, specular: 0.3, ..Default::default() };
+        let mut r = probelight_render::Renderer::new(&ctx, &scene, settings).unwrap();
+        r.set_lighting(&constant_sh(3, [1.0; 3]));
+        r.set_probe_frame(&probe, &eq, &ProbeAxes::Default).unwrap();
+        let cam = r.camera(&CameraSpec::default());
+        let before = r.render(&cam).unwrap();
+        r.set_materials(Some(&surface)).unwrap();
+        assert!(!r.glossy());
+        assert_eq!(r.render(&cam).unwrap(), before, "{what}: materials alone change nothing");
+        r.set_glossy_lighting(Some(lighting.clone())).unwrap();
+        assert!(r.glossy());
+        let glossy = r.render(&cam).unwrap();
+        assert_ne!(glossy, before, "{what}: glossy shading is on");
+        // refusals
+        let short = Surface::uniform(3, material([1.0; 3], 0.0, 1.0));
+        assert!(matches!(r.set_materials(Some(&short)), Err(probelight_render::RenderError::InvalidScene(_))), "{what}");
+        let missing = Surface::uniform(scene.num_vertices(), Material { base_color_texture: Some(0), ..material([1.0; 3], 0.0, 1.0) });
+        assert!(matches!(r.set_materials(Some(&missing)), Err(probelight_render::RenderError::InvalidScene(_))), "{what}");
+        let mut broken = (*lighting.cube).clone();
+        broken.levels[2].texels.pop();
+        let bad = GlossyLighting { cube: Arc::new(broken), dfg: Arc::clone(&dfg) };
+        assert!(matches!(r.set_glossy_lighting(Some(bad)), Err(probelight_render::RenderError::BadOption(_))), "{what}");
+        assert!(r.glossy());
+        assert_eq!(r.render(&cam).unwrap(), glossy, "{what}: a refused input changed the frame");
+        // back to the diffuse shading, bit for bit, either way
+        r.set_materials(None).unwrap();
+        assert!(!r.glossy());
+        assert_eq!(r.render(&cam).unwrap(), before, "{what}: set_materials(None)");
+        r.set_materials(Some(&surface)).unwrap();
+        assert_eq!(r.render(&cam).unwrap(), glossy, "{what}: materials again");
+        r.set_glossy_lighting(None).unwrap();
+        assert_eq!(r.render(&cam).unwrap(), before, "{what}: set_glossy_lighting(None)");
+    }
 }

@@ -1,5 +1,6 @@
 //! The two render pipelines of a frame: [`Pipelines`] (the scene, then the
-//! backdrop where the depth buffer is still clear).
+//! backdrop where the depth buffer is still clear), and the glossy path's
+//! scene pipeline ([`glossy_pipeline`]), built on first use.
 
 use super::buffers::SceneBuffers;
 use super::{shader_source, DEPTH_FORMAT};
@@ -31,6 +32,30 @@ impl Pipelines {
         let scene = pipeline(device, &pipeline_layout, &module, ("vs_scene", "fs_scene"), &[Some(vb)], true, color_format);
         Pipelines { scene, backdrop }
     }
+}
+
+/// `vs_glossy` / `fs_glossy` ([`super::glossy`]): the scene with the
+/// materials, bind groups 0 (`layout`) and 1 (`glossy`), the scene's vertex
+/// buffer and the UV + material buffer.
+pub(super) fn glossy_pipeline(
+    device: &wgpu::Device,
+    layout: &wgpu::BindGroupLayout,
+    glossy: &wgpu::BindGroupLayout,
+    color_format: wgpu::TextureFormat,
+) -> wgpu::RenderPipeline {
+    let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some("render.wgsl"),
+        source: wgpu::ShaderSource::Wgsl(shader_source().into()),
+    });
+    let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+        label: Some("render glossy"),
+        bind_group_layouts: &[Some(layout), Some(glossy)],
+        immediate_size: 0,
+    });
+    let attrs = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x3];
+    let extra = wgpu::vertex_attr_array![3 => Float32x2, 4 => Uint32];
+    let buffers = [Some(SceneBuffers::vertex_layout(&attrs)), Some(super::glossy::vertex_layout(&extra))];
+    pipeline(device, &pipeline_layout, &module, ("vs_glossy", "fs_glossy"), &buffers, true, color_format)
 }
 
 fn pipeline(
