@@ -53,6 +53,7 @@
 use std::sync::Arc;
 
 use probelight_gpu::{DeviceHealth, GpuContext, GpuError, MappingUniform};
+use probelight_lighting::prefilter::dfg::DfgLut;
 use probelight_probe::mapping::{MappingKind, MappingSpec, ProbeAxes};
 use probelight_probe::HdrImage;
 use probelight_sh::RadianceSh;
@@ -377,6 +378,22 @@ impl Renderer {
     pub fn set_glossy_lighting(&mut self, lighting: Option<GlossyLighting>) -> Result<(), RenderError> {
         let (glossy, gpu) = (&mut self.glossy, &self.gpu);
         scoped(&gpu.device, &gpu.health, "the glossy lighting's buffers", || glossy.set_lighting(gpu.pair(), lighting.as_ref()))
+    }
+
+    /// [`set_glossy_lighting`](Self::set_glossy_lighting) with the chain
+    /// a [`GpuPrefilter`](probelight_gpu::GpuPrefilter) on this renderer's
+    /// device holds (its pyramid buffer's level 0 and its chain buffer,
+    /// bound as they are: no read-back, no copy), as
+    /// [`set_probe_view`](Self::set_probe_view) binds a projector's frame.
+    /// The draw reads whatever the prefilter last wrote before the draw is
+    /// submitted (queue order), so submit the frame's prefilter first;
+    /// `dfg` is uploaded as by `set_glossy_lighting`. The bind group is
+    /// rebuilt only when the buffers or the DFG table change.
+    pub fn set_glossy_gpu_chain(&mut self, prefilter: &probelight_gpu::GpuPrefilter, dfg: &Arc<DfgLut>) -> Result<(), RenderError> {
+        let (glossy, gpu) = (&mut self.glossy, &self.gpu);
+        let buffers = (prefilter.pyramid_buffer(), prefilter.chain_buffer());
+        let shape = (prefilter.face(), prefilter.levels());
+        scoped(&gpu.device, &gpu.health, "binding the GPU prefilter's chain", || glossy.set_external_chain(gpu.pair(), buffers, shape, dfg))
     }
 
     /// Whether the objects are shaded with their materials (both

@@ -486,3 +486,64 @@ fn gpu_diffuse_again_and_refusals_change_nothing() {
         assert_eq!(r.render(&cam).unwrap(), before, "{what}: set_glossy_lighting(None)");
     }
 }
+
+/// A chain the GPU prefilter holds is bound as it is
+/// (`Renderer::set_glossy_gpu_chain`: no read-back): the frame is bit for
+/// bit the one drawn with the same chain read back and uploaded through
+/// `set_glossy_lighting`, and switching back and forth changes nothing.
+#[test]
+fn gpu_prefilter_chain_is_bound_without_a_read_back() {
+    let scene = sphere([0.8, 0.7, 0.6], 10);
+    let probe = sky(32);
+    let eq = MappingSpec::new(MappingKind::Equirect);
+    let map = eq.build(probe.width, probe.height, &ProbeAxes::Default).unwrap();
+    let prefilter = Prefilter::new(&PrefilterConfig { face_size: 16, levels: 5, samples: 8 }, map.as_ref()).unwrap();
+    let dfg = Arc::new(DfgLut::new(&DfgConfig { size: 16, samples: 32 }).unwrap());
+    let surface = Surface::uniform(scene.num_vertices(), material([0.8, 0.7, 0.6], 1.0, 0.4));
+    for ctx in probelight_gpu::test_contexts() {
+        let what = ctx.describe();
+        // the frame as a texture on the device, in the format the renderer's own probe uses
+        let format = ctx.caps.require_sampled(false).unwrap();
+        let usage = wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST;
+        let frame = probelight_gpu::texture_2d(&ctx.device, "frame", (probe.width as u32, probe.height as u32), format, usage);
+        let (bytes, texel): (Vec<u8>, u32) = if format == wgpu::TextureFormat::Rgba16Float {
+            let t: Vec<[u16; 4]> = probe.pixels.iter().map(|p| probelight_gpu::project::pack_f16(*p)).collect();
+            (bytemuck::cast_slice(&t).to_vec(), 8)
+        } else {
+            let t: Vec<[f32; 4]> = probe.pixels.iter().map(|p| [p[0], p[1], p[2], 1.0]).collect();
+            (bytemuck::cast_slice(&t).to_vec(), 16)
+        };
+        ctx.queue.write_texture(
+            frame.as_image_copy(),
+            &bytes,
+            wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(probe.width as u32 * texel), rows_per_image: None },
+            frame.size(),
+        );
+        let gp = prefilter.gpu(&ctx).unwrap();
+        gp.submit(&ctx, &frame).unwrap();
+        let levels = gp.read_levels(&ctx).unwrap();
+        let cube = probelight_lighting::prefilter::SpecularCube {
+            levels: levels
+                .into_iter()
+                .enumerate()
+                .map(|(l, texels)| probelight_lighting::prefilter::cube::Cube { face: 16 >> l, texels })
+                .collect(),
+        };
+        let mut r = probelight_render::Renderer::new(&ctx, &scene, RenderSettings { width: 24, height: 24, ..Default::default() }).unwrap();
+        r.set_lighting(&constant_sh(3, [0.5, 0.6, 0.7]));
+        r.set_probe_frame(&probe, &eq, &ProbeAxes::Default).unwrap();
+        let cam = r.camera(&CameraSpec::default());
+        let diffuse = r.render(&cam).unwrap();
+        r.set_materials(Some(&surface)).unwrap();
+        r.set_glossy_lighting(Some(GlossyLighting { cube: Arc::new(cube), dfg: Arc::clone(&dfg) })).unwrap();
+        let uploaded = r.render(&cam).unwrap();
+        assert_ne!(uploaded, diffuse, "{what}: glossy shading is on");
+        r.set_glossy_gpu_chain(&gp, &dfg).unwrap();
+        assert!(r.glossy());
+        assert_eq!(r.render(&cam).unwrap(), uploaded, "{what}: the bound chain");
+        r.set_glossy_gpu_chain(&gp, &dfg).unwrap();
+        assert_eq!(r.render(&cam).unwrap(), uploaded, "{what}: bound again");
+        r.set_glossy_lighting(None).unwrap();
+        assert_eq!(r.render(&cam).unwrap(), diffuse, "{what}: no chain");
+    }
+}

@@ -20,6 +20,12 @@
 //! texel) and are decoded through the CPU's own 256-entry tables (sRGB,
 //! `byte / 255`), so a texel decodes bit for bit as on the CPU.
 //!
+//! The chain's two buffers are laid out as the GPU prefilter's
+//! ([`GpuPrefilter`](probelight_gpu::GpuPrefilter): level 0 as `vec4<f32>`
+//! texels at the start of its pyramid buffer, levels 1… concatenated in its
+//! chain buffer), so [`Renderer::set_glossy_gpu_chain`](crate::Renderer::set_glossy_gpu_chain)
+//! binds those buffers themselves: no read-back, no copy.
+//!
 //! # Limits
 //!
 //! All textures together, with the materials and the two decoding tables,
@@ -143,6 +149,9 @@ struct SurfaceBuffers {
 struct ChainBuffers {
     level0: wgpu::Buffer,
     rest: wgpu::Buffer,
+    /// `level0` and `rest` are a [`GpuPrefilter`](probelight_gpu::GpuPrefilter)'s
+    /// (never written here), not the renderer's own.
+    external: bool,
     dfg: wgpu::Buffer,
     face: usize,
     levels: usize,
@@ -317,7 +326,7 @@ impl GlossyBinding {
         let rest_texels = || lighting.cube.levels[1..].iter().flat_map(|c| c.texels.iter().map(|t| [t[0], t[1], t[2], 0.0]));
         to_vec4(&lighting.cube.levels[0].texels, &mut self.scratch);
         match &mut self.chain {
-            Some(c) if c.face == face && c.levels == levels => {
+            Some(c) if c.face == face && c.levels == levels && !c.external => {
                 queue.write_buffer(&c.level0, 0, bytemuck::cast_slice(&self.scratch));
                 if rest_len > 0 {
                     self.scratch.clear();
@@ -340,8 +349,9 @@ impl GlossyBinding {
                 self.scratch.clear();
                 self.scratch.extend(rest_texels());
                 let rest = storage_buffer(device, "glossy chain levels 1…", bytemuck::cast_slice(&self.scratch));
-                let dfg_buf = storage_buffer(device, "glossy DFG", bytemuck::cast_slice(dfg.data()));
-                self.chain = Some(ChainBuffers { level0, rest, dfg: dfg_buf, face, levels, dfg_size, dfg_source: Arc::clone(dfg) });
+                let (dfg_buf, _) = self.dfg_buffer((device, queue), dfg);
+                self.chain =
+                    Some(ChainBuffers { level0, rest, external: false, dfg: dfg_buf, face, levels, dfg_size, dfg_source: Arc::clone(dfg) });
                 self.bind_group = None;
             }
         }
@@ -351,6 +361,74 @@ impl GlossyBinding {
         self.params.level_offset = offsets;
         if self.bind_group.is_none() {
             self.rebind(device);
+        }
+        Ok(())
+    }
+
+    /// The DFG buffer for `dfg`: the one held when it holds this table, or
+    /// it rewritten when the size matches, else a new one (`true`: a new
+    /// buffer, the bind group must be rebuilt).
+    fn dfg_buffer(&self, (device, queue): (&wgpu::Device, &wgpu::Queue), dfg: &Arc<DfgLut>) -> (wgpu::Buffer, bool) {
+        match &self.chain {
+            Some(c) if Arc::ptr_eq(&c.dfg_source, dfg) => (c.dfg.clone(), false),
+            Some(c) if c.dfg_size == dfg.size() => {
+                queue.write_buffer(&c.dfg, 0, bytemuck::cast_slice(dfg.data()));
+                (c.dfg.clone(), false)
+            }
+            _ => (storage_buffer(device, "glossy DFG", bytemuck::cast_slice(dfg.data())), true),
+        }
+    }
+
+    /// Binds a GGX chain already on the device: `level0` holds level 0 of
+    /// face `face` as `vec4<f32>` texels from offset 0, `rest` levels
+    /// `1 … levels − 1` concatenated (a
+    /// [`GpuPrefilter`](probelight_gpu::GpuPrefilter)'s pyramid and chain
+    /// buffers); the DFG table is uploaded as by
+    /// [`set_lighting`](Self::set_lighting). Buffers too small for the
+    /// shape, or without `STORAGE` usage, are refused and change nothing.
+    pub fn set_external_chain(
+        &mut self,
+        gpu: (&wgpu::Device, &wgpu::Queue),
+        (level0, rest): (&wgpu::Buffer, &wgpu::Buffer),
+        (face, levels): (usize, usize),
+        dfg: &Arc<DfgLut>,
+    ) -> Result<(), RenderError> {
+        if levels == 0 || levels > MAX_CHAIN_LEVELS || face == 0 || (face >> (levels - 1)) == 0 {
+            return Err(RenderError::BadOption(format!("GGX chain: {levels} levels of face {face}")));
+        }
+        let dfg_size = dfg.size();
+        if dfg_size < 2 || dfg.data().len() != dfg_size * dfg_size {
+            return Err(RenderError::BadOption(format!("DFG table of size {dfg_size} with {} texels", dfg.data().len())));
+        }
+        let (offsets, rest_len) = level_offsets(face, levels);
+        let texel = std::mem::size_of::<[f32; 4]>() as u64;
+        for (what, b, texels) in [("level 0", level0, 6 * face * face), ("levels 1…", rest, rest_len)] {
+            if !b.usage().contains(wgpu::BufferUsages::STORAGE) || b.size() < texel * texels as u64 {
+                return Err(RenderError::BadOption(format!(
+                    "GGX chain {what}: a buffer of {} bytes ({:?}) for {texels} vec4 texels",
+                    b.size(),
+                    b.usage()
+                )));
+            }
+        }
+        let (dfg_buf, new_dfg) = self.dfg_buffer(gpu, dfg);
+        let same = self.chain.as_ref().is_some_and(|c| c.external && c.level0 == *level0 && c.rest == *rest);
+        self.chain = Some(ChainBuffers {
+            level0: level0.clone(),
+            rest: rest.clone(),
+            external: true,
+            dfg: dfg_buf,
+            face,
+            levels,
+            dfg_size,
+            dfg_source: Arc::clone(dfg),
+        });
+        self.params.face = face as u32;
+        self.params.levels = levels as u32;
+        self.params.dfg_size = dfg_size as u32;
+        self.params.level_offset = offsets;
+        if new_dfg || !same || self.bind_group.is_none() {
+            self.rebind(gpu.0);
         }
         Ok(())
     }
