@@ -7,6 +7,8 @@
 //! CI; a missing one is a visible skip locally, a failure under CI=true):
 //! equal to the CPU frame within the tolerance of `tests/backends.rs`, the
 //! white furnace, the diffuse frame again bit for bit, refusals.
+mod common;
+
 use std::sync::Arc;
 
 use probelight_lighting::prefilter::dfg::{DfgConfig, DfgLut};
@@ -545,5 +547,53 @@ fn gpu_prefilter_chain_is_bound_without_a_read_back() {
         assert_eq!(r.render(&cam).unwrap(), uploaded, "{what}: bound again");
         r.set_glossy_lighting(None).unwrap();
         assert_eq!(r.render(&cam).unwrap(), diffuse, "{what}: no chain");
+    }
+}
+
+/// With materials on, the ground plane stays the shadow catcher on the GPU
+/// as on the CPU (`fs_glossy`'s ground branch is `fs_scene`'s): a metal
+/// sphere over a shadowed ground, environment and transparent backdrops,
+/// GPU = CPU within the backends tolerance.
+#[test]
+fn gpu_glossy_ground_stays_the_shadow_catcher() {
+    let scene = common::shadow_scene(3, 32, 4);
+    let surface = Surface::uniform(scene.num_vertices(), material([0.9, 0.8, 0.7], 1.0, 0.3));
+    let probe = sky(32);
+    let map = MappingSpec::new(MappingKind::Equirect);
+    let sh = probelight_project::project_reference(map.build(32, 16, &ProbeAxes::Default).unwrap().as_ref(), 3, &probe).unwrap();
+    let dfg = Arc::new(DfgLut::new(&DfgConfig { size: 16, samples: 32 }).unwrap());
+    let lighting = small_glossy_lighting(&probe, &dfg);
+    let settings = RenderSettings { width: 48, height: 36, ..Default::default() };
+    let setup = |r: &mut dyn RenderBackend| {
+        r.set_lighting(&sh);
+        r.set_probe_frame(&probe, &map, &ProbeAxes::Default).unwrap();
+        r.set_materials(Some(&surface)).unwrap();
+        r.set_glossy_lighting(Some(lighting.clone())).unwrap();
+    };
+    let mut cpu = open_renderer(None, &scene, settings).unwrap();
+    setup(cpu.as_mut());
+    let cam = cpu.camera(&"25,20".parse::<CameraSpec>().unwrap());
+    let mut gpus: Vec<_> = probelight_gpu::test_contexts()
+        .iter()
+        .map(|ctx| {
+            let mut g = open_renderer(Some(ctx), &scene, settings).unwrap();
+            setup(g.as_mut());
+            (ctx.describe(), g)
+        })
+        .collect();
+    for backdrop in [probelight_render::Backdrop::Environment, probelight_render::Backdrop::Transparent] {
+        cpu.set_backdrop(backdrop);
+        let want = cpu.render(&cam).unwrap();
+        // the shadow matte: ground pixels under the sphere have some alpha
+        if backdrop == probelight_render::Backdrop::Transparent {
+            assert!(want.pixels.iter().any(|p| p[3] > 0.05 && p[3] < 1.0), "a shadow on the ground");
+        }
+        for (what, g) in &mut gpus {
+            g.set_backdrop(backdrop);
+            let got = g.render(&cam).unwrap();
+            let d = compare_linear_rgba(&got.pixels, &want.pixels, &backends_tolerance(g.gpu().unwrap()));
+            eprintln!("{what} {backdrop:?}: glossy with ground, GPU vs CPU: {d}");
+            assert!(d.within(0.01), "{what} {backdrop:?}: {d}");
+        }
     }
 }
