@@ -5,6 +5,9 @@
 //! multiple-scattering compensation. The CPU specification
 //! ([`CpuRenderer::set_materials`](crate::CpuRenderer::set_materials),
 //! [`CpuRenderer::set_glossy_lighting`](crate::CpuRenderer::set_glossy_lighting)).
+//! The GPU renderer's copy is `shaders/glossy.wgsl`
+//! ([`Renderer::set_materials`](crate::Renderer::set_materials)), tested
+//! against this one in `tests/glossy.rs`.
 //!
 //! # The material at a sample
 //! With the hit's barycentric weights `b_i` and the first (provoking)
