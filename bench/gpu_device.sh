@@ -9,7 +9,11 @@
 #  3. gpu_prefilter: the per-frame GGX prefilter (128² cube, 5 levels) from
 #     the projector's frame texture, µs per cube (goal <= 160, Manson & Sloan
 #     2016 on a GTX 980), and upload + projection + prefilter of a 2400x1200
-#     frame end to end (goal <= 1 ms).
+#     frame end to end (goal <= 1 ms);
+#  4. gpu_wavelet_shade: Haar-wavelet shading, 100,000 vertices x 256 quantised
+#     terms into a 6x32^2 cube, K = 200 / 900 / all lighting terms (issue 19
+#     section 4 goal: <= 0.1 ms per frame; memory bound: the MB/frame column
+#     against the card's bandwidth, GB/s achieved).
 #
 # The device machine has no network (no crates.io), so the release binary is
 # built here and carried:
@@ -22,7 +26,7 @@
 #               carry ["bench/bin"], timeout_s 300
 #               -> table on stdout and in $OUT/gpu_bench.txt
 #
-# Env: FRAMES (default 30 per point), LIVE_FRAMES (default 300), FACTORS (default 1,2,4,8,16,32),
+# Env: FRAMES (default 30 per point), LIVE_FRAMES (default 300), WAVELET_FRAMES (default 200), FACTORS (default 1,2,4,8,16,32),
 # ORDER (default 4), WGPU_BACKEND (default vulkan).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -48,9 +52,17 @@ for l in sys.stdin:
         print(m["executable"])' | tail -1)
     [ -n "$exe" ] || { echo "gpu_prefilter bench binary not found (build failed?)" >&2; exit 1; }
     cp "$exe" "$BIN_DIR/gpu_prefilter"
+    exe=$(cargo bench -p probelight-gpu --bench gpu_wavelet_shade --no-run --message-format=json 2>/dev/null |
+        python3 -c 'import sys, json
+for l in sys.stdin:
+    m = json.loads(l)
+    if m.get("reason") == "compiler-artifact" and m.get("executable") and m["target"]["name"] == "gpu_wavelet_shade":
+        print(m["executable"])' | tail -1)
+    [ -n "$exe" ] || { echo "gpu_wavelet_shade bench binary not found (build failed?)" >&2; exit 1; }
+    cp "$exe" "$BIN_DIR/gpu_wavelet_shade"
     cargo build --release -p probelight-live --example live_bench
     cp "$CARGO_TARGET_DIR/release/examples/live_bench" "$BIN_DIR/live_bench"
-    strip "$BIN_DIR/gpu_project" "$BIN_DIR/gpu_prefilter" "$BIN_DIR/live_bench" 2>/dev/null || true
+    strip "$BIN_DIR/gpu_project" "$BIN_DIR/gpu_prefilter" "$BIN_DIR/gpu_wavelet_shade" "$BIN_DIR/live_bench" 2>/dev/null || true
     # the scene: live_bench bakes the shared bunny once (the device has no shared data)
     if [ ! -f "$BIN_DIR/bunny.prt" ]; then
         "$BIN_DIR/live_bench" --frames 1 --factors 32 --scheduling serial >/dev/null
@@ -99,6 +111,11 @@ run)
     timeout 150 "$BIN_DIR/live_bench" --prt "$BIN_DIR/bunny.prt" --memory --upload f16 \
         --frames "${LIVE_FRAMES:-300}" --distinct 8 --factors "${FACTORS:-1,2,4,8,16,32}" | tee -a "$out"
     timeout 60 "$BIN_DIR/gpu_prefilter" --bench | tee -a "$out"
+    if [ -x "$BIN_DIR/gpu_wavelet_shade" ]; then
+        PROBELIGHT_BENCH_FRAMES="${WAVELET_FRAMES:-200}" timeout 90 "$BIN_DIR/gpu_wavelet_shade" --bench | tee -a "$out"
+    else
+        echo "$BIN_DIR/gpu_wavelet_shade missing: rebuild with 'bench/gpu_device.sh build'" | tee -a "$out"
+    fi
     ;;
 *)
     echo "usage: $0 build|run" >&2

@@ -81,6 +81,7 @@ impl LightingArgs {
             gpu: GpuOptions { upload: self.upload, ..GpuOptions::default() },
             lights: Default::default(),
             specular: None,
+            wavelet: None,
         };
         config.check().map_err(|e| anyhow::anyhow!("{e}"))?;
         Ok(config)

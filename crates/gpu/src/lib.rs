@@ -21,6 +21,11 @@
 //! * [`prefilter`] — [`GpuPrefilter`]: the per-frame GGX prefilter (probe
 //!   frame → cube → GGX mip chain) from the projector's frame texture, the
 //!   WGSL copy of `probelight_lighting::prefilter`.
+//! * [`wavelet_shade`] — [`GpuWaveletShader`]: Haar-wavelet shading, the
+//!   quantised sparse transport rows of every vertex times the frame's
+//!   lighting vector (held in workgroup memory), rows in sliced ELL split
+//!   under the storage-binding limit; the WGSL copy of
+//!   [`probelight_wavelet::shade()`].
 //! * [`wgsl`] — the WGSL sources and how modules are composed.
 //!
 //! Conventions (SH order and index, axes, pixel centres) are
@@ -36,6 +41,7 @@ pub mod mapping;
 pub mod prefilter;
 pub mod project;
 pub mod timing;
+pub mod wavelet_shade;
 pub mod wgsl;
 
 #[cfg(feature = "test-util")]
@@ -50,6 +56,7 @@ pub use mapping::MappingUniform;
 pub use prefilter::{GpuPrefilter, PrefilterReadback, PrefilterTables};
 pub use project::{texture_2d, GpuProjector, ProjectorConfig, StageTimes, UploadFormat};
 pub use timing::PassTimer;
+pub use wavelet_shade::{GpuWaveletShader, WaveletShadeConfig};
 
 use probelight_probe::mapping::MappingError;
 

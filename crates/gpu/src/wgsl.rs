@@ -86,5 +86,6 @@ pub fn all_modules() -> Vec<(&'static str, String)> {
         ("downsample.wgsl", DOWNSAMPLE_WGSL.to_string()),
         ("downsample.wgsl (rgba16float output)", downsample_module(wgpu::TextureFormat::Rgba16Float).expect("a supported format")),
         ("prefilter.wgsl (with the face constants)", crate::prefilter::prefilter_module()),
+        ("wavelet_shade.wgsl (6×32² cube, 16 KiB workgroup memory)", crate::wavelet_shade::wavelet_shade_module(6 * 32 * 32, 16384)),
     ]
 }

@@ -24,6 +24,8 @@
 //! f16-rounded image, as the f16 upload is.
 
 mod common;
+/// Wavelet shading against the CPU kernel (in this target: one link for the GPU kernels).
+mod wavelet;
 
 use common::{random_image, read_rgba_texture};
 use probelight_gpu::project::round_to_f16;

@@ -110,3 +110,14 @@ fn prefilter_params_layout_matches_naga() {
     let naga: Vec<(&str, usize)> = members.iter().map(|(n, o)| (n.as_str(), *o as usize)).collect();
     assert_eq!(naga, rust);
 }
+
+#[test]
+fn wavelet_chunk_layout_matches_naga() {
+    use probelight_gpu::wavelet_shade::{wavelet_shade_module, ChunkParams, WORKGROUP_STORAGE};
+    let module = validate("wavelet_shade.wgsl", &wavelet_shade_module(6 * 16 * 16, WORKGROUP_STORAGE));
+    let (members, span) = struct_layout(&module, "Chunk");
+    assert_eq!(span as usize, std::mem::size_of::<ChunkParams>());
+    let naga: Vec<(&str, usize)> = members.iter().map(|(n, o)| (n.as_str(), *o as usize)).collect();
+    let pad = std::mem::offset_of!(ChunkParams, pad);
+    assert_eq!(naga, [("vertices", std::mem::offset_of!(ChunkParams, vertices)), ("pad0", pad), ("pad1", pad + 4), ("pad2", pad + 8)]);
+}

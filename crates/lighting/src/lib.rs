@@ -66,6 +66,21 @@
 //! other slots neither wait for it nor overwrite it. A frame the change
 //! detector reuses reuses the last chain (the same `Arc`, no pass).
 //!
+//! # All-frequency: the frame's Haar-wavelet lighting
+//!
+//! With [`LightingConfig::wavelet`] (default: none), every frame is also
+//! lit in the Haar basis of a cube ([`wavelet`]: Ng, Ramamoorthi & Hanrahan
+//! 2003; with `incremental`, Overbeck et al. 2006), for all-frequency
+//! shadows from transport baked with `bake --basis haar`:
+//! [`FrameLighting::wavelet`] is the `K`-term lighting of the same frame as
+//! the SH. It is computed on the CPU on both backends, from the frame the
+//! caller holds: resampled and transformed at submission, filtered by the
+//! stage's streaming filter (a second instance of it, over all `D`
+//! coefficients) and approximated at completion ([`wavelet`]'s docs, "In
+//! the lighting stage", say why in that order). A frame the change detector
+//! reuses reuses the last coefficients; without a streaming filter it
+//! shares the last frame's lighting (the same `Arc`).
+//!
 //! # Asynchronous use
 //!
 //! [`LightingStage::process`] lights one frame and waits. A pipeline that
@@ -111,6 +126,7 @@ use probelight_temporal::{ChangeDetector, FilterSpec, TemporalFilter};
 use lights::{Extraction, Light, LightsConfig, LightsStage};
 use prefilter::cube::Cube;
 use prefilter::{Prefilter, PrefilterConfig, SpecularCube};
+use wavelet::{WaveletConfig, WaveletFrame, WaveletLighting, WaveletLightingError};
 
 /// Errors of the lighting stage.
 #[derive(Debug, thiserror::Error)]
@@ -147,6 +163,9 @@ pub enum LightingError {
         /// The frame's size.
         got: (usize, usize),
     },
+    /// The wavelet lighting ([`LightingConfig::wavelet`]).
+    #[error(transparent)]
+    Wavelet(#[from] WaveletLightingError),
     /// A setting out of range or inconsistent with another.
     #[error("{0}")]
     BadSetting(String),
@@ -269,6 +288,9 @@ pub struct LightingConfig {
     /// The per-frame GGX prefilter (module docs, "Glossy"); `None` (the
     /// default) prefilters nothing.
     pub specular: Option<PrefilterConfig>,
+    /// The per-frame Haar-wavelet lighting (module docs, "All-frequency");
+    /// `None` (the default) computes none.
+    pub wavelet: Option<WaveletConfig>,
 }
 
 impl Default for LightingConfig {
@@ -286,6 +308,7 @@ impl Default for LightingConfig {
             gpu: GpuOptions::default(),
             lights: LightsConfig::default(),
             specular: None,
+            wavelet: None,
         }
     }
 }
@@ -298,6 +321,9 @@ impl LightingConfig {
         self.lights.check()?;
         if let Some(specular) = &self.specular {
             specular.check()?;
+        }
+        if let Some(wavelet) = &self.wavelet {
+            wavelet.check().map_err(|e| LightingError::BadSetting(format!("wavelet lighting: {e}")))?;
         }
         if let Some(th) = self.skip_threshold {
             if !(th.is_finite() && th >= 0.0) {
@@ -338,6 +364,9 @@ pub struct LightingTimings {
     /// GGX prefilter: the CPU chain (at submission), or reading the GPU's
     /// back (at completion).
     pub specular: f64,
+    /// Wavelet lighting: resampling and transform (at submission), filter
+    /// and selection (at completion).
+    pub wavelet: f64,
 }
 
 /// How [`LightingStage::submit`] waits on the GPU backend.
@@ -363,6 +392,8 @@ pub struct Pending {
     lights: Option<Extraction>,
     /// The frame's GGX chain, if configured.
     specular: Option<PendingSpecular>,
+    /// The frame's wavelet coefficients (all `D`), if configured.
+    wavelet: Option<Arc<Vec<[f32; 3]>>>,
 }
 
 /// A frame's GGX chain: computed (CPU, or reused) or in its GPU slot's
@@ -395,6 +426,9 @@ pub struct FrameLighting {
     /// The frame's GGX chain (module docs, "Glossy"; `None` without
     /// [`LightingConfig::specular`]).
     pub specular: Option<Arc<SpecularCube>>,
+    /// The frame's Haar-wavelet lighting (module docs, "All-frequency";
+    /// `None` without [`LightingConfig::wavelet`]).
+    pub wavelet: Option<Arc<WaveletFrame>>,
     /// Whether the change detector reused the last projection.
     pub reused: bool,
     /// The GPU frame slot holding the frame (0 on the CPU backend).
@@ -444,6 +478,76 @@ pub struct LightingStage {
     specular: Option<SpecularStage>,
     /// The last frame's chain, reused with its projection.
     last_specular: Option<Arc<SpecularCube>>,
+    /// The wavelet lighting, if configured.
+    wavelet: Option<WaveletStage>,
+}
+
+/// The wavelet lighting in the stage (module docs, "All-frequency").
+struct WaveletStage {
+    lighting: WaveletLighting,
+    /// A second instance of the stage's streaming filter (none for
+    /// `FilterSpec::None` and an offline filter), over all `D` coefficients.
+    filter: Option<Box<dyn TemporalFilter>>,
+    /// The last transformed coefficients, reused with the projection.
+    last: Option<Arc<Vec<[f32; 3]>>>,
+    /// The last frame's lighting, shared by reused frames without a filter.
+    last_frame: Option<Arc<WaveletFrame>>,
+    /// Scratch: the coefficients in `f64` for the filter, and back.
+    scratch: Vec<[f64; 3]>,
+    filtered: Vec<[f32; 3]>,
+}
+
+impl WaveletStage {
+    fn new(c: &LightingConfig, spec: MappingSpec, (w, h): (usize, usize)) -> Result<Option<Self>, LightingError> {
+        let Some(config) = c.wavelet else { return Ok(None) };
+        let lighting = WaveletLighting::new(config, spec.build(w, h, &c.frame)?.as_ref())?;
+        // no filter for `FilterSpec::None` (its pass-through would only copy)
+        let filter = if c.filter.is_streaming() && c.filter != FilterSpec::None { Some(c.filter.streaming()?) } else { None };
+        Ok(Some(Self { lighting, filter, last: None, last_frame: None, scratch: Vec::new(), filtered: Vec::new() }))
+    }
+
+    /// At submission: the frame's coefficients, or the last ones for a
+    /// reused frame.
+    fn submit(&mut self, image: &HdrImage, reused: bool) -> Result<Arc<Vec<[f32; 3]>>, LightingError> {
+        if let (Some(last), true) = (&self.last, reused) {
+            return Ok(Arc::clone(last));
+        }
+        let coeffs = Arc::new(self.lighting.transform(image)?.to_vec());
+        self.last = Some(Arc::clone(&coeffs));
+        Ok(coeffs)
+    }
+
+    /// At completion: filtered at media time `t` and approximated.
+    fn complete(&mut self, coeffs: &[[f32; 3]], reused: bool, t: f64) -> Result<Arc<WaveletFrame>, LightingError> {
+        if let (None, true, Some(last)) = (&self.filter, reused, &self.last_frame) {
+            return Ok(Arc::clone(last));
+        }
+        let frame = match &mut self.filter {
+            None => self.lighting.select(coeffs)?,
+            Some(filter) => {
+                self.scratch.clear();
+                self.scratch.extend(coeffs.iter().map(|c| c.map(f64::from)));
+                let y = filter.push(t, &self.scratch);
+                self.filtered.clear();
+                self.filtered.extend(y.iter().map(|c| c.map(|x| x as f32)));
+                self.lighting.select(&self.filtered)?
+            }
+        };
+        let frame = Arc::new(frame);
+        self.last_frame = Some(Arc::clone(&frame));
+        Ok(frame)
+    }
+
+    /// Forgets the filter's history, the reused coefficients and the
+    /// incremental approximation.
+    fn reset(&mut self) {
+        if let Some(f) = &mut self.filter {
+            f.reset();
+        }
+        self.lighting.reset();
+        self.last = None;
+        self.last_frame = None;
+    }
 }
 
 /// The GGX prefilter on the projection's backend (module docs, "Glossy").
@@ -478,6 +582,7 @@ impl LightingStage {
         let filter = config.filter.streaming_or_passthrough()?;
         let lights = build_lights(&config, spec, (width, height))?;
         let specular = build_specular(&config, spec, (width, height), &projection)?;
+        let wavelet = WaveletStage::new(&config, spec, (width, height))?;
         Ok(LightingStage {
             config,
             size: (width, height),
@@ -491,6 +596,7 @@ impl LightingStage {
             last_lights: None,
             specular,
             last_specular: None,
+            wavelet,
         })
     }
 
@@ -578,6 +684,9 @@ impl LightingStage {
             self.specular = build_specular(&new, self.spec, self.size, &self.projection)?;
             self.last_specular = None;
         }
+        if rebuilt.projector || rebuilt.filter || new.wavelet != old.wavelet {
+            self.wavelet = WaveletStage::new(&new, self.spec, self.size)?;
+        }
         if let Projection::Gpu { ctx, projector } = &mut self.projection {
             projector.set_timing(ctx, new.gpu.timing);
         }
@@ -599,6 +708,9 @@ impl LightingStage {
         self.last = None;
         self.last_lights = None;
         self.last_specular = None;
+        if let Some(w) = &mut self.wavelet {
+            w.reset();
+        }
         Ok(())
     }
 
@@ -635,6 +747,11 @@ impl LightingStage {
             pending.timings.lights = ms(t0);
         }
         self.submit_specular(image, &mut pending)?;
+        if let Some(stage) = &mut self.wavelet {
+            let t0 = Instant::now();
+            pending.wavelet = Some(stage.submit(image, pending.reused)?);
+            pending.timings.wavelet = ms(t0);
+        }
         Ok(pending)
     }
 
@@ -710,7 +827,7 @@ impl LightingStage {
                 if !reused {
                     t.project = ms(t2);
                 }
-                Ok(Pending { slot, ready: Some(sh), reused, timings: t, lights: None, specular: None })
+                Ok(Pending { slot, ready: Some(sh), reused, timings: t, lights: None, specular: None, wavelet: None })
             }
             Projection::Gpu { ctx, projector } => {
                 let mut reused = false;
@@ -727,7 +844,7 @@ impl LightingStage {
                     projector.upload(ctx, slot, image)?;
                     t.upload = ms(t0);
                     let sh = self.last.clone().expect("checked above");
-                    return Ok(Pending { slot, ready: Some(sh), reused, timings: t, lights: None, specular: None });
+                    return Ok(Pending { slot, ready: Some(sh), reused, timings: t, lights: None, specular: None, wavelet: None });
                 }
                 match wait {
                     Wait::Async => {
@@ -735,7 +852,7 @@ impl LightingStage {
                         projector.upload(ctx, slot, image)?;
                         projector.submit(ctx, slot)?;
                         t.upload = ms(t0);
-                        Ok(Pending { slot, ready: None, reused, timings: t, lights: None, specular: None })
+                        Ok(Pending { slot, ready: None, reused, timings: t, lights: None, specular: None, wavelet: None })
                     }
                     Wait::Stages => {
                         let (sh, st) = projector.project_timed(ctx, slot, image)?;
@@ -743,7 +860,7 @@ impl LightingStage {
                         t.downsample = st.downsample_ms;
                         t.project = st.project_ms + st.readback_ms;
                         self.last = Some(sh.clone());
-                        Ok(Pending { slot, ready: Some(sh), reused, timings: t, lights: None, specular: None })
+                        Ok(Pending { slot, ready: Some(sh), reused, timings: t, lights: None, specular: None, wavelet: None })
                     }
                 }
             }
@@ -787,11 +904,20 @@ impl LightingStage {
                 Some(chain)
             }
         };
+        let wavelet = match (&pending.wavelet, &mut self.wavelet) {
+            (Some(coeffs), Some(stage)) => {
+                let t0 = Instant::now();
+                let frame = stage.complete(coeffs, pending.reused, t)?;
+                timings.wavelet += ms(t0);
+                Some(frame)
+            }
+            _ => None,
+        };
         let t0 = Instant::now();
         let windowed = self.config.window.apply(&sh);
         let lighting = RadianceSh::from_vec(self.filter.push(t, windowed.coeffs()).to_vec())?;
         timings.filter = ms(t0);
-        Ok(FrameLighting { windowed, lighting, lights, specular, reused: pending.reused, slot: pending.slot, timings })
+        Ok(FrameLighting { windowed, lighting, lights, specular, wavelet, reused: pending.reused, slot: pending.slot, timings })
     }
 
     /// Drops a submitted frame (a pipeline skipped it), collecting its GPU

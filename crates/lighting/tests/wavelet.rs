@@ -60,22 +60,22 @@ fn equivalent_terms(coeffs: &[[f32; 3]], weights: &[f32], err: f64) -> usize {
     lo
 }
 
-/// On the synthetic sequence (sun moving ~1° per frame, lamp on), keeping
-/// the approximation across frames beats approximating from scratch at
-/// equal K on every frame after the first three, and its error equals
-/// what from scratch needs several times the terms for (printed).
-#[test]
-fn incremental_beats_from_scratch_on_the_sun_sequence() {
-    let params = SynthParams { supersample: 1, ..SynthParams::default() };
-    let m = Equirect::new(512, 256, IDENTITY).unwrap();
-    let k = 100;
+/// Incremental (Overbeck 2006) against from scratch at equal `K` over
+/// `frames`: per frame both errors and the from-scratch terms the
+/// incremental error is worth (printed); returns, from the fourth frame on,
+/// whether incremental was better and that term ratio.
+fn incremental_vs_scratch(
+    name: &str,
+    m: &dyn Mapping,
+    frames: impl Iterator<Item = probelight_probe::HdrImage>,
+    k: usize,
+) -> Vec<(bool, f64)> {
     let base = WaveletConfig { face_size: 32, terms: Terms::Count(k), ..WaveletConfig::default() };
-    let mut scratch = WaveletLighting::new(base, &m).unwrap();
-    let mut inc = WaveletLighting::new(WaveletConfig { incremental: true, ..base }, &m).unwrap();
+    let mut scratch = WaveletLighting::new(base, m).unwrap();
+    let mut inc = WaveletLighting::new(WaveletConfig { incremental: true, ..base }, m).unwrap();
     let weights: Vec<f32> = scratch.cube().support_solid_angles().iter().map(|&w| w as f32).collect();
-    let mut ratios = Vec::new();
-    for (n, frame) in (20..36).enumerate() {
-        let img = params.render_frame(&m, frame);
+    let mut out = Vec::new();
+    for (n, img) in frames.enumerate() {
         let s = scratch.process(&img).unwrap();
         let i = inc.process(&img).unwrap();
         assert!(i.update.len() <= k);
@@ -84,15 +84,178 @@ fn incremental_beats_from_scratch_on_the_sun_sequence() {
         let (es, ei) = (rel_l2(&s.lighting.to_dense(), &exact), rel_l2(&i.lighting.to_dense(), &exact));
         let eq = equivalent_terms(&exact, &weights, ei);
         eprintln!(
-            "frame {frame}: from scratch {es:.3e}, incremental {ei:.3e} ({} terms held) = from scratch with {eq} terms",
+            "{name} frame {n}: from scratch {es:.3e}, incremental {ei:.3e} ({} terms held) = from scratch with {eq} terms",
             i.lighting.len()
         );
         if n >= 3 {
-            assert!(ei < es, "frame {frame}: incremental {ei} vs from scratch {es}");
-            ratios.push(eq as f64 / k as f64);
+            out.push((ei < es, eq as f64 / k as f64));
         }
     }
-    let mean = ratios.iter().sum::<f64>() / ratios.len() as f64;
-    eprintln!("incremental K = {k} matches from scratch with {mean:.1}x the terms on average");
-    assert!(mean > 1.0);
+    let mean = out.iter().map(|p| p.1).sum::<f64>() / out.len() as f64;
+    eprintln!("{name}: incremental K = {k} matches from scratch with {mean:.1}x the terms on average");
+    out
+}
+
+/// On the synthetic sequence (sun moving ~1° per frame, lamp on), keeping
+/// the approximation across frames beats approximating from scratch at
+/// equal K on every frame after the first three, and its error equals
+/// what from scratch needs several times the terms for (printed).
+#[test]
+fn incremental_beats_from_scratch_on_the_sun_sequence() {
+    let params = SynthParams { supersample: 1, ..SynthParams::default() };
+    let m = Equirect::new(512, 256, IDENTITY).unwrap();
+    let per_frame = incremental_vs_scratch("synthetic", &m, (20..36).map(|f| params.render_frame(&m, f)), 100);
+    for (n, (better, _)) in per_frame.iter().enumerate() {
+        assert!(better, "frame {}: incremental is not better", n + 3);
+    }
+    assert!(per_frame.iter().map(|p| p.1).sum::<f64>() / per_frame.len() as f64 > 1.0);
+}
+
+/// A real probe sequence: Grace Cathedral (Probulator's 256×128 lat-long,
+/// `../shared/data`) panned by one pixel (1.4°) per frame, a camera turning
+/// on the spot. Incremental wins on average, as on the synthetic sequence
+/// (figures printed; BENCHMARKS.md).
+#[test]
+fn incremental_on_a_panned_real_probe() {
+    let Some(path) = probelight_testkit::data_file("probes/probulator_latlong_256x128/grace.hdr") else { return };
+    let probe = probelight_probe::io::read_image(&path).unwrap();
+    let (w, h) = (probe.width, probe.height);
+    let m = Equirect::new(w, h, IDENTITY).unwrap();
+    let pan = |shift: usize| {
+        let mut img = probelight_probe::HdrImage::new(w, h);
+        for j in 0..h {
+            for i in 0..w {
+                *img.get_mut(i, j) = probe.get((i + shift) % w, j);
+            }
+        }
+        img
+    };
+    let per_frame = incremental_vs_scratch("grace panned", &m, (0..12).map(pan), 100);
+    let mean = per_frame.iter().map(|p| p.1).sum::<f64>() / per_frame.len() as f64;
+    assert!(mean > 1.0, "{mean}");
+}
+
+mod stage {
+    //! The lighting stage's per-frame wavelet lighting
+    //! ([`LightingConfig::wavelet`]) against [`WaveletLighting`] run on its
+    //! own: the lighting of the same frame as the SH, reused with the
+    //! projection by the change detector, the stage's streaming filter
+    //! applied to all coefficients before the selection, and the same on
+    //! the GPU backend (the wavelet side runs on the CPU there too).
+
+    use std::sync::Arc;
+
+    use probelight_lighting::wavelet::{WaveletConfig, WaveletLighting};
+    use probelight_lighting::{Backend, LightingConfig, LightingError, LightingStage};
+    use probelight_probe::mapping::{MappingKind, MappingSpec, ProbeAxes};
+    use probelight_probe::synth::SynthParams;
+    use probelight_probe::HdrImage;
+    use probelight_temporal::FilterSpec;
+    use probelight_wavelet::Terms;
+
+    const SMALL: WaveletConfig = WaveletConfig { face_size: 8, terms: Terms::Count(30), area_weighted: true, incremental: false };
+    const SIZE: (usize, usize) = (64, 32);
+
+    fn frames(n: usize) -> Vec<HdrImage> {
+        let params = SynthParams { frames: 60, supersample: 1, ..SynthParams::default() };
+        let m = MappingSpec::new(MappingKind::Equirect).build(SIZE.0, SIZE.1, &ProbeAxes::Default).unwrap();
+        (0..n).map(|k| params.render_frame(m.as_ref(), 20 * k)).collect()
+    }
+
+    fn alone(config: WaveletConfig) -> WaveletLighting {
+        let m = MappingSpec::new(MappingKind::Equirect).build(SIZE.0, SIZE.1, &ProbeAxes::Default).unwrap();
+        WaveletLighting::new(config, m.as_ref()).unwrap()
+    }
+
+    fn config(backend: Backend, filter: FilterSpec) -> LightingConfig {
+        LightingConfig { mapping: Some(MappingKind::Equirect.into()), backend, filter, wavelet: Some(SMALL), ..LightingConfig::default() }
+    }
+
+    /// Without a filter each frame's wavelet lighting is, bit for bit, the
+    /// wavelet lighting of that frame on its own (incremental too, frame
+    /// after frame); without the setting there is none; a zero K and a bad
+    /// face size are refused.
+    #[test]
+    fn stage_lighting_is_the_wavelet_lighting_of_the_same_frame() {
+        let f = frames(3);
+        for incremental in [false, true] {
+            let c = WaveletConfig { incremental, ..SMALL };
+            let mut stage =
+                LightingStage::new(LightingConfig { wavelet: Some(c), ..config(Backend::Cpu, FilterSpec::None) }, SIZE, None).unwrap();
+            let mut own = alone(c);
+            for (k, img) in f.iter().enumerate() {
+                let lit = stage.process(img, k as f64 / 30.0).unwrap();
+                assert_eq!(*lit.wavelet.expect("configured"), own.process(img).unwrap(), "frame {k}, incremental {incremental}");
+                assert!(lit.timings.wavelet.is_finite() && lit.timings.wavelet >= 0.0);
+            }
+        }
+        assert_ne!(alone(SMALL).process(&f[0]).unwrap(), alone(SMALL).process(&f[2]).unwrap(), "frames differ");
+        let mut plain = LightingStage::new(LightingConfig { wavelet: None, ..config(Backend::Cpu, FilterSpec::None) }, SIZE, None).unwrap();
+        assert!(plain.process(&f[0], 0.0).unwrap().wavelet.is_none());
+        for bad in [WaveletConfig { terms: Terms::Count(0), ..SMALL }, WaveletConfig { face_size: 12, ..SMALL }] {
+            let e = LightingStage::new(LightingConfig { wavelet: Some(bad), ..config(Backend::Cpu, FilterSpec::None) }, SIZE, None)
+                .unwrap_err();
+            assert!(matches!(e, LightingError::BadSetting(_)), "{bad:?}: {e}");
+        }
+    }
+
+    /// A reused frame shares the last lighting (the same allocation) without
+    /// a filter; a changed frame gets its own; a reset forgets it.
+    #[test]
+    fn change_detector_reuses_the_wavelet_lighting() {
+        let f = frames(3);
+        let c = LightingConfig { skip_threshold: Some(1e-3), ..config(Backend::Cpu, FilterSpec::None) };
+        let mut stage = LightingStage::new(c, SIZE, None).unwrap();
+        let a = stage.process(&f[0], 0.0).unwrap();
+        let b = stage.process(&f[0], 0.1).unwrap();
+        let c = stage.process(&f[2], 0.2).unwrap();
+        assert!(!a.reused && b.reused && !c.reused);
+        let (a, b, c) = (a.wavelet.unwrap(), b.wavelet.unwrap(), c.wavelet.unwrap());
+        assert!(Arc::ptr_eq(&a, &b));
+        assert_eq!(*c, alone(SMALL).process(&f[2]).unwrap());
+        stage.reset().unwrap();
+        let d = stage.process(&f[2], 0.3).unwrap();
+        assert!(!Arc::ptr_eq(&c, d.wavelet.as_ref().unwrap()));
+    }
+
+    /// With an EMA the kept terms are those of the filtered coefficients:
+    /// the filter run by hand on the transform of each frame, then the
+    /// selection; unlike the unfiltered frame's. A reused frame still feeds
+    /// the filter (its lighting moves on towards the frame).
+    #[test]
+    fn the_stage_filter_is_applied_before_the_selection() {
+        let f = frames(3);
+        let ema = FilterSpec::Ema { tau: 0.1 };
+        let mut stage = LightingStage::new(LightingConfig { skip_threshold: Some(1e-3), ..config(Backend::Cpu, ema) }, SIZE, None).unwrap();
+        let mut own = alone(SMALL);
+        let mut filter = ema.streaming().unwrap();
+        for (k, img) in [&f[0], &f[2], &f[2]].into_iter().enumerate() {
+            let t = k as f64 / 30.0;
+            let lit = stage.process(img, t).unwrap();
+            assert_eq!(lit.reused, k == 2);
+            let dense: Vec<[f64; 3]> = own.transform(img).unwrap().iter().map(|c| c.map(f64::from)).collect();
+            let filtered: Vec<[f32; 3]> = filter.push(t, &dense).iter().map(|c| c.map(|x| x as f32)).collect();
+            let want = own.select(&filtered).unwrap();
+            assert_eq!(**lit.wavelet.as_ref().unwrap(), want, "frame {k}");
+            if k > 0 {
+                assert_ne!(want, alone(SMALL).process(img).unwrap(), "frame {k}: the filter changes the lighting");
+            }
+        }
+    }
+
+    /// The GPU backend gives the CPU backend's wavelet lighting (computed
+    /// from the caller's frame on both), on every test adapter.
+    #[test]
+    fn gpu_backend_gives_the_same_wavelet_lighting() {
+        let f = frames(2);
+        for ctx in probelight_gpu::test_contexts() {
+            let ctx = Arc::new(ctx);
+            let mut g = LightingStage::new(config(Backend::Gpu, FilterSpec::None), SIZE, Some(Arc::clone(&ctx))).unwrap();
+            let mut own = alone(SMALL);
+            for (k, img) in f.iter().enumerate() {
+                let lit = g.process(img, k as f64 / 30.0).unwrap();
+                assert_eq!(*lit.wavelet.unwrap(), own.process(img).unwrap(), "{}: frame {k}", ctx.describe());
+            }
+        }
+    }
 }

@@ -19,8 +19,24 @@
 //!   residual ([`Incremental`]).
 //!
 //! The result feeds [`probelight_wavelet::shade()`] with transport rows of
-//! the same cube size. The stage's temporal filters and change detector do
-//! not apply to it yet.
+//! the same cube size (on the GPU: `probelight_gpu::wavelet_shade`).
+//!
+//! # In the lighting stage
+//!
+//! With `LightingConfig::wavelet` the stage lights every frame this way
+//! beside its SH ([`FrameLighting::wavelet`](crate::FrameLighting::wavelet)):
+//! [`transform`](WaveletLighting::transform) at submission, from the frame
+//! the caller holds, on the CPU on both backends (the resampling is one
+//! pass over the pixels with precomputed tables, well within a frame's
+//! budget, and its result is the sparse vector the shading needs on any
+//! device); the stage's streaming temporal filter on all `D` coefficients
+//! at completion (the filters are linear or per-coefficient, and `H` is
+//! linear, so filtering `ℓ` is filtering the cube's radiance: the filtered
+//! lighting is then approximated, never a filter of a changing set of
+//! kept terms); then [`select`](WaveletLighting::select). A frame the
+//! change detector reuses reuses the last coefficients (no pass over its
+//! pixels); an offline filter (run by the sequence on the SH) leaves the
+//! wavelet lighting unfiltered.
 
 pub mod coherence;
 pub mod resample;
@@ -60,6 +76,17 @@ pub struct WaveletConfig {
     /// Keep the approximation across frames and add the `K` largest terms
     /// of the residual each frame (Overbeck et al. 2006).
     pub incremental: bool,
+}
+
+impl WaveletConfig {
+    /// Checks the face size (a power of two in `1 ..= 64`) and `K ≥ 1`.
+    pub fn check(&self) -> Result<(), WaveletError> {
+        Cube::new(self.face_size)?;
+        if self.terms == Terms::Count(0) {
+            return Err(WaveletError::BadTerms("0".into()));
+        }
+        Ok(())
+    }
 }
 
 impl Default for WaveletConfig {
@@ -119,26 +146,55 @@ impl WaveletLighting {
 
     /// Lights one frame: resample, transform, select (or update).
     pub fn process(&mut self, image: &HdrImage) -> Result<WaveletFrame, WaveletLightingError> {
+        self.transform(image)?;
+        let Self { config, weights, coeffs, incremental, .. } = self;
+        select(config, weights.as_deref(), incremental.as_mut(), coeffs)
+    }
+
+    /// The first half of [`process`](Self::process): resamples `image` and
+    /// transforms it, `ℓ = H L` (all `D` terms, also kept as
+    /// [`coefficients`](Self::coefficients)).
+    pub fn transform(&mut self, image: &HdrImage) -> Result<&[[f32; 3]], WaveletLightingError> {
         self.resampler.resample(image, &mut self.coeffs)?;
         haar::forward(&mut self.coeffs, self.cube.face_size());
-        let weights = self.weights.as_deref();
-        match &mut self.incremental {
-            None => {
-                let lighting = SparseVector::largest(&self.coeffs, weights, self.config.terms)?;
-                Ok(WaveletFrame { update: lighting.clone(), lighting })
-            }
-            Some(inc) => {
-                let update = inc.update(&self.coeffs, weights, self.config.terms)?;
-                let lighting = SparseVector::largest(inc.approximation(), None, Terms::All)?;
-                Ok(WaveletFrame { lighting, update })
-            }
+        Ok(&self.coeffs)
+    }
+
+    /// The second half of [`process`](Self::process): the `K` terms of
+    /// `coeffs` (all `D` of a frame's coefficients, e.g. from
+    /// [`transform`](Self::transform) and then temporally filtered), or the
+    /// incremental update towards them.
+    pub fn select(&mut self, coeffs: &[[f32; 3]]) -> Result<WaveletFrame, WaveletLightingError> {
+        if coeffs.len() != self.cube.texels() {
+            return Err(WaveletError::Length { what: "wavelet coefficients", expected: self.cube.texels(), got: coeffs.len() }.into());
         }
+        select(&self.config, self.weights.as_deref(), self.incremental.as_mut(), coeffs)
     }
 
     /// Forgets the incremental approximation (a cut in the sequence).
     pub fn reset(&mut self) {
         if let Some(inc) = &mut self.incremental {
             inc.reset();
+        }
+    }
+}
+
+/// The selection of [`WaveletLighting::select`] on its parts.
+fn select(
+    config: &WaveletConfig,
+    weights: Option<&[f32]>,
+    incremental: Option<&mut Incremental>,
+    coeffs: &[[f32; 3]],
+) -> Result<WaveletFrame, WaveletLightingError> {
+    match incremental {
+        None => {
+            let lighting = SparseVector::largest(coeffs, weights, config.terms)?;
+            Ok(WaveletFrame { update: lighting.clone(), lighting })
+        }
+        Some(inc) => {
+            let update = inc.update(coeffs, weights, config.terms)?;
+            let lighting = SparseVector::largest(inc.approximation(), None, Terms::All)?;
+            Ok(WaveletFrame { lighting, update })
         }
     }
 }
