@@ -101,7 +101,7 @@ fn main() {
         let bytes = shader.state_bytes() as f64;
         let name = format!("gpu/wavelet_shade/{vertices}x{m}/k{terms}{}", if shader.uses_workgroup_light() { "" } else { " (dense)" });
         println!(
-            "{name:<36} {:>8} {:>10.1} {:>10.4} {:>10.4} {:>8.0}",
+            "{name:<36} {:>8} {:>10.1} {:>10.4} {:>10.4} {:>8.1}",
             shader.chunks(),
             bytes / 1e6,
             kernel,
