@@ -60,7 +60,7 @@ pub const BLOCK: usize = 64;
 /// Invocations per workgroup.
 const WORKGROUP: usize = 256;
 /// Words before the lighting table (`K`, padding).
-const HEADER: usize = 4;
+pub const LIGHT_HEADER: usize = 4;
 /// Workgroup memory used at most (bytes): WebGPU's default limit.
 pub const WORKGROUP_STORAGE: usize = 16_384;
 /// The largest 1-D dispatch (WebGPU's default `max_compute_workgroups_per_dimension`).
@@ -93,7 +93,7 @@ pub struct ChunkParams {
 }
 
 /// Bitmap words of a cube of `dim` coefficients.
-fn bitmap_words(dim: usize) -> usize {
+pub fn bitmap_words(dim: usize) -> usize {
     dim.div_ceil(32).max(1)
 }
 
@@ -123,7 +123,7 @@ pub fn wavelet_shade_module(dim: usize, storage: usize) -> String {
 /// workgroup layout when `sparse`, else the dense table.
 pub fn light_words(light: &SparseVector<[f32; 3]>, sparse: bool) -> Vec<u32> {
     let dim = light.dim();
-    let mut out = vec![0u32; HEADER];
+    let mut out = vec![0u32; LIGHT_HEADER];
     out[0] = light.len() as u32;
     if sparse {
         let n = bitmap_words(dim);
@@ -143,9 +143,9 @@ pub fn light_words(light: &SparseVector<[f32; 3]>, sparse: bool) -> Vec<u32> {
             out.extend_from_slice(&[v[0].to_bits(), v[1].to_bits(), v[2].to_bits(), 0]);
         }
     } else {
-        out.resize(HEADER + 4 * dim, 0);
+        out.resize(LIGHT_HEADER + 4 * dim, 0);
         for (k, v) in light.iter() {
-            out[HEADER + 4 * k..HEADER + 4 * k + 3].copy_from_slice(&[v[0].to_bits(), v[1].to_bits(), v[2].to_bits()]);
+            out[LIGHT_HEADER + 4 * k..LIGHT_HEADER + 4 * k + 3].copy_from_slice(&[v[0].to_bits(), v[1].to_bits(), v[2].to_bits()]);
         }
     }
     out
@@ -156,7 +156,7 @@ pub fn light_words(light: &SparseVector<[f32; 3]>, sparse: bool) -> Vec<u32> {
 /// `max_vertices` (a multiple of [`BLOCK`]): `(vertices, words, block
 /// starts)`. At least one block, so a single block wider than `max_words`
 /// is the caller's error to report.
-fn sliced_ell(rows: &QuantisedRows, first: usize, max_words: usize, max_vertices: usize) -> (usize, Vec<u32>, Vec<u32>) {
+pub fn sliced_ell(rows: &QuantisedRows, first: usize, max_words: usize, max_vertices: usize) -> (usize, Vec<u32>, Vec<u32>) {
     let total = rows.rows();
     let (mut words, mut starts) = (Vec::new(), vec![0u32]);
     let mut v = first;
@@ -253,7 +253,7 @@ impl GpuWaveletShader {
         }
         let binding = (config.max_binding_bytes.min(limits_storage(ctx) as u64)) as usize;
         let out_bytes = (rows.rows().max(1) * 16) as u64;
-        let light_bytes = (4 * (HEADER + 4 * dim)).max(4 * (HEADER + 2 * bitmap_words(dim) + 4 * capacity)) as u64;
+        let light_bytes = (4 * (LIGHT_HEADER + 4 * dim)).max(4 * (LIGHT_HEADER + 2 * bitmap_words(dim) + 4 * capacity)) as u64;
         let source = wavelet_shade_module(dim, storage);
         let module = ctx.device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("wavelet_shade.wgsl"),
@@ -472,71 +472,5 @@ impl GpuWaveletShader {
     /// First vertex and vertex count of each chunk.
     pub fn chunk_ranges(&self) -> Vec<(usize, usize)> {
         self.chunks.iter().map(|c| (c.first, c.vertices)).collect()
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use probelight_wavelet::quant::{pack, QuantisedRow};
-
-    /// The workgroup layout's lookup (bitmap + prefix + popcount), run on
-    /// the CPU, finds every kept term and nothing else.
-    #[test]
-    fn bitmap_lookup_finds_exactly_the_kept_terms() {
-        let dim = 200;
-        let idx: Vec<u32> = vec![0, 5, 31, 32, 33, 63, 64, 150, 199];
-        let vals: Vec<[f32; 3]> = idx.iter().map(|&k| [k as f32 + 0.5, -(k as f32), 1.0]).collect();
-        let light = SparseVector::new(dim, idx.clone(), vals.clone()).unwrap();
-        let w = light_words(&light, true);
-        let n = bitmap_words(dim);
-        assert_eq!(w[0] as usize, idx.len());
-        for k in 0..dim as u32 {
-            let bits = w[HEADER + (k >> 5) as usize];
-            let present = (bits >> (k & 31)) & 1 == 1;
-            assert_eq!(present, idx.contains(&k), "k = {k}");
-            if present {
-                let rank = w[HEADER + n + (k >> 5) as usize] + (bits & ((1u32 << (k & 31)) - 1)).count_ones();
-                let base = HEADER + 2 * n + 4 * rank as usize;
-                assert_eq!(f32::from_bits(w[base]), k as f32 + 0.5);
-                assert_eq!(f32::from_bits(w[base + 1]), -(k as f32));
-            }
-        }
-        let dense = light_words(&light, false);
-        assert_eq!(dense.len(), HEADER + 4 * dim);
-        assert_eq!(f32::from_bits(dense[HEADER + 4 * 150]), 150.5);
-        assert_eq!(dense[HEADER + 4 * 151], 0);
-    }
-
-    /// Sliced ELL holds every word of every row at `start_b + 64 j + lane`,
-    /// pads with zero words, and splits at block boundaries under the word
-    /// limit.
-    #[test]
-    fn sliced_ell_layout_and_split() {
-        let mut rows = QuantisedRows::new(64, 16).unwrap();
-        for v in 0..150u32 {
-            let words = (0..v % 7).map(|j| pack(j * 9, (v * 10 + j) as i32 - 700)).collect();
-            rows.push(QuantisedRow { scale: 1.0, words }).unwrap();
-        }
-        let (vertices, words, starts) = sliced_ell(&rows, 0, usize::MAX, usize::MAX);
-        assert_eq!(vertices, 150);
-        assert_eq!(starts.len(), 150usize.div_ceil(BLOCK) + 1);
-        for v in 0..150 {
-            let (b, lane) = (v / BLOCK, v % BLOCK);
-            let width = (starts[b + 1] - starts[b]) as usize / BLOCK;
-            let row = rows.row_words(v);
-            for j in 0..width {
-                let w = words[starts[b] as usize + j * BLOCK + lane];
-                assert_eq!(w, row.get(j).copied().unwrap_or(0), "v {v}, j {j}");
-            }
-        }
-        // a limit of one block's words: one block per chunk
-        let width0 = (starts[1] - starts[0]) as usize;
-        let (first, _, s) = sliced_ell(&rows, 0, width0, usize::MAX);
-        assert_eq!((first, s.len()), (BLOCK, 2));
-        let (second, _, _) = sliced_ell(&rows, BLOCK, usize::MAX, usize::MAX);
-        assert_eq!(second, 150 - BLOCK);
-        // and a vertex limit of one block
-        assert_eq!(sliced_ell(&rows, 0, usize::MAX, BLOCK).0, BLOCK);
     }
 }

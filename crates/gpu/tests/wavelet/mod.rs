@@ -7,7 +7,9 @@
 //! rows split into several chunks by a small binding limit) and the dense
 //! table for more terms than workgroup memory holds.
 
+use probelight_gpu::wavelet_shade::{bitmap_words, light_words, sliced_ell, BLOCK, LIGHT_HEADER};
 use probelight_gpu::{GpuContext, GpuWaveletShader, WaveletShadeConfig};
+use probelight_wavelet::quant::{pack, QuantisedRow};
 use probelight_wavelet::{haar, shade, Cube, LightTable, QuantConfig, QuantisedRows, SparseVector, Terms};
 
 /// Transport of `vertices` vertices whose normals turn around the sphere,
@@ -122,4 +124,65 @@ fn wavelet_shading_matches_the_cpu_kernel() {
     for ctx in probelight_gpu::test_contexts() {
         check_adapter(&ctx);
     }
+}
+
+/// The workgroup layout's lookup (bitmap + prefix + popcount), run on
+/// the CPU, finds every kept term and nothing else.
+#[test]
+fn bitmap_lookup_finds_exactly_the_kept_terms() {
+    const H: usize = LIGHT_HEADER;
+    let dim = 200;
+    let idx: Vec<u32> = vec![0, 5, 31, 32, 33, 63, 64, 150, 199];
+    let vals: Vec<[f32; 3]> = idx.iter().map(|&k| [k as f32 + 0.5, -(k as f32), 1.0]).collect();
+    let light = SparseVector::new(dim, idx.clone(), vals.clone()).unwrap();
+    let w = light_words(&light, true);
+    let n = bitmap_words(dim);
+    assert_eq!(w[0] as usize, idx.len());
+    for k in 0..dim as u32 {
+        let bits = w[H + (k >> 5) as usize];
+        let present = (bits >> (k & 31)) & 1 == 1;
+        assert_eq!(present, idx.contains(&k), "k = {k}");
+        if present {
+            let rank = w[H + n + (k >> 5) as usize] + (bits & ((1u32 << (k & 31)) - 1)).count_ones();
+            let base = H + 2 * n + 4 * rank as usize;
+            assert_eq!(f32::from_bits(w[base]), k as f32 + 0.5);
+            assert_eq!(f32::from_bits(w[base + 1]), -(k as f32));
+        }
+    }
+    let dense = light_words(&light, false);
+    assert_eq!(dense.len(), H + 4 * dim);
+    assert_eq!(f32::from_bits(dense[H + 4 * 150]), 150.5);
+    assert_eq!(dense[H + 4 * 151], 0);
+}
+
+/// Sliced ELL holds every word of every row at `start_b + 64 j + lane`,
+/// pads with zero words, and splits at block boundaries under the word
+/// limit.
+#[test]
+fn sliced_ell_layout_and_split() {
+    let mut rows = QuantisedRows::new(64, 16).unwrap();
+    for v in 0..150u32 {
+        let words = (0..v % 7).map(|j| pack(j * 9, (v * 10 + j) as i32 - 700)).collect();
+        rows.push(QuantisedRow { scale: 1.0, words }).unwrap();
+    }
+    let (vertices, words, starts) = sliced_ell(&rows, 0, usize::MAX, usize::MAX);
+    assert_eq!(vertices, 150);
+    assert_eq!(starts.len(), 150usize.div_ceil(BLOCK) + 1);
+    for v in 0..150 {
+        let (b, lane) = (v / BLOCK, v % BLOCK);
+        let width = (starts[b + 1] - starts[b]) as usize / BLOCK;
+        let row = rows.row_words(v);
+        for j in 0..width {
+            let w = words[starts[b] as usize + j * BLOCK + lane];
+            assert_eq!(w, row.get(j).copied().unwrap_or(0), "v {v}, j {j}");
+        }
+    }
+    // a limit of one block's words: one block per chunk
+    let width0 = (starts[1] - starts[0]) as usize;
+    let (first, _, s) = sliced_ell(&rows, 0, width0, usize::MAX);
+    assert_eq!((first, s.len()), (BLOCK, 2));
+    let (second, _, _) = sliced_ell(&rows, BLOCK, usize::MAX, usize::MAX);
+    assert_eq!(second, 150 - BLOCK);
+    // and a vertex limit of one block
+    assert_eq!(sliced_ell(&rows, 0, usize::MAX, BLOCK).0, BLOCK);
 }
