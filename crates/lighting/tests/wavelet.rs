@@ -199,6 +199,23 @@ mod stage {
         }
     }
 
+    /// Reconfiguring the wavelet lighting rebuilds it (a new cube size,
+    /// then none); an SH-only change (the order) keeps its setting.
+    #[test]
+    fn reconfigure_rebuilds_the_wavelet_lighting() {
+        let f = frames(1);
+        let mut stage = LightingStage::new(config(Backend::Cpu, FilterSpec::None), SIZE, None).unwrap();
+        assert_eq!(stage.process(&f[0], 0.0).unwrap().wavelet.unwrap().lighting.dim(), 6 * 8 * 8);
+        let bigger = WaveletConfig { face_size: 16, ..SMALL };
+        stage.reconfigure(LightingConfig { wavelet: Some(bigger), ..config(Backend::Cpu, FilterSpec::None) }).unwrap();
+        let lit = stage.process(&f[0], 0.1).unwrap();
+        assert_eq!(*lit.wavelet.unwrap(), alone(bigger).process(&f[0]).unwrap());
+        stage.reconfigure(LightingConfig { wavelet: Some(bigger), order: 3, ..config(Backend::Cpu, FilterSpec::None) }).unwrap();
+        assert_eq!(stage.process(&f[0], 0.2).unwrap().wavelet.unwrap().lighting.dim(), 6 * 16 * 16);
+        stage.reconfigure(LightingConfig { wavelet: None, ..config(Backend::Cpu, FilterSpec::None) }).unwrap();
+        assert!(stage.process(&f[0], 0.3).unwrap().wavelet.is_none());
+    }
+
     /// A reused frame shares the last lighting (the same allocation) without
     /// a filter; a changed frame gets its own; a reset forgets it.
     #[test]
