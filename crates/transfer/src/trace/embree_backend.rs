@@ -2,7 +2,8 @@
 //! loaded at run time through [`super::embree_ffi`]. Rays of one batch share their origin, so they
 //! are sent as coherent 16-wide packets (`rtcOccluded16`/`rtcIntersect16`
 //! with `RTC_INTERSECT_CONTEXT_FLAG_COHERENT`); the last packet of a batch
-//! masks its unused lanes.
+//! masks its unused lanes. Batches of rays with an origin each
+//! ([`RaySegment`]) go as 16-wide packets too, with per-lane origins.
 //!
 //! Why the raw C API? The caster must own its scene (no borrowed
 //! lifetimes) and use the widest packets; and our own minimal FFI, loaded
@@ -10,7 +11,7 @@
 
 use super::embree_ffi::{self as sys, Api};
 
-use super::{Hit, RayCaster};
+use super::{Hit, RayCaster, RaySegment};
 use crate::BakeError;
 
 /// The Embree 3 backend: 16-wide coherent packets (`rtcOccluded16`/`rtcIntersect16`) from one origin per batch; see [`crate::trace`].
@@ -115,6 +116,58 @@ fn fill(ray: &mut sys::RTCRay16, origin: [f32; 3], dirs: &[[f32; 3]], tnear: f32
     valid
 }
 
+/// Fills the ray part of a 16-wide packet from up to 16 segments; returns
+/// the valid mask.
+fn fill_segments(ray: &mut sys::RTCRay16, rays: &[RaySegment]) -> [i32; 16] {
+    let mut valid = [0i32; 16];
+    for (k, r) in rays.iter().enumerate() {
+        ray.org_x[k] = r.origin[0];
+        ray.org_y[k] = r.origin[1];
+        ray.org_z[k] = r.origin[2];
+        ray.dir_x[k] = r.dir[0];
+        ray.dir_y[k] = r.dir[1];
+        ray.dir_z[k] = r.dir[2];
+        ray.tnear[k] = r.tnear;
+        ray.tfar[k] = f32::INFINITY;
+        ray.time[k] = 0.0;
+        ray.mask[k] = u32::MAX;
+        ray.id[k] = k as u32;
+        ray.flags[k] = 0;
+        valid[k] = -1;
+    }
+    valid
+}
+
+impl EmbreeCaster {
+    /// Occlusion of one packet's worth of rays (`ray` filled, `valid` its lanes).
+    fn occluded16(&self, ray: &mut sys::RTCRay16, valid: &[i32; 16], out: &mut [bool]) {
+        let mut ctx = Self::context();
+        // SAFETY: valid scene, 64-byte aligned packet (the type's alignment).
+        unsafe { (self.api.occluded16)(valid.as_ptr(), self.scene, &mut ctx, ray) };
+        for (k, r) in out.iter_mut().enumerate() {
+            // Embree sets tfar = -inf for occluded rays
+            *r = ray.tfar[k] < 0.0;
+        }
+    }
+
+    /// Closest hits of one packet's worth of rays (`rh.ray` filled, `valid` its lanes).
+    fn intersect16(&self, rh: &mut sys::RTCRayHit16, valid: &[i32; 16], out: &mut [Option<Hit>]) {
+        let mut ctx = Self::context();
+        rh.hit.geom_id = [sys::RTC_INVALID_GEOMETRY_ID; 16];
+        rh.hit.inst_id = [[sys::RTC_INVALID_GEOMETRY_ID; 16]; sys::RTC_MAX_INSTANCE_LEVEL_COUNT];
+        // SAFETY: as in `occluded16`.
+        unsafe { (self.api.intersect16)(valid.as_ptr(), self.scene, &mut ctx, rh) };
+        for (k, r) in out.iter_mut().enumerate() {
+            *r = (rh.hit.geom_id[k] != sys::RTC_INVALID_GEOMETRY_ID).then(|| Hit {
+                triangle: rh.hit.prim_id[k],
+                t: rh.ray.tfar[k],
+                u: rh.hit.u[k],
+                v: rh.hit.v[k],
+            });
+        }
+    }
+}
+
 impl RayCaster for EmbreeCaster {
     fn name(&self) -> &'static str {
         "embree"
@@ -123,36 +176,36 @@ impl RayCaster for EmbreeCaster {
     fn occluded(&self, origin: [f32; 3], dirs: &[[f32; 3]], tnear: f32, out: &mut [bool]) {
         // SAFETY: RTCRay16 is plain old data; zeroed is a valid bit pattern.
         let mut ray: sys::RTCRay16 = unsafe { std::mem::zeroed() };
-        let mut ctx = Self::context();
         for (d, o) in dirs.chunks(16).zip(out.chunks_mut(16)) {
             let valid = fill(&mut ray, origin, d, tnear);
-            // SAFETY: valid scene, 64-byte aligned packet (the type's alignment).
-            unsafe { (self.api.occluded16)(valid.as_ptr(), self.scene, &mut ctx, &mut ray) };
-            for (k, r) in o.iter_mut().enumerate() {
-                // Embree sets tfar = -inf for occluded rays
-                *r = ray.tfar[k] < 0.0;
-            }
+            self.occluded16(&mut ray, &valid, o);
         }
     }
 
     fn intersect(&self, origin: [f32; 3], dirs: &[[f32; 3]], tnear: f32, out: &mut [Option<Hit>]) {
         // SAFETY: plain old data.
         let mut rh: sys::RTCRayHit16 = unsafe { std::mem::zeroed() };
-        let mut ctx = Self::context();
         for (d, o) in dirs.chunks(16).zip(out.chunks_mut(16)) {
             let valid = fill(&mut rh.ray, origin, d, tnear);
-            rh.hit.geom_id = [sys::RTC_INVALID_GEOMETRY_ID; 16];
-            rh.hit.inst_id = [[sys::RTC_INVALID_GEOMETRY_ID; 16]; sys::RTC_MAX_INSTANCE_LEVEL_COUNT];
-            // SAFETY: as above.
-            unsafe { (self.api.intersect16)(valid.as_ptr(), self.scene, &mut ctx, &mut rh) };
-            for (k, r) in o.iter_mut().enumerate() {
-                *r = (rh.hit.geom_id[k] != sys::RTC_INVALID_GEOMETRY_ID).then(|| Hit {
-                    triangle: rh.hit.prim_id[k],
-                    t: rh.ray.tfar[k],
-                    u: rh.hit.u[k],
-                    v: rh.hit.v[k],
-                });
-            }
+            self.intersect16(&mut rh, &valid, o);
+        }
+    }
+
+    fn occluded_segments(&self, rays: &[RaySegment], out: &mut [bool]) {
+        // SAFETY: plain old data.
+        let mut ray: sys::RTCRay16 = unsafe { std::mem::zeroed() };
+        for (r, o) in rays.chunks(16).zip(out.chunks_mut(16)) {
+            let valid = fill_segments(&mut ray, r);
+            self.occluded16(&mut ray, &valid, o);
+        }
+    }
+
+    fn intersect_segments(&self, rays: &[RaySegment], out: &mut [Option<Hit>]) {
+        // SAFETY: plain old data.
+        let mut rh: sys::RTCRayHit16 = unsafe { std::mem::zeroed() };
+        for (r, o) in rays.chunks(16).zip(out.chunks_mut(16)) {
+            let valid = fill_segments(&mut rh.ray, r);
+            self.intersect16(&mut rh, &valid, o);
         }
     }
 }

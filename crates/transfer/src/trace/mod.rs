@@ -11,7 +11,13 @@
 //!
 //! All of them answer for **batches of rays from one origin** (a vertex
 //! casts all its sample rays from the same point): the packet backends use
-//! that for coherence, and the trait cost is paid once per batch.
+//! that for coherence, and the trait cost is paid once per batch. Batches
+//! of rays with **an origin each** ([`RaySegment`]: a wavefront of camera or
+//! shadow rays of many samples) go through
+//! [`RayCaster::occluded_segments`] / [`RayCaster::intersect_segments`],
+//! whose provided methods (one single-origin call per ray) are the slow
+//! reference the backends' overrides (Embree: 16-wide packets with
+//! per-lane origins) are tested against.
 //!
 //! Rays are segments `origin + t·dir`, `t ∈ [tnear, ∞)`; triangles are
 //! two-sided (no back-face culling: an occluder blocks light whichever way
@@ -38,6 +44,18 @@ pub struct Hit {
     pub v: f32,
 }
 
+/// One ray of a batch whose rays have origins of their own: the segment
+/// `origin + t·dir`, `t ∈ [tnear, ∞)`, `dir` a unit vector.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RaySegment {
+    /// Origin.
+    pub origin: [f32; 3],
+    /// Unit direction.
+    pub dir: [f32; 3],
+    /// Start of the segment along `dir`.
+    pub tnear: f32,
+}
+
 /// Visibility queries against a fixed triangle scene.
 pub trait RayCaster: Send + Sync {
     /// Short backend name (`"obvhs"`, `"embree"`, `"brute-force"`).
@@ -47,6 +65,26 @@ pub trait RayCaster: Send + Sync {
     fn occluded(&self, origin: [f32; 3], dirs: &[[f32; 3]], tnear: f32, out: &mut [bool]);
     /// `out[i]` = the closest hit of ray `i`, if any.
     fn intersect(&self, origin: [f32; 3], dirs: &[[f32; 3]], tnear: f32, out: &mut [Option<Hit>]);
+    /// `out[i]` = whether segment `rays[i]` hits any triangle;
+    /// `out.len() == rays.len()`. Provided: one [`RayCaster::occluded`]
+    /// call per ray (the reference of the overrides).
+    fn occluded_segments(&self, rays: &[RaySegment], out: &mut [bool]) {
+        for (r, o) in rays.iter().zip(out.iter_mut()) {
+            let mut one = [false];
+            self.occluded(r.origin, &[r.dir], r.tnear, &mut one);
+            *o = one[0];
+        }
+    }
+    /// `out[i]` = the closest hit of segment `rays[i]`, if any. Provided:
+    /// one [`RayCaster::intersect`] call per ray (the reference of the
+    /// overrides).
+    fn intersect_segments(&self, rays: &[RaySegment], out: &mut [Option<Hit>]) {
+        for (r, o) in rays.iter().zip(out.iter_mut()) {
+            let mut one = [None];
+            self.intersect(r.origin, &[r.dir], r.tnear, &mut one);
+            *o = one[0];
+        }
+    }
 }
 
 /// Which fast backend to build.
@@ -254,6 +292,88 @@ mod tests {
         let f = |k: usize| k as f64 / n as f64;
         assert!(f(bad_occ) <= MAX_DISAGREE, "{} vs {}: {bad_occ}/{n} visibility differ", a.name(), b.name());
         assert!(f(bad_hit) <= MAX_DISAGREE, "{} vs {}: {bad_hit}/{n} hits differ", a.name(), b.name());
+    }
+
+    /// Forwards the single-origin queries only: its segment queries are the
+    /// trait's provided reference.
+    struct ProvidedSegments<'a>(&'a dyn RayCaster);
+
+    impl RayCaster for ProvidedSegments<'_> {
+        fn name(&self) -> &'static str {
+            "provided"
+        }
+        fn occluded(&self, origin: [f32; 3], dirs: &[[f32; 3]], tnear: f32, out: &mut [bool]) {
+            self.0.occluded(origin, dirs, tnear, out)
+        }
+        fn intersect(&self, origin: [f32; 3], dirs: &[[f32; 3]], tnear: f32, out: &mut [Option<Hit>]) {
+            self.0.intersect(origin, dirs, tnear, out)
+        }
+    }
+
+    /// 1000 rays with an origin each (in and around the scene's box,
+    /// directions uniform on the sphere from a fixed LCG), in batches of 37
+    /// (packets and a ragged last one).
+    fn random_segments() -> Vec<RaySegment> {
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut u = move || {
+            state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (state >> 40) as f32 / (1u64 << 24) as f32
+        };
+        (0..1000)
+            .map(|_| {
+                let origin = [2.4 * u() - 1.2, 1.6 * u() - 0.6, 2.4 * u() - 1.2];
+                let (z, phi) = (2.0 * u() - 1.0, std::f32::consts::TAU * u());
+                let r = (1.0 - z * z).max(0.0).sqrt();
+                RaySegment { origin, dir: [r * phi.cos(), r * phi.sin(), z], tnear: if u() < 0.5 { 0.0 } else { 1e-3 } }
+            })
+            .collect()
+    }
+
+    /// A backend's segment queries against the provided one-call-per-ray
+    /// reference over the same backend: `exact` asks for identical answers
+    /// (the same kernel), else the hits may differ within float rounding
+    /// (another packet kernel) on at most [`MAX_DISAGREE`] of the rays.
+    fn check_segments(c: &dyn RayCaster, exact: bool) {
+        let rays = random_segments();
+        let reference = ProvidedSegments(c);
+        let (mut occ, mut occ_ref) = (vec![false; rays.len()], vec![false; rays.len()]);
+        let (mut hit, mut hit_ref) = (vec![None; rays.len()], vec![None; rays.len()]);
+        for (k, batch) in rays.chunks(37).enumerate() {
+            let r = k * 37..k * 37 + batch.len();
+            c.occluded_segments(batch, &mut occ[r.clone()]);
+            reference.occluded_segments(batch, &mut occ_ref[r.clone()]);
+            c.intersect_segments(batch, &mut hit[r.clone()]);
+            reference.intersect_segments(batch, &mut hit_ref[r]);
+        }
+        let hits = hit.iter().filter(|h| h.is_some()).count();
+        assert!(hits > 200 && hits < 900, "{}: {hits}/1000 rays hit: the test scene is not exercised", c.name());
+        if exact {
+            assert_eq!(occ, occ_ref, "{}: segment occlusion differs from the reference", c.name());
+            assert_eq!(hit, hit_ref, "{}: segment hits differ from the reference", c.name());
+            return;
+        }
+        let bad = (0..rays.len())
+            .filter(|&i| {
+                let same_hit = match (hit[i], hit_ref[i]) {
+                    (Some(x), Some(y)) => x.triangle == y.triangle && (x.t - y.t).abs() < 1e-4,
+                    (None, None) => true,
+                    _ => false,
+                };
+                occ[i] != occ_ref[i] || !same_hit
+            })
+            .count();
+        assert!(bad as f64 <= MAX_DISAGREE * rays.len() as f64 + 1.0, "{}: {bad}/1000 segment answers differ", c.name());
+    }
+
+    #[test]
+    fn segment_queries_match_the_provided_reference() {
+        let (p, t) = scene();
+        check_segments(&ObvhsCaster::new(&p, &t), true);
+        check_segments(&BruteForceCaster::new(&p, &t), true);
+        match EmbreeCaster::available() {
+            Ok(()) => check_segments(&EmbreeCaster::new(&p, &t).unwrap(), false),
+            Err(e) => probelight_testkit::skip("Embree 3", &e.to_string()),
+        }
     }
 
     #[test]

@@ -14,7 +14,7 @@ use obvhs::{
 
 use probelight_sh::linalg::{dot, sub};
 
-use super::{Hit, RayCaster};
+use super::{Hit, RayCaster, RaySegment};
 
 /// The obvhs backend (see the [module docs](super)).
 pub struct ObvhsCaster {
@@ -66,29 +66,55 @@ impl ObvhsCaster {
     }
 }
 
+impl ObvhsCaster {
+    /// Whether one ray hits anything (stops at the first hit).
+    #[inline]
+    fn occluded1(&self, origin: [f32; 3], dir: [f32; 3], tnear: f32) -> bool {
+        let ray = Ray::new(v3(origin), v3(dir), tnear, f32::INFINITY);
+        !self.bvh.ray_traverse_miss(ray, |ray, id| self.tris[id].intersect(ray))
+    }
+
+    /// The closest hit of one ray.
+    #[inline]
+    fn intersect1(&self, origin: [f32; 3], dir: [f32; 3], tnear: f32) -> Option<Hit> {
+        let (o, d) = (v3(origin), v3(dir));
+        let ray = Ray::new(o, d, tnear, f32::INFINITY);
+        let mut hit = RayHit::none();
+        self.bvh.ray_traverse(ray, &mut hit, |ray, id| self.tris[id].intersect(ray)).then(|| {
+            let id = hit.primitive_id as usize;
+            let (u, v) = Self::barycentrics(&self.tris[id], o + d * hit.t);
+            Hit { triangle: self.original[id], t: hit.t, u, v }
+        })
+    }
+}
+
 impl RayCaster for ObvhsCaster {
     fn name(&self) -> &'static str {
         "obvhs"
     }
 
     fn occluded(&self, origin: [f32; 3], dirs: &[[f32; 3]], tnear: f32, out: &mut [bool]) {
-        let o = v3(origin);
         for (d, r) in dirs.iter().zip(out.iter_mut()) {
-            let ray = Ray::new(o, v3(*d), tnear, f32::INFINITY);
-            *r = !self.bvh.ray_traverse_miss(ray, |ray, id| self.tris[id].intersect(ray));
+            *r = self.occluded1(origin, *d, tnear);
         }
     }
 
     fn intersect(&self, origin: [f32; 3], dirs: &[[f32; 3]], tnear: f32, out: &mut [Option<Hit>]) {
-        let o = v3(origin);
         for (d, r) in dirs.iter().zip(out.iter_mut()) {
-            let ray = Ray::new(o, v3(*d), tnear, f32::INFINITY);
-            let mut hit = RayHit::none();
-            *r = self.bvh.ray_traverse(ray, &mut hit, |ray, id| self.tris[id].intersect(ray)).then(|| {
-                let id = hit.primitive_id as usize;
-                let (u, v) = Self::barycentrics(&self.tris[id], o + v3(*d) * hit.t);
-                Hit { triangle: self.original[id], t: hit.t, u, v }
-            });
+            *r = self.intersect1(origin, *d, tnear);
+        }
+    }
+
+    // the same single-ray kernels, without a trait call per ray
+    fn occluded_segments(&self, rays: &[RaySegment], out: &mut [bool]) {
+        for (s, r) in rays.iter().zip(out.iter_mut()) {
+            *r = self.occluded1(s.origin, s.dir, s.tnear);
+        }
+    }
+
+    fn intersect_segments(&self, rays: &[RaySegment], out: &mut [Option<Hit>]) {
+        for (s, r) in rays.iter().zip(out.iter_mut()) {
+            *r = self.intersect1(s.origin, s.dir, s.tnear);
         }
     }
 }
