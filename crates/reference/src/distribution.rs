@@ -127,15 +127,43 @@ impl Distribution2D {
     /// offset across it), never one of weight 0.
     #[inline]
     pub fn sample(&self, u: [f64; 2]) -> CellSample {
-        let n = self.alias.len();
-        let x = u[0] * n as f64;
-        let k = (x as usize).min(n - 1);
-        let f = (x - k as f64).clamp(0.0, 1.0 - f64::EPSILON);
-        let b = self.alias[k];
-        let (cell, fu) = if f < b.q { (k, f / b.q) } else { (b.alias as usize, (f - b.q) / (1.0 - b.q)) };
+        let k = self.bucket(u[0]);
+        let (cell, offset) = self.resolve(k, self.alias[k], u);
         let w = self.width.max(1);
         let (i, j) = (cell % w, cell / w);
-        CellSample { i, j, probability: self.probability(i, j), offset: [fu, u[1]].map(|o| o.clamp(0.0, 1.0 - f64::EPSILON)) }
+        CellSample { i, j, probability: self.probability(i, j), offset }
+    }
+
+    /// [`sample`](Self::sample)'s row-major cell index and offset for each
+    /// of `u` into `out` (same length, at most 64 per call): the same
+    /// arithmetic, with every bucket read first in a loop of its own, so
+    /// that the (cache-missing) reads of a batch overlap instead of
+    /// waiting one after another.
+    #[inline]
+    pub fn sample_cells(&self, u: &[[f64; 2]], out: &mut [(usize, [f64; 2])]) {
+        let mut buckets = [AliasBucket { q: 0.0, alias: 0 }; 64];
+        let n = u.len().min(64);
+        for (b, u) in buckets.iter_mut().zip(&u[..n]) {
+            *b = self.alias[self.bucket(u[0])];
+        }
+        for ((o, b), u) in out.iter_mut().zip(&buckets[..n]).zip(&u[..n]) {
+            *o = self.resolve(self.bucket(u[0]), *b, *u);
+        }
+    }
+
+    /// The alias table's bucket of `u₀`.
+    #[inline]
+    fn bucket(&self, u0: f64) -> usize {
+        let n = self.alias.len();
+        ((u0 * n as f64) as usize).min(n - 1)
+    }
+
+    /// The cell (row-major) and offset of `u` in bucket `k` holding `b`.
+    #[inline]
+    fn resolve(&self, k: usize, b: AliasBucket, u: [f64; 2]) -> (usize, [f64; 2]) {
+        let f = (u[0] * self.alias.len() as f64 - k as f64).clamp(0.0, 1.0 - f64::EPSILON);
+        let (cell, fu) = if f < b.q { (k, f / b.q) } else { (b.alias as usize, (f - b.q) / (1.0 - b.q)) };
+        (cell, [fu, u[1]].map(|o| o.clamp(0.0, 1.0 - f64::EPSILON)))
     }
 
     /// The cell of the uniform point `u ∈ [0, 1)²` by inverting the

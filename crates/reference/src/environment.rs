@@ -284,6 +284,35 @@ impl Environment {
         Some(LightSample { dir, radiance, pdf })
     }
 
+    /// [`sample`](Self::sample) of each of `u` into `out` (resized to
+    /// `u.len()`), the same values: the batch goes through the alias
+    /// table, then the cell entries, then the directions, each step a loop
+    /// of its own so that a batch's scattered table reads overlap
+    /// ([`Distribution2D::sample_cells`]).
+    pub fn sample_batch(&self, u: &[[f64; 2]], out: &mut Vec<Option<LightSample>>) {
+        out.clear();
+        let Some(d) = self.distribution.as_ref() else {
+            out.resize(u.len(), None);
+            return;
+        };
+        let g = &self.geometry;
+        let w = g.fast.size().0;
+        let mut cells = [(0usize, [0.0f64; 2]); 64];
+        let mut entries = [[0.0f32; 4]; 64];
+        for u in u.chunks(64) {
+            let cells = &mut cells[..u.len()];
+            d.sample_cells(u, cells);
+            for (e, &(c, _)) in entries.iter_mut().zip(cells.iter()) {
+                *e = self.cells[c];
+            }
+            out.extend(cells.iter().zip(&entries).map(|(&(c, o), &[r, gr, b, pdf])| {
+                let dir = g.fast.direction(c % w, c / w, o);
+                let radiance = if g.own_grid { [r, gr, b] } else { self.radiance(dir) };
+                Some(LightSample { dir, radiance, pdf })
+            }));
+        }
+    }
+
     /// [`sample`](Self::sample)'s slow reference: the cell by inverting
     /// the cumulative sums, the direction by the grid's own
     /// [`Mapping::direction`] in `f64`, `L` and the density by
@@ -323,6 +352,24 @@ impl Environment {
         let g = &self.geometry;
         let [r, gr, b, pdf] = self.cells[g.fast.index(dir)];
         (if g.own_grid { [r, gr, b] } else { self.radiance(dir) }, pdf)
+    }
+
+    /// [`eval`](Self::eval) of each of `dirs` into `out` (resized to
+    /// `dirs.len()`), the same values: a batch's cell indices first, then
+    /// their (scattered) reads in a loop of their own, so that they overlap.
+    pub fn eval_batch(&self, dirs: &[[f32; 3]], out: &mut Vec<([f32; 3], f32)>) {
+        out.clear();
+        let g = &self.geometry;
+        let mut index = [0usize; 64];
+        for dirs in dirs.chunks(64) {
+            for (k, d) in index.iter_mut().zip(dirs) {
+                *k = g.fast.index(*d);
+            }
+            out.extend(index.iter().zip(dirs).map(|(&k, &d)| {
+                let [r, gr, b, pdf] = self.cells[k];
+                (if g.own_grid { [r, gr, b] } else { self.radiance(d) }, pdf)
+            }));
+        }
     }
 
     /// `E_u(n) = Σ_p L_p max(0, n·ω_p) Ω_p` per channel (module docs), `n` unit.
@@ -549,5 +596,60 @@ mod tests {
     fn black_frame_has_nothing_to_sample() {
         let e = env(HdrImage::new(16, 8), MappingKind::Equirect, true);
         assert!(!e.can_sample() && e.sample([0.5, 0.5]).is_none() && e.pdf([0.0, 1.0, 0.0]) == 0.0);
+        let mut out = vec![];
+        e.sample_batch(&[[0.5, 0.5], [0.1, 0.9]], &mut out);
+        assert_eq!(out, vec![None, None]);
+    }
+
+    /// The batched lookup gives `eval`'s values exactly, for the probe's
+    /// own grid and another mapping's, over 1000 directions (full batches
+    /// of 64 and a partial one) including the poles.
+    #[test]
+    fn eval_batch_is_eval() {
+        let s = sky(128);
+        let lat = MappingSpec::new(MappingKind::Equirect).build(128, 64, &ProbeAxes::Default).unwrap();
+        let ballmap = MappingSpec::new(MappingKind::MirrorBall).build(96, 96, &ProbeAxes::Default).unwrap();
+        let ball = probelight_testkit::fixtures::resample_nearest(&s, lat.as_ref(), ballmap.as_ref());
+        let mut r = SampleRng::new(6, 0, 0, 0);
+        let mut dirs: Vec<[f32; 3]> = (0..998)
+            .map(|_| {
+                let (z, a) = (2.0 * r.uniform() - 1.0, std::f32::consts::TAU * r.uniform());
+                let s = (1.0 - z * z).max(0.0).sqrt();
+                [s * a.cos(), z, s * a.sin()]
+            })
+            .collect();
+        dirs.extend([[0.0, 1.0, 0.0], [0.0, -1.0, 0.0]]);
+        for (image, kind) in [(s, MappingKind::Equirect), (ball, MappingKind::MirrorBall)] {
+            let e = env(image.clone(), kind, true);
+            let mut out = vec![];
+            e.eval_batch(&dirs, &mut out);
+            let one: Vec<_> = dirs.iter().map(|&d| e.eval(d)).collect();
+            assert_eq!(out, one, "{kind:?}");
+        }
+    }
+
+    /// The batched sampler gives `sample`'s values exactly, for the probe's
+    /// own grid and another mapping's, with and without compensation, over
+    /// 1000 points (full batches of 64 and a partial one) including the
+    /// ends of `[0, 1)`.
+    #[test]
+    fn sample_batch_is_sample() {
+        let s = sky(128);
+        let lat = MappingSpec::new(MappingKind::Equirect).build(128, 64, &ProbeAxes::Default).unwrap();
+        let ballmap = MappingSpec::new(MappingKind::MirrorBall).build(96, 96, &ProbeAxes::Default).unwrap();
+        let ball = probelight_testkit::fixtures::resample_nearest(&s, lat.as_ref(), ballmap.as_ref());
+        let mut r = SampleRng::new(5, 0, 0, 0);
+        let mut u: Vec<[f64; 2]> = (0..998).map(|_| [r.uniform_f64(), r.uniform_f64()]).collect();
+        u.extend([[0.0, 0.0], [1.0 - f64::EPSILON, 1.0 - f64::EPSILON]]);
+        for (image, kind) in [(s, MappingKind::Equirect), (ball, MappingKind::MirrorBall)] {
+            for compensation in [false, true] {
+                let e = env(image.clone(), kind, compensation);
+                let mut out = vec![];
+                e.sample_batch(&u, &mut out);
+                let one: Vec<_> = u.iter().map(|&u| e.sample(u)).collect();
+                assert!(one.iter().all(Option::is_some));
+                assert_eq!(out, one, "{kind:?}, compensation {compensation}");
+            }
+        }
     }
 }

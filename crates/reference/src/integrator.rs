@@ -139,7 +139,7 @@ impl FrameContext<'_> {
         Surface { p, ng, ns, b, triangle, ground: self.scene.is_ground(vi[0]) }
     }
 
-    fn lerp(&self, s: &Surface, f: impl Fn(usize) -> [f32; 3]) -> [f32; 3] {
+    pub(crate) fn lerp(&self, s: &Surface, f: impl Fn(usize) -> [f32; 3]) -> [f32; 3] {
         let vi = self.scene.triangles[s.triangle].map(|k| k as usize);
         let (x, y, z) = (f(vi[0]), f(vi[1]), f(vi[2]));
         [0, 1, 2].map(|c| s.b[0] * x[c] + s.b[1] * y[c] + s.b[2] * z[c])
@@ -147,7 +147,7 @@ impl FrameContext<'_> {
 
     /// The origin of a ray leaving `s` towards `dir` (module docs).
     #[inline]
-    fn offset(&self, s: &Surface, dir: [f32; 3]) -> [f32; 3] {
+    pub(crate) fn offset(&self, s: &Surface, dir: [f32; 3]) -> [f32; 3] {
         let e = if dot(s.ng, dir) >= 0.0 { self.epsilon } else { -self.epsilon };
         [s.p[0] + e * s.ng[0], s.p[1] + e * s.ng[1], s.p[2] + e * s.ng[2]]
     }
@@ -165,7 +165,7 @@ impl FrameContext<'_> {
     }
 
     /// The backdrop at sample point `(px, py)` with camera ray `dir`.
-    fn background(&self, px: f32, py: f32, dir: [f32; 3]) -> [f32; 3] {
+    pub(crate) fn background(&self, px: f32, py: f32, dir: [f32; 3]) -> [f32; 3] {
         match self.backdrop {
             Backdrop::Environment => self.env.probe_view().lookup(dir),
             Backdrop::Plate => self.plate.map_or([0.0; 3], |p| plate_texel(p, self.size, px, py)),
@@ -188,8 +188,15 @@ impl FrameContext<'_> {
             return [c[0], c[1], c[2], 1.0];
         }
         let lo = self.radiance(s, wo, rng, true);
+        self.catcher(px, py, dir, &s, lo)
+    }
+
+    /// The shadow catcher's sample at `(px, py)` (camera ray `dir`) from
+    /// the exit radiance `lo` of its white Lambertian ground point `s`
+    /// (module docs).
+    pub(crate) fn catcher(&self, px: f32, py: f32, dir: [f32; 3], s: &Surface, lo: [f32; 3]) -> [f32; 4] {
         let start = self.scene.ground_start as usize;
-        let eu = self.lerp(&s, |v| self.ground_eu[v - start]);
+        let eu = self.lerp(s, |v| self.ground_eu[v - start]);
         let es = lo.map(|x| x * std::f32::consts::PI);
         let ratio = shadow_ratio(es, eu, self.l00);
         if self.backdrop == Backdrop::Transparent {

@@ -18,6 +18,8 @@
 //! * [`integrator`]: one camera sample — the renderer's outcome per hit
 //!   (object, shadow-catching ground, backdrop), next-event estimation and
 //!   BSDF sampling combined by the power heuristic, optional bounces.
+//! * [`wavefront`]: the same integrator over a batch of samples, each
+//!   kind of ray cast together (bit-for-bit the one-sample loop's result).
 //! * [`renderer`]: [`ReferenceRenderer`] — tiles over all threads,
 //!   counter-based random streams per sample ([`rng`]: deterministic per
 //!   seed, independent of the thread count), the mean and the variance of
@@ -55,10 +57,11 @@ pub mod integrator;
 pub mod latlong;
 pub mod renderer;
 pub mod rng;
+pub mod wavefront;
 
 pub use bsdf::Bsdf;
 pub use environment::{Environment, EnvironmentConfig, ProbeGeometry};
-pub use renderer::{PixelFilter, ReferenceImage, ReferenceRenderer, ReferenceSettings, MAX_BOUNCES, MAX_SPP};
+pub use renderer::{PixelFilter, ReferenceImage, ReferenceRenderer, ReferenceSettings, Tracing, MAX_BOUNCES, MAX_SPP};
 
 /// Errors of the reference renderer.
 #[derive(Debug, thiserror::Error)]

@@ -16,6 +16,15 @@
 //! (Welford's update in `f64`), per channel including alpha; with one
 //! sample it is unknown (`+∞`).
 //!
+//! # Tracing
+//!
+//! A tile's samples (pixel after pixel, each pixel's samples in order) go
+//! through the wavefront integrator ([`crate::wavefront`]) in batches of
+//! [`WAVEFRONT`]; [`Tracing::Scalar`] traces them one at a time
+//! ([`FrameContext::sample`]), the reference the wavefront is tested
+//! against: with the obvhs caster both give the same bytes. Either way each
+//! pixel's Welford update sees its samples in the same order.
+//!
 //! # Threads
 //!
 //! Tiles of 16 × 16 pixels are rendered on rayon's pool (`RAYON_NUM_THREADS`
@@ -38,6 +47,7 @@ use rayon::prelude::*;
 use crate::environment::{Environment, EnvironmentConfig, ProbeGeometry};
 use crate::integrator::FrameContext;
 use crate::rng::SampleRng;
+use crate::wavefront::{CameraSample, WavefrontBuffers, WAVEFRONT};
 use crate::ReferenceError;
 
 /// Most samples per pixel accepted (2²⁰).
@@ -49,6 +59,49 @@ pub const TILE: usize = 16;
 
 /// A pixel's mean and the variance of that mean, RGBA.
 type PixelStats = ([f32; 4], [f32; 4]);
+
+/// How a frame's samples are traced (module docs).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Tracing {
+    /// In batches, each ray kind cast together ([`crate::wavefront`]).
+    #[default]
+    Wavefront,
+    /// One sample at a time, one ray at a time: the reference.
+    Scalar,
+}
+
+/// Welford's running mean and sum of squared deviations, RGBA, in `f64`.
+#[derive(Debug, Clone, Copy, Default)]
+struct Welford {
+    n: u32,
+    mean: [f64; 4],
+    m2: [f64; 4],
+}
+
+impl Welford {
+    fn push(&mut self, v: [f32; 4]) {
+        self.n += 1;
+        let n = self.n as f64;
+        for ((&v, mean), m2) in v.iter().zip(&mut self.mean).zip(&mut self.m2) {
+            // a non-finite sample is a bug upstream: counted as 0, never poisoning the pixel
+            let x = if v.is_finite() { v as f64 } else { 0.0 };
+            let d = x - *mean;
+            *mean += d / n;
+            *m2 += d * (x - *mean);
+        }
+    }
+
+    /// The mean and the variance of the mean (module docs).
+    fn stats(&self, backdrop: Backdrop) -> PixelStats {
+        let n = self.n as f64;
+        let var = self.m2.map(|q| if self.n > 1 { (q / (n - 1.0) / n) as f32 } else { f32::INFINITY });
+        let mut m = self.mean.map(|q| q as f32);
+        if backdrop == Backdrop::Transparent {
+            m[3] = m[3].clamp(0.0, 1.0);
+        }
+        (m, var)
+    }
+}
 
 /// Where in a pixel the camera samples lie (module docs).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -221,9 +274,22 @@ impl ReferenceRenderer {
 
     /// Renders frame number `frame` (a key of the random streams) seen by
     /// `camera`: `progress(samples)` after each tile; a set `cancel` stops
-    /// at the next tile with [`ReferenceError::Cancelled`].
+    /// at the next tile with [`ReferenceError::Cancelled`]. Traced as a
+    /// wavefront ([`Tracing::Wavefront`]).
     pub fn render(
         &self,
+        camera: &Camera,
+        frame: u64,
+        progress: &(dyn Fn(u64) + Sync),
+        cancel: Option<&AtomicBool>,
+    ) -> Result<ReferenceImage, ReferenceError> {
+        self.render_with(Tracing::Wavefront, camera, frame, progress, cancel)
+    }
+
+    /// [`ReferenceRenderer::render`], traced as `tracing` says.
+    pub fn render_with(
+        &self,
+        tracing: Tracing,
         camera: &Camera,
         frame: u64,
         progress: &(dyn Fn(u64) + Sync),
@@ -249,18 +315,18 @@ impl ReferenceRenderer {
         let (tx, ty) = (w.div_ceil(TILE), h.div_ceil(TILE));
         let tiles: Vec<Option<Vec<PixelStats>>> = (0..tx * ty)
             .into_par_iter()
-            .map(|t| {
+            .map_init(TileBuffers::default, |buf, t| {
                 if cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
                     return None;
                 }
                 let (x0, y0) = ((t % tx) * TILE, (t / tx) * TILE);
                 let (x1, y1) = ((x0 + TILE).min(w), (y0 + TILE).min(h));
-                let mut out = Vec::with_capacity((x1 - x0) * (y1 - y0));
-                for y in y0..y1 {
-                    for x in x0..x1 {
-                        out.push(self.pixel(&ctx, x, y, frame));
+                let out = match tracing {
+                    Tracing::Wavefront => self.tile_wavefront(&ctx, (x0, y0, x1, y1), frame, buf),
+                    Tracing::Scalar => {
+                        (y0..y1).flat_map(|y| (x0..x1).map(move |x| (x, y))).map(|(x, y)| self.pixel(&ctx, x, y, frame)).collect()
                     }
-                }
+                };
                 progress((out.len() as u64) * s.spp as u64);
                 Some(out)
             })
@@ -282,35 +348,77 @@ impl ReferenceRenderer {
         Ok(ReferenceImage { color, variance })
     }
 
-    /// Mean and variance of the mean of pixel `(x, y)` (module docs).
+    /// The random stream of sample `k` of pixel `index` and its sample point
+    /// in pixel `(x, y)` (module docs).
+    fn camera_sample(&self, x: usize, y: usize, index: u64, k: u32, frame: u64) -> CameraSample {
+        let s = &self.settings;
+        let mut rng = SampleRng::new(s.seed, frame, index, k as u64);
+        let (jx, jy) = match s.filter {
+            PixelFilter::Box => (rng.uniform(), rng.uniform()),
+            PixelFilter::Point => (0.5, 0.5),
+        };
+        CameraSample { px: x as f32 + jx, py: y as f32 + jy, rng }
+    }
+
+    /// Mean and variance of the mean of pixel `(x, y)`, one sample at a
+    /// time (module docs).
     fn pixel(&self, ctx: &FrameContext<'_>, x: usize, y: usize, frame: u64) -> PixelStats {
         let s = &self.settings;
         let index = (y * s.width as usize + x) as u64;
-        let (mut mean, mut m2) = ([0.0f64; 4], [0.0f64; 4]);
+        let mut acc = Welford::default();
         for k in 0..s.spp {
-            let mut rng = SampleRng::new(s.seed, frame, index, k as u64);
-            let (jx, jy) = match s.filter {
-                PixelFilter::Box => (rng.uniform(), rng.uniform()),
-                PixelFilter::Point => (0.5, 0.5),
-            };
-            let v = ctx.sample(x as f32 + jx, y as f32 + jy, &mut rng);
-            let n = (k + 1) as f64;
-            for c in 0..4 {
-                // a non-finite sample is a bug upstream: counted as 0, never poisoning the pixel
-                let x = if v[c].is_finite() { v[c] as f64 } else { 0.0 };
-                let d = x - mean[c];
-                mean[c] += d / n;
-                m2[c] += d * (x - mean[c]);
+            let mut c = self.camera_sample(x, y, index, k, frame);
+            acc.push(ctx.sample(c.px, c.py, &mut c.rng));
+        }
+        acc.stats(s.backdrop)
+    }
+
+    /// The pixels of tile `[x0, x1) × [y0, y1)` (row-major), their samples
+    /// traced in wavefront batches (module docs).
+    fn tile_wavefront(
+        &self,
+        ctx: &FrameContext<'_>,
+        (x0, y0, x1, y1): (usize, usize, usize, usize),
+        frame: u64,
+        buf: &mut TileBuffers,
+    ) -> Vec<PixelStats> {
+        let s = &self.settings;
+        let tw = x1 - x0;
+        let mut acc = vec![Welford::default(); tw * (y1 - y0)];
+        buf.batch.clear();
+        buf.owner.clear();
+        let flush = |buf: &mut TileBuffers, acc: &mut [Welford]| {
+            ctx.trace_wavefront(&buf.batch, &mut buf.out, &mut buf.wavefront);
+            for (&o, &v) in buf.owner.iter().zip(&buf.out) {
+                acc[o].push(v);
+            }
+            buf.batch.clear();
+            buf.owner.clear();
+        };
+        for (p, (x, y)) in (y0..y1).flat_map(|y| (x0..x1).map(move |x| (x, y))).enumerate() {
+            let index = (y * s.width as usize + x) as u64;
+            for k in 0..s.spp {
+                buf.batch.push(self.camera_sample(x, y, index, k, frame));
+                buf.owner.push(p);
+                if buf.batch.len() == WAVEFRONT {
+                    flush(buf, &mut acc);
+                }
             }
         }
-        let n = s.spp as f64;
-        let var = m2.map(|q| if s.spp > 1 { (q / (n - 1.0) / n) as f32 } else { f32::INFINITY });
-        let mut m = mean.map(|q| q as f32);
-        if s.backdrop == Backdrop::Transparent {
-            m[3] = m[3].clamp(0.0, 1.0);
+        if !buf.batch.is_empty() {
+            flush(buf, &mut acc);
         }
-        (m, var)
+        acc.iter().map(|a| a.stats(s.backdrop)).collect()
     }
+}
+
+/// A worker's buffers for [`ReferenceRenderer::tile_wavefront`].
+#[derive(Default)]
+struct TileBuffers {
+    batch: Vec<CameraSample>,
+    owner: Vec<usize>,
+    out: Vec<[f32; 4]>,
+    wavefront: WavefrontBuffers,
 }
 
 fn check_settings(s: &ReferenceSettings) -> Result<(), ReferenceError> {

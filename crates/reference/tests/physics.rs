@@ -11,7 +11,7 @@ use std::sync::Arc;
 
 use probelight_probe::mapping::{MappingKind, MappingSpec, ProbeAxes};
 use probelight_probe::HdrImage;
-use probelight_reference::{PixelFilter, ReferenceError, ReferenceImage, ReferenceRenderer, ReferenceSettings};
+use probelight_reference::{PixelFilter, ReferenceError, ReferenceImage, ReferenceRenderer, ReferenceSettings, Tracing};
 use probelight_render::{Backdrop, CameraSpec, CpuRenderer, RenderSettings};
 use probelight_sh::RadianceSh;
 use probelight_transfer::procedural::uv_sphere;
@@ -416,6 +416,30 @@ fn deterministic_per_seed() {
     assert_eq!(one(), three);
     let other = render(&scene, ReferenceSettings { seed: 1, ..s }, cap_sky(64, 0.2, 3, 40.0), &CAP_CAMERA);
     assert_ne!(other.color, three.color);
+}
+
+/// The wavefront integrator is the scalar one reorganised (same draws,
+/// same operations, same order): with the obvhs caster, whose batched
+/// answers are its one-ray answers, the images are the same bytes — over
+/// objects with a mirror term, the shadow-catching ground, a miss
+/// backdrop, 0 and 2 bounces, the environment and the transparent
+/// backdrop; 3 samples per pixel, so batches span pixels and the last one
+/// of a tile is partial; 24 × 18 pixels, so tiles are partial too.
+#[test]
+fn wavefront_image_is_the_scalar_image() {
+    let meshes = [uv_sphere([0.0, 0.6, 0.0], 0.5, 12, 24, None), uv_sphere([0.55, 0.3, 0.6], 0.3, 8, 16, None)];
+    let scene = unshadowed(&Scene::build(&meshes, None, [0.7, 0.55, 0.4], Some(GroundPlane { cells: 8, scale: 4.0 })));
+    for (bounces, backdrop) in [(0u32, Backdrop::Environment), (2, Backdrop::Environment), (1, Backdrop::Transparent)] {
+        let s = ReferenceSettings { width: 24, height: 18, spp: 3, bounces, specular: 0.3, backdrop, ..Default::default() };
+        let mut r = ReferenceRenderer::new(&scene, s).unwrap();
+        r.set_probe_frame(Arc::new(cap_sky(64, 0.3, 5, 30.0)), &latlong(), &ProbeAxes::Default).unwrap();
+        let cam = r.camera(&CameraSpec::default());
+        let wavefront = r.render_with(Tracing::Wavefront, &cam, 3, &|_| {}, None).unwrap();
+        let scalar = r.render_with(Tracing::Scalar, &cam, 3, &|_| {}, None).unwrap();
+        let covered = scalar.color.pixels.iter().filter(|p| p[3] > 0.0).count();
+        assert!(covered > 50, "{covered} covered pixels: the scene is not in view");
+        assert!(wavefront == scalar, "bounces {bounces}, {backdrop:?}: the wavefront image differs from the scalar one");
+    }
 }
 
 /// Bad settings and images are errors with a message, never a panic.
