@@ -8,7 +8,7 @@ Usage (Mitsuba in a venv of its own, e.g. `.venv-bench`):
     python3 -m venv .venv-bench && .venv-bench/bin/pip install "mitsuba==3.9.*" numpy
     cargo build --release -p probelight-cli
     .venv-bench/bin/python bench/reference_vs_mitsuba.py [--spp 64] [--size 320x240] [--rounds 3] [--baseline OLD_BINARY]
-        [--variants scalar_rgb,llvm_ad_rgb]
+        [--variants scalar_rgb,llvm_ad_rgb] [--backends obvhs,embree]
 
 The scene: two spheres (uv spheres, 64x128 and 48x96) standing on a 6x6
 floor quad, written here as one PLY that both renderers load (probelight
@@ -17,11 +17,15 @@ reference ignores; Mitsuba as a `ply` shape), albedo 0.6 everywhere; the
 light is a 512x256 lat-long EXR written here (a sky gradient, a ground
 colour, a small bright sun), the backdrop is the environment. The contenders
 run in turn, `--rounds` times for each thread count, and each keeps its
-best time: on a shared machine the ratio of two bests measured in the same
+best time (probelight once per ray-casting backend, `--backends`): on a shared machine the ratio of two bests measured in the same
 minutes is what the load disturbs least. Both use a box
 pixel filter, independent samples, one light sample and one BSDF sample per
 camera sample combined by MIS (Mitsuba: `direct` with its defaults;
-probelight: `--bounces 0`), so both cast three rays per sample. Mitsuba's
+probelight: `--bounces 0`), so both cast three rays per sample. Two times
+of probelight: its own render time (the line `probelight reference` prints
+per frame: the frame's samples alone, as `mi.render` is timed) and the
+process's wall time (reading the scene, building the BVH and the
+environment's distribution, writing two EXRs included). Mitsuba's
 CPU variants are timed each (`--variants`: `scalar_rgb`, one sample at a
 time, and `llvm_ad_rgb`, Dr.Jit's LLVM JIT over SIMD lanes, whose first
 render compiles the kernels and is not timed). `llvm_ad_rgb` needs an LLVM
@@ -44,6 +48,7 @@ from __future__ import annotations
 import argparse
 import math
 import os
+import re
 import subprocess
 import sys
 import tempfile
@@ -120,11 +125,19 @@ def sky(w=512, h=256):
 
 
 def run(cmd, **kw):
+    """Wall time of `cmd` and its stderr."""
     t = time.perf_counter()
     p = subprocess.run(cmd, capture_output=True, text=True, **kw)
     if p.returncode != 0:
         sys.exit(f"{' '.join(map(str, cmd))} failed:\n{p.stderr}")
-    return time.perf_counter() - t
+    return time.perf_counter() - t, p.stderr
+
+
+def render_seconds(stderr):
+    """The render time `probelight reference` prints for its frame (`... rendered in 1.234 s ...`);
+    NaN for a binary that prints none (a `--baseline` from before the line existed)."""
+    m = re.search(r"rendered in ([0-9.]+) s", stderr)
+    return float(m.group(1)) if m else math.nan
 
 
 def main():
@@ -135,6 +148,7 @@ def main():
     ap.add_argument("--threads", type=int, default=os.cpu_count())
     ap.add_argument("--rounds", type=int, default=3, help="timed runs of each contender, alternating; the best counts")
     ap.add_argument("--baseline", help="a second probelight binary timed in the same rounds (e.g. before a change)")
+    ap.add_argument("--backends", default="obvhs", help="probelight's ray casters to time, comma-separated (the first writes the image compared)")
     ap.add_argument("--variants", default="scalar_rgb,llvm_ad_rgb",
                     help="Mitsuba's CPU variants to time, comma-separated (the first also gives the agreement figures)")
     a = ap.parse_args()
@@ -195,11 +209,15 @@ def main():
     samples = w * h * a.spp
     out = {}
 
-    def probelight(binary, threads, name):
-        return run(
+    backends = a.backends.split(",")
+
+    def probelight(binary, threads, name, backend):
+        """(render-only seconds, process wall seconds)."""
+        wall, err = run(
             [binary, "reference", d / "scene.prt", "--probe", d / "sky.exr", "--size", a.size, "--spp", str(a.spp), "--camera", camera,
-             "--threads", str(threads), "--bounces", "0", "--backend", "obvhs", "-q", "-o", d / name]
+             "--threads", str(threads), "--bounces", "0", "--backend", backend, "-o", d / name]
         )
+        return render_seconds(err), wall
 
     def mitsuba(variant):
         mi.set_variant(variant)
@@ -219,23 +237,29 @@ def main():
     for threads in [1, a.threads]:
         dr.set_thread_count(threads)
         # the contenders alternate, round after round; each keeps its best (the least disturbed by the machine's other load)
-        contenders = {f"mitsuba {v}": (lambda v=v: mitsuba(v)) for v in variants}
-        contenders["probelight"] = lambda: probelight(a.bin, threads, "ref.exr")
+        contenders = {f"mitsuba {v}": (lambda v=v: (mitsuba(v), math.nan)) for v in variants}
+        for i, b in enumerate(backends):
+            contenders[f"probelight {b}"] = lambda b=b, i=i: probelight(a.bin, threads, "ref.exr" if i == 0 else f"ref_{b}.exr", b)
         if a.baseline:
-            contenders["baseline"] = lambda: probelight(a.baseline, threads, "baseline.exr")
-        best = {k: math.inf for k in contenders}
+            contenders["baseline"] = lambda: probelight(a.baseline, threads, "baseline.exr", backends[0])
+        # per contender: best render time, best process wall time
+        best = {k: [math.inf, math.inf] for k in contenders}
         for _ in range(a.rounds):
             for k, f in contenders.items():
-                best[k] = min(best[k], f())
-        tp = best["probelight"]
-        line = f"threads {threads:2}: probelight {samples / tp / 1e6:6.3f} Msamples/s ({tp:.2f} s, process wall incl. load)"
+                t, wall = f()
+                best[k] = [min(best[k][0], t), min(best[k][1], wall)]
+        print(f"threads {threads}:", flush=True)
         for v in variants:
-            tm = best[f"mitsuba {v}"]
-            line += f"   mitsuba {v} direct {samples / tm / 1e6:6.3f} Msamples/s ({tm:.2f} s, mi.render only; ratio {tm / tp:.2f})"
-        if a.baseline:
-            tb = best["baseline"]
-            line += f"   baseline probelight {samples / tb / 1e6:6.3f} Msamples/s ({tb:.2f} s; new/baseline {tb / tp:.2f})"
-        print(line, flush=True)
+            tm = best[f"mitsuba {v}"][0]
+            print(f"  mitsuba {v:12} {samples / tm / 1e6:6.3f} Msamples/s ({tm:.3f} s, mi.render)", flush=True)
+        for k in [f"probelight {b}" for b in backends] + (["baseline"] if a.baseline else []):
+            tp, wall = best[k]
+            if math.isinf(tp):  # a baseline without the render-time line: its wall time only
+                tm = best[f"mitsuba {variants[-1]}"][0]
+                print(f"  {k:20} {wall:.3f} s process wall  ratio /{variants[-1]} (wall) {tm / wall:.2f}", flush=True)
+                continue
+            ratios = "  ".join(f"/{v} {best[f'mitsuba {v}'][0] / tp:.2f} (wall {best[f'mitsuba {v}'][0] / wall:.2f})" for v in variants)
+            print(f"  {k:20} {samples / tp / 1e6:6.3f} Msamples/s ({tp:.3f} s render; {wall:.3f} s process wall)  ratio {ratios}", flush=True)
     mi.set_variant(variants[0])
     m0, m1 = out["mitsuba"], np.array(mi.render(scene, seed=1))
     ref = np.array(mi.Bitmap(str(d / "ref.exr")))

@@ -132,7 +132,7 @@ pub struct ReferenceArgs {
     /// Per-pixel variance (.exr); default: the output's name with .variance.exr.
     #[arg(long)]
     pub variance: Option<PathBuf>,
-    /// No progress bar.
+    /// No progress bar, and no per-frame line of render time.
     #[arg(long, short)]
     pub quiet: bool,
 }
@@ -245,10 +245,19 @@ pub fn reference(a: ReferenceArgs) -> Result<()> {
             }
         }
         r.set_probe_frame(Arc::clone(&f.image), &spec, &frame).with_context(|| format!("probe frame {}", f.name))?;
+        let started = std::time::Instant::now();
         let image = match r.render(&cam, f.index as u64, &|n| bar.inc(n), Some(&stop)) {
             Err(ReferenceError::Cancelled) => bail!("interrupted: frame {} was not written", f.index),
             r => r?,
         };
+        if !a.quiet {
+            // the render alone (no reading, BVH, distribution or writing): the figure to compare with other renderers'
+            let secs = started.elapsed().as_secs_f64();
+            let samples = r.samples_per_frame();
+            bar.suspend(|| {
+                eprintln!("frame {}: {samples} samples rendered in {secs:.3} s ({:.3} Msamples/s)", f.index, samples as f64 / secs / 1e6)
+            });
+        }
         if stop.load(Ordering::Relaxed) {
             bail!("interrupted: frame {} was not written", f.index);
         }
