@@ -7,7 +7,9 @@ use std::f64::consts::PI;
 use probelight_transfer::sampling::SphereSamples;
 use probelight_transfer::unshadowed::unshadowed_monte_carlo;
 use probelight_transfer::{
-    bake, trace::BruteForceCaster, Backend, BakeOptions, GroundPlane, Mesh, Progress, RayCaster, SamplePattern, Scene, TransferKind,
+    bake,
+    trace::{BruteForceCaster, Hit, RaySegment},
+    Backend, BakeOptions, GroundPlane, Mesh, Progress, RayCaster, SamplePattern, Scene, TransferKind,
 };
 
 const T00_OPEN: f64 = 0.886_226_925_452_758; // √π/2
@@ -337,4 +339,82 @@ fn cancellation_returns_an_error() {
     p.cancel();
     let r = bake(&s, None, &opts(TransferKind::Unshadowed, 2, 64), &p);
     assert!(matches!(r, Err(probelight_transfer::BakeError::Cancelled)));
+}
+
+/// Forwards the single-origin queries only: its segment queries are the
+/// trait's provided reference (one single-origin call per ray).
+struct ProvidedSegments<'a>(&'a dyn RayCaster);
+
+impl RayCaster for ProvidedSegments<'_> {
+    fn name(&self) -> &'static str {
+        "provided"
+    }
+    fn occluded(&self, origin: [f32; 3], dirs: &[[f32; 3]], tnear: f32, out: &mut [bool]) {
+        self.0.occluded(origin, dirs, tnear, out)
+    }
+    fn intersect(&self, origin: [f32; 3], dirs: &[[f32; 3]], tnear: f32, out: &mut [Option<Hit>]) {
+        self.0.intersect(origin, dirs, tnear, out)
+    }
+}
+
+/// Batches of rays with an origin each answer as one call per ray does:
+/// 2000 rays (origins around the sphere on its plane, directions uniform
+/// on the sphere from a fixed LCG, `tnear` 0 or 10⁻³) in batches of 37
+/// (full 16-wide packets and ragged ones). obvhs and brute force run the
+/// same kernel either way: identical answers. Embree's per-lane-origin
+/// packets are another traversal than its one-ray packets: hits may
+/// differ within float rounding (same triangle, `t` within 10⁻⁴) and at
+/// most 0.1 % of the rays may be decided differently (grazing edges).
+#[test]
+fn segment_batches_answer_as_single_rays() {
+    let s = sphere_on_plane(8);
+    let mut state = 0x2545_f491_4f6c_dd1du64;
+    let mut u = move || {
+        state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        (state >> 40) as f32 / (1u64 << 24) as f32
+    };
+    let rays: Vec<RaySegment> = (0..2000)
+        .map(|_| {
+            let origin = [5.0 * u() - 2.5, 2.5 * u() + 0.05, 5.0 * u() - 2.5];
+            let (z, phi) = (2.0 * u() - 1.0, 2.0 * std::f32::consts::PI * u());
+            let r = (1.0 - z * z).max(0.0).sqrt();
+            RaySegment { origin, dir: [r * phi.cos(), z, r * phi.sin()], tnear: if u() < 0.5 { 0.0 } else { 1e-3 } }
+        })
+        .collect();
+    let brute = BruteForceCaster::new(&s.positions, &s.triangles);
+    let mut casters: Vec<(Box<dyn RayCaster>, bool)> = vec![(Box::new(brute), true)];
+    for b in backends() {
+        casters.push((b.build(&s.positions, &s.triangles).unwrap(), b == Backend::Obvhs));
+    }
+    for (c, exact) in &casters {
+        let reference = ProvidedSegments(c.as_ref());
+        let n = rays.len();
+        let (mut occ, mut occ_ref) = (vec![false; n], vec![false; n]);
+        let (mut hit, mut hit_ref) = (vec![None; n], vec![None; n]);
+        for (k, batch) in rays.chunks(37).enumerate() {
+            let r = k * 37..k * 37 + batch.len();
+            c.occluded_segments(batch, &mut occ[r.clone()]);
+            reference.occluded_segments(batch, &mut occ_ref[r.clone()]);
+            c.intersect_segments(batch, &mut hit[r.clone()]);
+            reference.intersect_segments(batch, &mut hit_ref[r]);
+        }
+        let hits = hit_ref.iter().filter(|h| h.is_some()).count();
+        assert!(hits > n / 5 && hits < n * 9 / 10, "{}: {hits}/{n} rays hit: the scene is not exercised", c.name());
+        if *exact {
+            assert_eq!(occ, occ_ref, "{}: segment occlusion differs from one call per ray", c.name());
+            assert_eq!(hit, hit_ref, "{}: segment hits differ from one call per ray", c.name());
+            continue;
+        }
+        let bad = (0..n)
+            .filter(|&i| {
+                let same_hit = match (hit[i], hit_ref[i]) {
+                    (Some(x), Some(y)) => x.triangle == y.triangle && (x.t - y.t).abs() < 1e-4,
+                    (None, None) => true,
+                    _ => false,
+                };
+                occ[i] != occ_ref[i] || !same_hit
+            })
+            .count();
+        assert!(bad * 1000 <= n, "{}: {bad}/{n} segment answers differ from one call per ray", c.name());
+    }
 }
