@@ -11,7 +11,11 @@ use std::sync::Arc;
 
 use probelight_probe::mapping::{MappingKind, MappingSpec, ProbeAxes};
 use probelight_probe::HdrImage;
-use probelight_reference::{PixelFilter, ReferenceError, ReferenceImage, ReferenceRenderer, ReferenceSettings, Tracing};
+use probelight_reference::rng::SampleRng;
+use probelight_reference::{
+    Environment, EnvironmentConfig, PixelFilter, ProbeGeometry, ReferenceError, ReferenceImage, ReferenceRenderer, ReferenceSettings,
+    Tracing,
+};
 use probelight_render::{Backdrop, CameraSpec, CpuRenderer, RenderSettings};
 use probelight_sh::RadianceSh;
 use probelight_transfer::procedural::uv_sphere;
@@ -502,4 +506,54 @@ fn mirror_ball_probe() {
     let (sa, sb): (f64, f64) =
         a.color.pixels.iter().zip(&b.color.pixels).map(|(x, y)| (x[1] as f64, y[1] as f64)).fold((0.0, 0.0), |s, v| (s.0 + v.0, s.1 + v.1));
     assert!(sa > 0.0 && (sb / sa - 1.0).abs() < 0.02, "{sb} vs {sa}");
+}
+
+/// The environment's batched sampler and lookup (the wavefront's) give
+/// `sample`'s and `eval`'s values exactly: for the probe's own lat-long
+/// grid and a mirror ball's, with and without compensation, over 1000
+/// points / directions (full batches of 64 and a partial one) including
+/// the ends of `[0, 1)` and the poles; a black frame samples nothing.
+#[test]
+fn batched_environment_queries_are_the_single_ones() {
+    let mut sky = cap_sky(128, 0.3, 6, 20.0);
+    for j in 20..28 {
+        for i in 30..40 {
+            *sky.get_mut(i, j) = [40.0, 30.0, 20.0];
+        }
+    }
+    let lat = latlong().build(128, 64, &ProbeAxes::Default).unwrap();
+    let ballmap = MappingSpec::new(MappingKind::MirrorBall).build(96, 96, &ProbeAxes::Default).unwrap();
+    let ball = probelight_testkit::fixtures::resample_nearest(&sky, lat.as_ref(), ballmap.as_ref());
+    let mut r = SampleRng::new(5, 0, 0, 0);
+    let mut u: Vec<[f64; 2]> = (0..998).map(|_| [r.uniform_f64(), r.uniform_f64()]).collect();
+    u.extend([[0.0, 0.0], [1.0 - f64::EPSILON, 1.0 - f64::EPSILON]]);
+    let mut dirs: Vec<[f32; 3]> = (0..998)
+        .map(|_| {
+            let (z, a) = (2.0 * r.uniform() - 1.0, std::f32::consts::TAU * r.uniform());
+            let s = (1.0 - z * z).max(0.0).sqrt();
+            [s * a.cos(), z, s * a.sin()]
+        })
+        .collect();
+    dirs.extend([[0.0, 1.0, 0.0], [0.0, -1.0, 0.0]]);
+    let env = |image: &HdrImage, kind: MappingKind, compensation: bool| {
+        let g = Arc::new(ProbeGeometry::new(&MappingSpec::new(kind), &ProbeAxes::Default, image.width, image.height).unwrap());
+        Environment::new(g, Arc::new(image.clone()), EnvironmentConfig { compensation })
+    };
+    for (image, kind) in [(&sky, MappingKind::Equirect), (&ball, MappingKind::MirrorBall)] {
+        for compensation in [false, true] {
+            let e = env(image, kind, compensation);
+            let (mut samples, mut evals) = (vec![], vec![]);
+            e.sample_batch(&u, &mut samples);
+            let one: Vec<_> = u.iter().map(|&u| e.sample(u)).collect();
+            assert!(one.iter().all(Option::is_some));
+            assert_eq!(samples, one, "sample_batch: {kind:?}, compensation {compensation}");
+            e.eval_batch(&dirs, &mut evals);
+            let one: Vec<_> = dirs.iter().map(|&d| e.eval(d)).collect();
+            assert_eq!(evals, one, "eval_batch: {kind:?}, compensation {compensation}");
+        }
+    }
+    let black = env(&HdrImage::new(16, 8), MappingKind::Equirect, true);
+    let mut out = vec![];
+    black.sample_batch(&u[..3], &mut out);
+    assert_eq!(out, vec![None; 3]);
 }
