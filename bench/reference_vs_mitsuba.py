@@ -49,6 +49,7 @@ import argparse
 import math
 import os
 import re
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -272,6 +273,7 @@ def main():
     rel = np.mean(diff[obj]) / np.mean(m0[..., :3][obj])
     print(f"object pixels {obj.sum()}: mean (probelight − mitsuba)/mitsuba = {rel:+.4%}; RMS z = {np.sqrt(np.mean(z * z)):.3f} "
           f"(1 = noise alone); probelight noise (mean σ/value) {np.mean(np.sqrt(var[obj][..., :3])) / np.mean(ref[obj][..., :3]):.3%}")
+    shutil.rmtree(d)
 
 
 if __name__ == "__main__":
