@@ -8,7 +8,7 @@ Usage (Mitsuba in a venv of its own, e.g. `.venv-bench`):
     python3 -m venv .venv-bench && .venv-bench/bin/pip install "mitsuba==3.9.*" numpy
     cargo build --release -p probelight-cli
     .venv-bench/bin/python bench/reference_vs_mitsuba.py [--spp 64] [--size 320x240] [--rounds 3] [--baseline OLD_BINARY]
-        [--variants scalar_rgb,llvm_ad_rgb] [--backends obvhs,embree]
+        [--variants scalar_rgb,llvm_ad_rgb] [--backends obvhs,embree] [--scalar]
 
 The scene: two spheres (uv spheres, 64x128 and 48x96) standing on a 6x6
 floor quad, written here as one PLY that both renderers load (probelight
@@ -17,7 +17,9 @@ reference ignores; Mitsuba as a `ply` shape), albedo 0.6 everywhere; the
 light is a 512x256 lat-long EXR written here (a sky gradient, a ground
 colour, a small bright sun), the backdrop is the environment. The contenders
 run in turn, `--rounds` times for each thread count, and each keeps its
-best time (probelight once per ray-casting backend, `--backends`): on a shared machine the ratio of two bests measured in the same
+best time (probelight once per ray-casting backend, `--backends`, and with
+`--scalar` also traced one sample at a time, `--tracing scalar`, the
+reference its wavefront is tested against): on a shared machine the ratio of two bests measured in the same
 minutes is what the load disturbs least. Both use a box
 pixel filter, independent samples, one light sample and one BSDF sample per
 camera sample combined by MIS (Mitsuba: `direct` with its defaults;
@@ -150,6 +152,7 @@ def main():
     ap.add_argument("--rounds", type=int, default=3, help="timed runs of each contender, alternating; the best counts")
     ap.add_argument("--baseline", help="a second probelight binary timed in the same rounds (e.g. before a change)")
     ap.add_argument("--backends", default="obvhs", help="probelight's ray casters to time, comma-separated (the first writes the image compared)")
+    ap.add_argument("--scalar", action="store_true", help="also time probelight's one-sample-at-a-time loop (--tracing scalar)")
     ap.add_argument("--variants", default="scalar_rgb,llvm_ad_rgb",
                     help="Mitsuba's CPU variants to time, comma-separated (the first also gives the agreement figures)")
     a = ap.parse_args()
@@ -212,11 +215,12 @@ def main():
 
     backends = a.backends.split(",")
 
-    def probelight(binary, threads, name, backend):
+    def probelight(binary, threads, name, backend, tracing=None):
         """(render-only seconds, process wall seconds)."""
         wall, err = run(
             [binary, "reference", d / "scene.prt", "--probe", d / "sky.exr", "--size", a.size, "--spp", str(a.spp), "--camera", camera,
              "--threads", str(threads), "--bounces", "0", "--backend", backend, "-o", d / name]
+            + (["--tracing", tracing] if tracing else [])
         )
         return render_seconds(err), wall
 
@@ -241,6 +245,8 @@ def main():
         contenders = {f"mitsuba {v}": (lambda v=v: (mitsuba(v), math.nan)) for v in variants}
         for i, b in enumerate(backends):
             contenders[f"probelight {b}"] = lambda b=b, i=i: probelight(a.bin, threads, "ref.exr" if i == 0 else f"ref_{b}.exr", b)
+            if a.scalar:
+                contenders[f"probelight {b} scalar"] = lambda b=b: probelight(a.bin, threads, f"ref_{b}_scalar.exr", b, "scalar")
         if a.baseline:
             contenders["baseline"] = lambda: probelight(a.baseline, threads, "baseline.exr", backends[0])
         # per contender: best render time, best process wall time
@@ -253,7 +259,7 @@ def main():
         for v in variants:
             tm = best[f"mitsuba {v}"][0]
             print(f"  mitsuba {v:12} {samples / tm / 1e6:6.3f} Msamples/s ({tm:.3f} s, mi.render)", flush=True)
-        for k in [f"probelight {b}" for b in backends] + (["baseline"] if a.baseline else []):
+        for k in [k for k in contenders if k.startswith("probelight")] + (["baseline"] if a.baseline else []):
             tp, wall = best[k]
             if math.isinf(tp):  # a baseline without the render-time line: its wall time only
                 tm = best[f"mitsuba {variants[-1]}"][0]

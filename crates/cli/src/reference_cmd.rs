@@ -21,7 +21,7 @@ use anyhow::{bail, ensure, Context, Result};
 use clap::{Args, ValueEnum};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use probelight_probe::sequence::FramePattern;
-use probelight_reference::{PixelFilter, ReferenceError, ReferenceRenderer, ReferenceSettings, MAX_BOUNCES, MAX_SPP};
+use probelight_reference::{PixelFilter, ReferenceError, ReferenceRenderer, ReferenceSettings, Tracing, MAX_BOUNCES, MAX_SPP};
 use probelight_render::output::{write_exr_rgba, write_png};
 use probelight_render::{Backdrop, CameraSpec, DisplayTransform, ToneCurve};
 use probelight_transfer::{Backend, PrtScene};
@@ -37,6 +37,15 @@ pub enum FilterArg {
     Box,
     /// The pixel centre only (the rays of `render --supersample 1`).
     Point,
+}
+
+/// How the samples are traced, on the command line.
+#[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
+pub enum TracingArg {
+    /// In batches of samples, each kind of ray cast together (the default).
+    Wavefront,
+    /// One sample at a time, one ray at a time: the reference, for comparisons (same image with obvhs).
+    Scalar,
 }
 
 /// `--frames A..B`: frame numbers `A ..< B` (`A..` to the end, `N` one frame).
@@ -120,6 +129,9 @@ pub struct ReferenceArgs {
     /// Worker threads (default: all cores).
     #[arg(long)]
     pub threads: Option<usize>,
+    /// How the samples are traced: wavefront (batches) or scalar (one at a time, the reference).
+    #[arg(long, value_enum, default_value_t = TracingArg::Wavefront)]
+    pub tracing: TracingArg,
     /// Exposure in stops for PNG output (EXR is never exposed).
     #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
     pub exposure: f32,
@@ -246,7 +258,11 @@ pub fn reference(a: ReferenceArgs) -> Result<()> {
         }
         r.set_probe_frame(Arc::clone(&f.image), &spec, &frame).with_context(|| format!("probe frame {}", f.name))?;
         let started = std::time::Instant::now();
-        let image = match r.render(&cam, f.index as u64, &|n| bar.inc(n), Some(&stop)) {
+        let tracing = match a.tracing {
+            TracingArg::Wavefront => Tracing::Wavefront,
+            TracingArg::Scalar => Tracing::Scalar,
+        };
+        let image = match r.render_with(tracing, &cam, f.index as u64, &|n| bar.inc(n), Some(&stop)) {
             Err(ReferenceError::Cancelled) => bail!("interrupted: frame {} was not written", f.index),
             r => r?,
         };

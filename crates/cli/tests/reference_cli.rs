@@ -79,6 +79,34 @@ fn reference_white_furnace() {
     assert!(covered > 100, "{covered}");
 }
 
+/// `--tracing scalar` (one sample at a time) writes the default
+/// wavefront's image, bit for bit, with the obvhs caster; without `-q`
+/// each frame reports its render time on one line.
+#[test]
+fn reference_tracing_and_render_time() {
+    let d = tempfile::tempdir().unwrap();
+    let prt = sphere_prt(d.path(), [0.5; 3]);
+    let probe = constant_exr(&d.path().join("probe.exr"), 64, 32, [0.7, 0.5, 0.3]);
+    let run = |tracing: &str, out: &str| {
+        let o = bin()
+            .arg("reference")
+            .arg(&prt)
+            .arg("--probe")
+            .arg(&probe)
+            .args(["--size", "16x12", "--spp", "3", "--backend", "obvhs", "--tracing", tracing, "-o"])
+            .arg(d.path().join(out))
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        (probelight_render::output::read_exr_rgba(&d.path().join(out)).unwrap(), String::from_utf8_lossy(&o.stderr).into_owned())
+    };
+    let (wavefront, err) = run("wavefront", "w.exr");
+    let (scalar, _) = run("scalar", "s.exr");
+    assert!(wavefront.pixels.iter().any(|p| p[3] == 1.0), "the sphere is not in view");
+    assert!(wavefront.pixels == scalar.pixels, "--tracing scalar gives another image");
+    assert_eq!(err.lines().filter(|l| l.starts_with("frame 0: 576 samples rendered in ")).count(), 1, "{err}");
+}
+
 /// A sequence: `--frames 1..3` of a three-frame pattern writes frames 1
 /// and 2 (image and variance, numbered as the probe frames) and nothing
 /// for frame 0; a PNG output is tone-mapped (exposure −1 halves radiance).
