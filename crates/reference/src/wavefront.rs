@@ -27,11 +27,14 @@
 //! scalar loop draws, computes every quantity with the same operations in
 //! the same order, and adds to its radiance in the same order (light
 //! sample, then BSDF sample, vertex after vertex): so with a ray caster
-//! whose batched answers equal its one-ray answers (obvhs, brute force;
-//! `trace`'s tests) every sample — and the image — is **bit-for-bit** the
-//! scalar integrator's (`wavefront_image_is_the_scalar_image`, in
+//! whose batched answers equal its one-ray answers (obvhs, brute force:
+//! `segment_batches_answer_as_single_rays` in the transfer crate's tests)
+//! every sample — and the image — is **bit-for-bit** the scalar
+//! integrator's (`wavefront_image_is_the_scalar_image`, in
 //! `tests/physics.rs`). What batching buys: one trait call per batch
-//! instead of per ray, and 16-wide packets for Embree.
+//! instead of per ray, 16-wide packets for Embree, and the environment
+//! tables' cache misses overlapped — 1.3–2× the one-sample loop's speed
+//! in BENCHMARKS.md §10.
 //!
 //! [`Environment::sample_batch`]: crate::Environment::sample_batch
 //! [`Environment::eval_batch`]: crate::Environment::eval_batch
