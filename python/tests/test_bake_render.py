@@ -94,6 +94,34 @@ def test_render_equals_cli_on_the_cpu(cli, tmp_path, monkeypatch):
     np.testing.assert_array_equal(mine[..., :3], theirs)
 
 
+def test_render_of_a_metal_equals_cli_on_the_cpu(cli, tmp_path, monkeypatch):
+    # a metal: the CLI's default --shading auto and render()'s default shading both use the
+    # materials, lit by the probe's GGX prefilter; the same frame bit for bit
+    v, f = icosphere(2, centre=(0.0, 1.0, 0.0))
+    obj = tmp_path / "sphere.obj"
+    write_obj(obj, v, f)
+    prt = tmp_path / "metal.prt"
+    cli("bake", str(obj), "--ground-plane", "--ground-cells", "8", "--samples", "64", "--order", "3",
+        "--metallic", "1", "--roughness", "0.3", "--metallic", "0", "--roughness", "1", "-q", "-o", str(prt))
+    probe = tmp_path / "sky.exr"
+    probelight.write_probe(probe, sky())
+    out = tmp_path / "frame.exr"
+    monkeypatch.setenv("WGPU_BACKEND", "dx12")  # no adapter: the CLI renders on the CPU
+    cli("render", str(prt), "--probe", str(probe), "--size", "40x30", "--backdrop", "none", "--camera", "30,15",
+        "--specular-size", "32", "-q", "-o", str(out))
+    t = probelight.load_prt(prt)
+    image = probelight.read_probe(probe)
+    L = probelight.project(image, order=t.order)
+    kw = dict(size=(40, 30), camera="30,15", probe=image, device="cpu", specular_size=32)
+    mine = probelight.render(t, L, **kw)
+    np.testing.assert_array_equal(mine[..., :3], probelight.read_probe(out, sanitize=False))
+    assert not np.array_equal(mine, probelight.render(t, L, shading="diffuse", **kw)), "the metal is shaded as one"
+    with pytest.raises(probelight.ConfigError, match="needs the probe"):
+        probelight.render(t, L, shading="materials", size=(8, 8))
+    with pytest.raises(probelight.ConfigError, match="shading"):
+        probelight.render(t, L, shading="glossy", probe=image, size=(8, 8))
+
+
 def test_bad_bake_inputs():
     v, f = icosphere(1)
     with pytest.raises(probelight.BakeError, match="vertex"):

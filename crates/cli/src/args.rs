@@ -12,6 +12,7 @@ use probelight_probe::mapping::MappingKind;
 use probelight_project::stage::DownsampleMode;
 use probelight_sh::window::Window;
 use probelight_temporal::FilterSpec;
+use probelight_transfer::PrtFile;
 
 use crate::util::{MappingArgs, Size};
 
@@ -94,9 +95,11 @@ impl LightingArgs {
 pub struct ShadingArgs {
     /// materials: a scene baked with materials (a version-2 .prt: glTF metallic-roughness, OBJ
     /// .mtl, bake --base-color/--metallic/--roughness) is shaded with them, glossy and metallic
-    /// surfaces lit by each frame's GGX prefilter (split sum); diffuse: its albedo and the --specular
-    /// mirror reflection only, as a version-1 file always is.
-    #[arg(long, value_enum, default_value_t = Shading::Materials)]
+    /// surfaces lit by each frame's GGX prefilter (split sum; --specular does not apply to them);
+    /// diffuse: its albedo and the --specular mirror reflection only, as a version-1 file always
+    /// is; auto: materials unless every material is plain diffuse (metallic 0, roughness 1, no
+    /// texture or emission: what bake gives a PLY mesh), which looks as its albedo says.
+    #[arg(long, value_enum, default_value_t = Shading::Auto)]
     pub shading: Shading,
     /// Face size of each frame's prefiltered specular cube (a power of two, 8 ..= 1024); the GGX
     /// chain has 5 levels (perceptual roughness 0, 0.13, 0.29, 0.5, 1), fewer below 64 (the
@@ -108,6 +111,8 @@ pub struct ShadingArgs {
 /// [`ShadingArgs::shading`].
 #[derive(clap::ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Shading {
+    /// Materials where a scene has more than plain diffuse ones.
+    Auto,
     /// The scene's materials, where it has them.
     Materials,
     /// Albedo + `--specular` mirror reflection.
@@ -115,10 +120,17 @@ pub enum Shading {
 }
 
 impl ShadingArgs {
-    /// The GGX prefilter of the glossy path (`None` for `--shading
-    /// diffuse`); checked.
-    pub fn prefilter(&self) -> Result<Option<PrefilterConfig>> {
-        if self.shading == Shading::Diffuse {
+    /// The GGX prefilter of the glossy path for `scenes` (`None` for
+    /// `--shading diffuse`, and for `auto` where no scene has more than
+    /// plain diffuse materials); checked.
+    pub fn prefilter(&self, scenes: &[PrtFile]) -> Result<Option<PrefilterConfig>> {
+        self.prefilter_for(scenes.iter().any(|f| f.surface.as_ref().is_some_and(|s| !s.is_plain_diffuse())))
+    }
+
+    /// [`prefilter`](Self::prefilter) for scenes of which `glossy` says
+    /// whether one has more than plain diffuse materials.
+    pub fn prefilter_for(&self, glossy: bool) -> Result<Option<PrefilterConfig>> {
+        if self.shading == Shading::Diffuse || (self.shading == Shading::Auto && !glossy) {
             return Ok(None);
         }
         let n = self.specular_size;

@@ -92,7 +92,7 @@ pub fn demo(a: DemoArgs) -> Result<()> {
     let lighting = LightingConfig {
         order: demo.order,
         mapping: Some(MappingSpec::new(MappingKind::Equirect)),
-        specular: a.shading.prefilter()?,
+        specular: a.shading.prefilter_for(!demo.scene_surface_is_plain_diffuse())?,
         ..LightingConfig::default()
     };
     let settings = LiveSettings { specular: a.specular, exposure: a.exposure, lighting, ..LiveSettings::default() };

@@ -7,7 +7,7 @@
 //! show colour bleeding, and the spheres' contact shadows on the ground show
 //! self-shadowing. The objects carry glTF metallic-roughness materials
 //! (`.prt` version 2): a rough-gold knot, a chrome sphere, glossy red and
-//! semi-gloss blue plastic, which `--shading materials` (the default) lights
+//! semi-gloss blue plastic, which `--shading auto` (the default) lights
 //! with each frame's GGX prefilter. Everything is procedural
 //! ([`probelight_transfer::procedural`]): nothing is downloaded.
 //!
@@ -142,6 +142,12 @@ impl DemoScene {
             meshes.push(uv_sphere(s.centre, s.radius, self.sphere_stacks, 2 * self.sphere_stacks, None));
         }
         meshes
+    }
+
+    /// Whether every material of the scene is plain diffuse
+    /// ([`Surface::is_plain_diffuse`]; the default demo's are not).
+    pub fn scene_surface_is_plain_diffuse(&self) -> bool {
+        Surface { materials: self.materials(), ..Surface::default() }.is_plain_diffuse()
     }
 
     /// The materials of [`meshes`](Self::meshes), in order.

@@ -122,7 +122,7 @@ pub fn render(a: RenderArgs) -> anyhow::Result<()> {
 
     let scene = PrtFile::read(&a.scene).with_context(|| format!("reading scene {}", a.scene.display()))?;
     let mut lighting = a.lighting.config(scene.scene.transfer.order, None)?;
-    lighting.specular = a.shading.prefilter()?;
+    lighting.specular = a.shading.prefilter(std::slice::from_ref(&scene))?;
     let source = crate::source::open(&a.probe, lighting.mapping, &lighting.frame, (256, 128), 120)?;
     let frames = source.len().unwrap_or(usize::MAX);
     let gpu = crate::gpu_choice::headless_gpu("rendering", a.quiet);

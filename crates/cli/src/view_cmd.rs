@@ -93,7 +93,7 @@ pub fn view(a: ViewArgs) -> Result<()> {
     let (scenes, names) = load_scenes(&a)?;
     let mut lighting = a.lighting.config(scenes[0].scene.transfer.order, None)?;
     lighting.gpu.timing = a.gpu_timing;
-    lighting.specular = a.shading.prefilter()?;
+    lighting.specular = a.shading.prefilter(&scenes)?;
     probelight_lighting::check_filter(&lighting.filter, Pacing::RealTime, false).context("--filter")?;
     let source = crate::source::open(&a.probe, lighting.mapping, &lighting.frame, (256, 128), 240)?;
     let settings = LiveSettings {

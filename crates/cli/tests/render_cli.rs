@@ -193,3 +193,61 @@ fn argument_errors() {
         assert!(!o.status.success() && e.contains(want), "{args:?}: {e}");
     }
 }
+
+/// `--shading`: a sphere baked with a metallic material is drawn with it by
+/// default (`auto` = `materials`, different from `diffuse`); the same
+/// sphere with plain diffuse materials (what `bake` gives a PLY) is drawn
+/// diffuse by `auto`, bit for bit; a bad `--specular-size` is one line
+/// naming the flag, before any output.
+#[test]
+fn shading_materials_auto_and_diffuse() {
+    use probelight_transfer::{Material, PrtFile, SceneMaterials, Surface};
+    let d = tempfile::tempdir().unwrap();
+    let bake_with = |name: &str, m: Material| {
+        let mesh = sphere_mesh(3);
+        let n = mesh.positions.len();
+        let scene = Scene::build_with_materials(&[(mesh, Surface::uniform(n, m))], &SceneMaterials::default(), None).unwrap();
+        let opts = BakeOptions { kind: TransferKind::Unshadowed, order: 3, ..BakeOptions::default() };
+        let t = probelight_transfer::bake(&scene, None, &opts, &Progress::default()).unwrap();
+        let path = d.path().join(name);
+        PrtFile::new(&scene, t, "{}".into()).write(&path).unwrap();
+        path
+    };
+    let metal = bake_with("metal.prt", Material { metallic: 1.0, roughness: 0.3, ..Material::diffuse("m", [0.9, 0.6, 0.3]) });
+    let plain = bake_with("plain.prt", Material::diffuse("p", [0.9, 0.6, 0.3]));
+    // a sky with a bright patch, so that a metal and a diffuse sphere differ
+    let mut sky = HdrImage::new(64, 32);
+    for (k, p) in sky.pixels.iter_mut().enumerate() {
+        *p = if (k % 64) < 8 && k / 64 < 8 { [20.0, 18.0, 15.0] } else { [0.4, 0.5, 0.7] };
+    }
+    let probe = d.path().join("sky.exr");
+    probelight_probe::io::write_image(&probe, &sky).unwrap();
+    let render = |prt: &Path, shading: &str, name: &str| {
+        let out = d.path().join(name);
+        let o = bin()
+            .env("WGPU_BACKEND", "dx12") // no adapter: the CPU renderer, deterministic and quick
+            .arg("render")
+            .arg(prt)
+            .arg("--probe")
+            .arg(&probe)
+            .args(["--shading", shading, "--specular-size", "16", "--size", "24x18", "--supersample", "1", "-q", "-o"])
+            .arg(&out)
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        probelight_render::output::read_exr_rgba(&d.path().join(name.replace("%04d", "0000"))).unwrap().pixels
+    };
+    let (auto, materials, diffuse) =
+        (render(&metal, "auto", "a_%04d.exr"), render(&metal, "materials", "m_%04d.exr"), render(&metal, "diffuse", "d_%04d.exr"));
+    assert_eq!(auto, materials);
+    assert_ne!(materials, diffuse, "the metal is drawn as a metal");
+    assert_eq!(render(&plain, "auto", "pa_%04d.exr"), render(&plain, "diffuse", "pd_%04d.exr"), "plain diffuse: auto is diffuse");
+    assert_ne!(render(&plain, "materials", "pm_%04d.exr"), render(&plain, "diffuse", "pd2_%04d.exr"), "forced: the split sum");
+
+    let out = d.path().join("never.exr");
+    let o =
+        bin().arg("render").arg(&metal).arg("--probe").arg(&probe).args(["--specular-size", "12", "-q", "-o"]).arg(&out).output().unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success() && err.contains("--specular-size 12") && err.trim().lines().count() == 1, "{err}");
+    assert!(!out.exists() && !d.path().join("never_0000.exr").exists());
+}

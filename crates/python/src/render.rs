@@ -52,7 +52,10 @@ pub fn gpu_adapter(py: Python<'_>) -> Option<String> {
 /// surfaces lit by the probe's GGX prefilter (``specular_size`` faces, as
 /// ``probelight render --specular-size``; needs ``probe``); ``"diffuse"``
 /// the albedo and ``specular`` reflection only; ``None`` (default):
-/// ``"materials"`` when the transfer has materials and ``probe`` is given.
+/// ``"materials"`` when ``probe`` is given and the transfer has materials
+/// other than plain diffuse ones (metallic 0, roughness 1, no texture or
+/// emission: what ``bake`` gives a PLY mesh), as the CLI's ``--shading
+/// auto``.
 #[pyfunction]
 #[pyo3(signature = (transfer, lighting, *, camera=None, size=(640, 480), specular=0.0, backdrop="transparent", probe=None, mapping=None, ball=None, frame="default", supersample=2, device="auto", shading=None, specular_size=128))]
 #[allow(clippy::too_many_arguments)]
@@ -113,7 +116,7 @@ pub fn render<'py>(
         }
         Some("materials") if probe.is_none() => return Err(config("shading=\"materials\" needs the probe image (probe=...)")),
         Some("materials") => true,
-        None => surface.is_some() && probe.is_some(),
+        None => surface.is_some_and(|s| !s.is_plain_diffuse()) && probe.is_some(),
         Some(other) => return Err(config(format!("shading {other:?}: expected \"materials\" or \"diffuse\""))),
     };
     let prefilter = if glossy {

@@ -224,6 +224,24 @@ pub enum MaterialError {
 }
 
 impl Surface {
+    /// Whether every material is probelight's plain diffuse one in all but
+    /// its base colour factor ([`Material::diffuse`]: metallic 0, roughness
+    /// 1, no base-colour, metallic-roughness or emissive texture, no
+    /// emission): what `bake` gives a PLY mesh or a ground plane. Such a
+    /// surface looks as its per-vertex albedo already says, so the
+    /// renderers' `auto` shading draws it diffuse (normal maps, which no
+    /// renderer applies yet, do not count).
+    pub fn is_plain_diffuse(&self) -> bool {
+        self.materials.iter().all(|m| {
+            m.metallic == 0.0
+                && m.roughness == 1.0
+                && m.base_color_texture.is_none()
+                && m.metallic_roughness_texture.is_none()
+                && m.emissive_texture.is_none()
+                && m.emissive == [0.0; 3]
+        })
+    }
+
     /// One material for all `vertices` vertices, no UVs.
     pub fn uniform(vertices: usize, material: Material) -> Self {
         Surface { uvs: vec![[0.0; 2]; vertices], vertex_materials: vec![0; vertices], materials: vec![material], textures: Vec::new() }
