@@ -26,7 +26,7 @@ use probelight_lighting::Backend;
 use probelight_probe::mapping::MappingKind;
 use probelight_server::{Limits, ProbeImageConfig, Server, ServerConfig, ServerParts};
 use probelight_transfer::bake::TransferKind;
-use probelight_transfer::PrtScene;
+use probelight_transfer::PrtFile;
 
 use crate::args::{named, LightingArgs, ProbeArgs};
 use crate::convention_args::ConventionArgs;
@@ -112,9 +112,9 @@ fn seconds(v: f64, flag: &str) -> Result<Duration> {
     Ok(Duration::from_secs_f64(v))
 }
 
-fn load_scene(a: &ServeArgs) -> Result<PrtScene> {
+fn load_scene(a: &ServeArgs) -> Result<PrtFile> {
     if let Some(p) = &a.scene {
-        return PrtScene::read(p).with_context(|| format!("reading scene {}", p.display()));
+        return PrtFile::read(p).with_context(|| format!("reading scene {}", p.display()));
     }
     let demo = if a.preview { DemoScene::preview() } else { DemoScene::default() };
     let dir = match a.cache_dir.clone().or_else(cache_dir) {
@@ -127,7 +127,7 @@ fn load_scene(a: &ServeArgs) -> Result<PrtScene> {
         .load_or_bake(kind, &dir, &mut |k| eprintln!("baking the demo scene: {} transfer, {verts} vertices …", k.name()))
         .with_context(|| format!("baking the {} demo scene into {}", kind.name(), dir.display()))?;
     eprintln!("scene: the demo scene, {} transfer ({})", kind.name(), c.path.display());
-    Ok(c.scene)
+    Ok(PrtFile { scene: c.scene, surface: None })
 }
 
 /// Waits for SIGINT or SIGTERM.
@@ -188,7 +188,7 @@ pub fn serve(a: ServeArgs) -> Result<()> {
     };
     // the token and the limits before the scene (which may take a bake to load)
     config.check()?;
-    let scene = load_scene(&a)?;
+    let PrtFile { scene, surface } = load_scene(&a)?;
     let synth = a.probe.synthetic();
     config.lighting = a.lighting.config(scene.transfer.order, synth.then_some(MappingKind::Equirect))?;
     config.lighting.lights.count = a.lights;
@@ -204,7 +204,7 @@ pub fn serve(a: ServeArgs) -> Result<()> {
     let runtime =
         tokio::runtime::Builder::new_multi_thread().enable_all().thread_name("probelight-serve").build().context("starting the runtime")?;
     runtime.block_on(async move {
-        let server = Server::bind(config, ServerParts { scene, source, gpu }).await?;
+        let server = Server::bind(config, ServerParts { scene, surface, source, gpu }).await?;
         let addr = server.local_addr()?;
         let d = server.description();
         eprintln!(

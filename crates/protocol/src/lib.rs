@@ -383,6 +383,10 @@ pub struct Description {
     /// message after each frame message (module docs).
     #[serde(default, skip_serializing_if = "is_zero")]
     pub lights: usize,
+    /// The number of glTF materials of `/scene-materials.glb` (absent: 0,
+    /// a scene without materials; PROTOCOL.md, "Endpoints").
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub materials: usize,
 }
 
 fn is_zero(n: &usize) -> bool {
@@ -642,8 +646,11 @@ mod tests {
             transfer: TransferInfo { order: 3, channels: 1, kind: "shadowed".into(), vertices: 3 },
             probe: ProbeInfo { width: 4, height: 2, format: "rgbe".into(), refresh_hz: 1.0 },
             lights: 0,
+            materials: 0,
         };
         assert!(!hello_json(&d).contains("lights"));
+        assert!(!hello_json(&d).contains("materials"));
+        assert!(hello_json(&Description { materials: 2, ..d.clone() }).contains("\"materials\":2"));
         let with = Description { lights: 2, ..d };
         assert!(hello_json(&with).contains("\"lights\":2"));
         let back: Description = serde_json::from_str(&hello_json(&with)).unwrap();

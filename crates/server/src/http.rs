@@ -5,6 +5,7 @@
 //! | `/`, `/<file>` | the embedded web client ([`crate::web`]) |
 //! | `/ws` | WebSocket upgrade → [`crate::client::run`] |
 //! | `/scene.glb` | `probelight_transfer::export::gltf_bytes` of the scene (built once) |
+//! | `/scene-materials.glb` | `probelight_transfer::export::gltf_file_bytes`: the same with the scene's glTF materials (built once) |
 //! | `/scene.json` | the [`Description`](crate::protocol::Description) |
 //! | `/probe` | the latest `/probe` image (RGBE), `ETag` = its frame index |
 //! | `/health` | `200 ok` while the pipeline runs (no token) |
@@ -45,6 +46,7 @@ pub fn router(state: Arc<AppState>) -> Router {
     let guarded = Router::new()
         .route("/ws", get(ws))
         .route("/scene.glb", get(scene_glb))
+        .route("/scene-materials.glb", get(scene_materials_glb))
         .route("/scene.json", get(scene_json))
         .route("/probe", get(probe))
         .route("/metrics", get(metrics))
@@ -108,6 +110,10 @@ async fn health(State(state): State<Arc<AppState>>) -> Response {
 
 async fn scene_glb(State(state): State<Arc<AppState>>) -> Response {
     ([(header::CONTENT_TYPE, "model/gltf-binary"), (header::CACHE_CONTROL, "no-cache")], state.glb.clone()).into_response()
+}
+
+async fn scene_materials_glb(State(state): State<Arc<AppState>>) -> Response {
+    ([(header::CONTENT_TYPE, "model/gltf-binary"), (header::CACHE_CONTROL, "no-cache")], state.materials_glb.clone()).into_response()
 }
 
 async fn scene_json(State(state): State<Arc<AppState>>) -> Response {

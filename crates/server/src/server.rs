@@ -38,8 +38,8 @@ use hyper_util::service::TowerToHyperService;
 use probelight_gpu::GpuContext;
 use probelight_probe::source::FrameSource;
 use probelight_sh::convention::{Convention, Kind};
-use probelight_transfer::export::{gltf_bytes, GltfContainer};
-use probelight_transfer::PrtScene;
+use probelight_transfer::export::{gltf_bytes, gltf_file_bytes, GltfContainer};
+use probelight_transfer::{PrtScene, Surface};
 use tokio::sync::{watch, Semaphore};
 
 use crate::auth::HostNames;
@@ -57,6 +57,9 @@ use crate::ServerError;
 pub struct ServerParts {
     /// The baked scene (`/scene.glb`, bounds and transfer in the description).
     pub scene: PrtScene,
+    /// The scene's materials (`/scene-materials.glb`; `None`: a scene
+    /// without, served as `/scene.glb`).
+    pub surface: Option<Surface>,
     /// The probe frames (moved to the publisher thread).
     pub source: FrameSource,
     /// An open GPU context for the projection (`None`: CPU).
@@ -103,6 +106,8 @@ pub struct AppState {
     pub description_json: Bytes,
     /// `/scene.glb` bytes.
     pub glb: Bytes,
+    /// `/scene-materials.glb` bytes (`gltf_file_bytes`: with the materials).
+    pub materials_glb: Bytes,
     /// The latest frame.
     pub frames: watch::Receiver<Option<Arc<PublishedFrame>>>,
     /// The latest probe image.
@@ -161,7 +166,7 @@ impl Server {
             probe: config.probe,
             looping: config.looping,
         };
-        let ServerParts { scene, source, gpu } = parts;
+        let ServerParts { scene, surface, source, gpu } = parts;
         let publisher = Publisher::start(pconfig, source, gpu, metrics.clone())?;
         let info = publisher.info().clone();
         let t = &scene.transfer;
@@ -178,9 +183,15 @@ impl Server {
             transfer: TransferInfo { order: t.order, channels: t.channels, kind: t.kind.name().into(), vertices: scene.num_vertices() },
             probe: ProbeInfo { width: pw, height: ph, format: "rgbe".into(), refresh_hz: config.probe.refresh_hz },
             lights: config.lighting.lights.max_lights(),
+            materials: surface.as_ref().map_or(0, |s| s.materials.len()),
         };
         let description_json = Bytes::from(serde_json::to_vec_pretty(&description).expect("a description serialises"));
         let glb = Bytes::from(gltf_bytes(&scene, GltfContainer::Glb));
+        // with the materials (the same bytes for a scene without): a primitive
+        // may lack COLOR_0 there, which a client of before requires of /scene.glb
+        let file = probelight_transfer::PrtFile { scene, surface };
+        let materials_glb = Bytes::from(gltf_file_bytes(&file, GltfContainer::Glb));
+        let scene = file.scene;
         let listener = tokio::net::TcpListener::bind(config.addr).await.map_err(|e| ServerError::Bind { addr: config.addr, source: e })?;
         let bound = listener.local_addr().map_err(ServerError::LocalAddr)?;
         let (shutdown, shutdown_rx) = watch::channel(false);
@@ -196,6 +207,7 @@ impl Server {
             description,
             description_json,
             glb,
+            materials_glb,
             frames: feeds.frames,
             probe: feeds.probe,
             pipeline: feeds.state,

@@ -87,6 +87,7 @@ pub fn sample_description() -> Description {
         transfer: TransferInfo { order: 4, channels: 3, kind: "interreflected".into(), vertices: 1234 },
         probe: ProbeInfo { width: 256, height: 128, format: "rgbe".into(), refresh_hz: 5.0 },
         lights: 0,
+        materials: 0,
     }
 }
 

@@ -73,7 +73,7 @@ pub async fn bind(fps: f64, edit: impl FnOnce(&mut ServerConfig)) -> Server {
     config.lighting.backend = probelight_lighting::Backend::Cpu;
     config.lighting.order = 4;
     edit(&mut config);
-    let parts = ServerParts { scene: scene(), source: source(fps), gpu: None };
+    let parts = ServerParts { scene: scene(), surface: None, source: source(fps), gpu: None };
     Server::bind(config, parts).await.unwrap()
 }
 
