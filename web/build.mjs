@@ -2,6 +2,8 @@
 //   dist/index.html, dist/client.css  copied from src/
 //   dist/client.js                    src/main.ts and three.js, one minified IIFE
 //   dist/webxr.js                     src/webxr.ts as a minified ES module (for AR pages)
+//   dist/lighting.js                  src/probelightLighting.ts as a minified ES module importing
+//                                     "three" (the page's own copy: an import map or a bundler)
 // Deterministic: the same sources and lockfile give the same bytes (no
 // timestamps, no absolute paths, no source maps).
 //
@@ -29,5 +31,6 @@ if (args.includes("--tests")) {
   await mkdir(out, { recursive: true });
   await build({ ...common, entryPoints: ["src/main.ts"], outfile: join(out, "client.js"), format: "iife", platform: "browser" });
   await build({ ...common, entryPoints: ["src/webxr.ts"], outfile: join(out, "webxr.js"), format: "esm", platform: "browser" });
+  await build({ ...common, entryPoints: ["src/probelightLighting.ts"], outfile: join(out, "lighting.js"), format: "esm", platform: "browser", external: ["three"] });
   for (const f of ["index.html", "client.css"]) await copyFile(join(here, "src", f), join(out, f));
 }

@@ -66,15 +66,57 @@ export function probeTexture(width: number, height: number, rgba: Float32Array):
   return t;
 }
 
-/** Polls `/probe` (conditional on its `ETag`) and hands each new image to `onTexture`. */
+/** A decoded probe image and the frame it shows. */
+export interface ProbeImage {
+  width: number;
+  height: number;
+  /** Linear RGBA floats, probelight's lat-long (row 0 = +Y, centre column −Z). */
+  rgba: Float32Array;
+  /** The frame index of the image (its `ETag`), or null where the server sent none. */
+  frameIndex: number | null;
+}
+
+/** The default traffic budget of a `ProbePoller`, bytes per second. */
+export const DEFAULT_PROBE_BYTES_PER_SECOND = 150_000;
+
+/**
+ * The delay before the next poll, ms: the refresh period `1000 / hz`
+ * (`hz` clamped to [0.1, 30]), stretched after a fetch of `bytes` so that
+ * the images average at most `budget` bytes per second
+ * (`1000 · bytes / budget`; a `304` costs no budget).
+ */
+export function pollDelayMs(hz: number, bytes: number, budget: number): number {
+  const period = 1000 / Math.max(0.1, Math.min(hz > 0 ? hz : 1, 30));
+  return budget > 0 && bytes > 0 ? Math.max(period, (1000 * bytes) / budget) : period;
+}
+
+/** The frame index of an `ETag` header (`"123"`), or null. */
+export function etagFrame(etag: string | null): number | null {
+  const m = etag === null ? null : /^(?:W\/)?"?(\d{1,16})"?$/.exec(etag.trim());
+  return m === null ? null : Number(m[1]);
+}
+
+/**
+ * Polls `/probe` (conditional on its `ETag`) and hands each new image to
+ * `onTexture` (the texture, and the decoded floats for a CPU use such as
+ * the SH projection of `ProbelightLighting`), at the server's refresh rate
+ * or slower where the image's size would exceed `maxBytesPerSecond`
+ * (`pollDelayMs`).
+ */
 export class ProbePoller {
   private etag: string | null = null;
   private timer: ReturnType<typeof setTimeout> | null = null;
   private texture: THREE.DataTexture | null = null;
+  /** Bytes of image bodies received so far (headers and `304`s not counted). */
+  bytes = 0;
+  /** Images received so far. */
+  images = 0;
+  /** Traffic budget, bytes per second (0: none, poll at the refresh rate). */
+  maxBytesPerSecond = DEFAULT_PROBE_BYTES_PER_SECOND;
 
   constructor(
     private readonly url: string,
-    private readonly onTexture: (t: THREE.DataTexture) => void,
+    private readonly onTexture: (t: THREE.DataTexture, image: ProbeImage) => void,
     private readonly onError: (e: Error) => void = () => undefined,
   ) {}
 
@@ -82,10 +124,9 @@ export class ProbePoller {
   start(hz: number): void {
     this.stop();
     this.etag = null;
-    const period = 1000 / Math.max(0.1, Math.min(hz > 0 ? hz : 1, 30));
     const tick = async () => {
-      await this.poll();
-      this.timer = setTimeout(tick, period);
+      const got = await this.poll();
+      this.timer = setTimeout(tick, pollDelayMs(hz, got, this.maxBytesPerSecond));
     };
     void tick();
   }
@@ -95,23 +136,26 @@ export class ProbePoller {
     this.timer = null;
   }
 
-  /** One conditional fetch; true when a new image was loaded. */
-  async poll(): Promise<boolean> {
+  /** One conditional fetch; the bytes of the new image (0 when none was loaded). */
+  async poll(): Promise<number> {
     try {
       const headers: Record<string, string> = this.etag !== null ? { "If-None-Match": this.etag } : {};
       const r = await fetch(this.url, { headers, cache: "no-store" });
-      if (r.status === 304) return false;
+      if (r.status === 304) return 0;
       if (!r.ok) throw new Error(`GET /probe: HTTP ${r.status}`);
-      const img = decodeProbe(await r.arrayBuffer());
+      const body = await r.arrayBuffer();
+      const img = decodeProbe(body);
       this.etag = r.headers.get("ETag");
+      this.bytes += body.byteLength;
+      this.images += 1;
       const old = this.texture;
       this.texture = probeTexture(img.width, img.height, img.rgba);
-      this.onTexture(this.texture);
+      this.onTexture(this.texture, { ...img, frameIndex: etagFrame(this.etag) });
       old?.dispose();
-      return true;
+      return body.byteLength;
     } catch (e) {
       this.onError(e as Error);
-      return false;
+      return 0;
     }
   }
 }

@@ -164,6 +164,8 @@ export interface Description {
   probe?: ProbeInfo;
   /** The most lights per frame the server extracts (0, or absent in the JSON: none). */
   lights: number;
+  /** glTF materials of `/scene-materials.glb` (0, or absent in the JSON: none; load `/scene.glb`). */
+  materials: number;
 }
 
 function field(o: Record<string, unknown>, key: string, what: string): unknown {
@@ -232,6 +234,7 @@ export function parseDescription(json: unknown, what = "description"): Descripti
     mapping: typeof o.mapping === "string" ? o.mapping : "",
     bounds: { min: vec3(bounds.min, `${what} bounds.min`), max: vec3(bounds.max, `${what} bounds.max`) },
     lights: o.lights === undefined ? 0 : nonNegativeInt(o.lights, `${what} lights`),
+    materials: o.materials === undefined ? 0 : nonNegativeInt(o.materials, `${what} materials`),
   };
   if (o.transfer !== undefined) {
     const t = object(o.transfer, `${what} transfer`);
