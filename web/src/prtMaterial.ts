@@ -15,6 +15,27 @@
 //
 //   C = shade + k_s · probe(reflect(−v, normalize(n)))
 //
+// With glTF materials (`glossy` in the config: the scene of
+// `/scene-materials.glb` drawn with the PRT shader), the k_s reflection is
+// replaced by the glossy term of the native renderer (crates/render/src/glossy.rs,
+// the split sum of Karis, "Real Shading in Unreal Engine 4", 2013, with
+// Fdez-Agüera's 2019 multiple-scattering compensation), per fragment with
+// E = Σ_j L_j T_j / π the interpolated PRT irradiance over π (no albedo) and
+// baseColor = albedo (COLOR_0, or the base colour factor where the primitive
+// has none) × baseColorTexture(uv):
+//
+//   F0 = mix(0.04, baseColor, metallic),  (A, B) = DFG(n·v, roughness)
+//   FssEss = F0·A + B,  Ems = 1 − (A + B),  Favg = F0 + (1 − F0)/21
+//   FmsEms = FssEss·Favg·Ems / (1 − Ems·Favg)
+//   kD = baseColor·(1 − metallic)·(1 − FssEss − FmsEms)
+//   C = FssEss·P + (FmsEms + kD)·E + emissive
+//
+// P = prefiltered(reflect(−v, n), roughness) is ProbelightLighting's
+// environment cube (three's PMREM layout: mip = K·r(2 − r)) standing in for
+// the native GGX chain, and (A, B) Karis's analytic fit of the DFG table
+// ("Physically Based Shading on Mobile", 2014) standing in for its table
+// (within a few per cent of it).
+//
 // Display transform (crates/render/src/tonemap.rs, what the viewer and the
 // headless demo write): sRGB_OETF(ACES_Narkowicz(2^EV · C)).
 //
@@ -95,6 +116,44 @@ export interface PrtMaterialConfig {
   specular: number;
   /** Exposure, stops. */
   exposure: number;
+  /** The glossy term of the scene's glTF material (module header) instead of the k_s reflection. */
+  glossy?: GlossyConfig;
+}
+
+/** A glTF metallic-roughness material and the environment of the glossy term. */
+export interface GlossyConfig {
+  /** Linear base colour factor (used as the albedo where the mesh has no vertex colours). */
+  baseColor: [number, number, number];
+  metallic: number;
+  /** Perceptual roughness. */
+  roughness: number;
+  emissive: [number, number, number];
+  /** The base colour texture (sRGB), if any. */
+  baseColorMap: THREE.Texture | null;
+  /** Whether the mesh has vertex colours (COLOR_0 = albedo, the factor folded in). */
+  vertexAlbedo: boolean;
+  /** The prefiltered environment (`EnvironmentPrefilter.texture`) and its last mip level. */
+  environment: THREE.Texture;
+  maxLod: number;
+}
+
+/** The glossy fields of a three.js MeshStandardMaterial (as GLTFLoader makes them). */
+export function glossyFromStandard(
+  m: THREE.MeshStandardMaterial,
+  vertexAlbedo: boolean,
+  environment: THREE.Texture,
+  maxLod: number,
+): GlossyConfig {
+  return {
+    baseColor: [m.color.r, m.color.g, m.color.b],
+    metallic: m.metalness,
+    roughness: m.roughness,
+    emissive: [m.emissive.r * m.emissiveIntensity, m.emissive.g * m.emissiveIntensity, m.emissive.b * m.emissiveIntensity],
+    baseColorMap: m.map,
+    vertexAlbedo,
+    environment,
+    maxLod,
+  };
 }
 
 function vertexShader(order: number, channels: number): string {
@@ -113,6 +172,12 @@ uniform vec3 uLight[PL_N];
 varying vec3 vShade;
 varying vec3 vWorld;
 varying vec3 vNormal;
+#ifdef PL_GLOSSY
+uniform vec3 uBaseColor;
+varying vec3 vIrradiance;
+varying vec3 vAlbedo;
+varying vec2 vUv;
+#endif
 
 void main() {
   float t[${4 * attrs}];
@@ -125,7 +190,18 @@ void main() {
     e += uLight[j] * t[j];
 #endif
   }
+#ifdef PL_GLOSSY
+  vIrradiance = (1.0 / PL_PI) * e;
+#ifdef USE_COLOR
+  vAlbedo = color;
+#else
+  vAlbedo = uBaseColor;
+#endif
+  vUv = uv;
+  vShade = vec3(0.0);
+#else
   vShade = color * (1.0 / PL_PI) * e;
+#endif
   vec4 world = modelMatrix * vec4(position, 1.0);
   vWorld = world.xyz;
   vNormal = mat3(modelMatrix) * normal;
@@ -139,14 +215,55 @@ uniform float uSpecular;
 varying vec3 vShade;
 varying vec3 vWorld;
 varying vec3 vNormal;
+#ifdef PL_GLOSSY
+uniform samplerCube uEnvironment;
+uniform float uMaxLod;
+uniform float uMetallic;
+uniform float uRoughness;
+uniform vec3 uEmissive;
+#ifdef PL_BASE_MAP
+uniform sampler2D uBaseMap;
+#endif
+varying vec3 vIrradiance;
+varying vec3 vAlbedo;
+varying vec2 vUv;
+
+// Karis, "Physically Based Shading on Mobile" (2014): the split sum's (A, B)
+vec2 dfgApprox(float nv, float r) {
+  const vec4 c0 = vec4(-1.0, -0.0275, -0.572, 0.022);
+  const vec4 c1 = vec4(1.0, 0.0425, 1.04, -0.04);
+  vec4 k = r * c0 + c1;
+  float a004 = min(k.x * k.x, exp2(-9.28 * nv)) * k.x + k.y;
+  return vec2(-1.04, 1.04) * a004 + k.zw;
+}
+#endif
 
 void main() {
   vec3 n = normalize(vNormal);
   vec3 v = normalize(cameraPosition - vWorld);
+#ifdef PL_GLOSSY
+  // crates/render/src/glossy.rs (module header)
+  vec3 base = vAlbedo;
+#ifdef PL_BASE_MAP
+  base *= texture2D(uBaseMap, vUv).rgb;
+#endif
+  float r = clamp(uRoughness, 0.0, 1.0);
+  float mu = max(dot(n, v), 1e-4);
+  vec2 ab = dfgApprox(mu, r);
+  vec3 f0 = mix(vec3(0.04), base, uMetallic);
+  vec3 fssEss = f0 * ab.x + ab.y;
+  float ems = 1.0 - (ab.x + ab.y);
+  vec3 favg = f0 + (1.0 - f0) / 21.0;
+  vec3 fmsEms = fssEss * favg * ems / (1.0 - ems * favg);
+  vec3 kd = base * (1.0 - uMetallic) * (1.0 - fssEss - fmsEms);
+  vec3 p = textureLod(uEnvironment, reflect(-v, n), uMaxLod * r * (2.0 - r)).rgb;
+  vec3 c = fssEss * p + (fmsEms + kd) * vIrradiance + uEmissive;
+#else
   vec3 c = vShade;
   if (uSpecular != 0.0) {
     c += uSpecular * probeRadiance(reflect(-v, n));
   }
+#endif
   gl_FragColor = vec4(displayTransform(c), 1.0);
 }
 `;
@@ -170,16 +287,33 @@ export function createPrtMaterial(config: PrtMaterialConfig): THREE.ShaderMateri
       `order ${order} ${channels}-channel transfer needs ${attrs} vertex attributes, WebGL allows ${MAX_TRANSFER_ATTRIBUTES} besides position, normal and colour: bake at a lower order`,
     );
   }
+  const g = config.glossy;
+  const uniforms: Record<string, THREE.IUniform> = {
+    uLight: { value: Array.from({ length: order * order }, () => new THREE.Vector3()) },
+    uProbe: { value: config.probe ?? blackTexture() },
+    uSpecular: { value: config.specular },
+    uExposure: { value: config.exposure },
+  };
+  const defines: Record<string, string> = {};
+  if (g !== undefined) {
+    defines.PL_GLOSSY = "1";
+    if (g.baseColorMap !== null) defines.PL_BASE_MAP = "1";
+    Object.assign(uniforms, {
+      uBaseColor: { value: new THREE.Vector3(...g.baseColor) },
+      uMetallic: { value: g.metallic },
+      uRoughness: { value: g.roughness },
+      uEmissive: { value: new THREE.Vector3(...g.emissive) },
+      uBaseMap: { value: g.baseColorMap },
+      uEnvironment: { value: g.environment },
+      uMaxLod: { value: g.maxLod },
+    });
+  }
   return new THREE.ShaderMaterial({
-    uniforms: {
-      uLight: { value: Array.from({ length: order * order }, () => new THREE.Vector3()) },
-      uProbe: { value: config.probe ?? blackTexture() },
-      uSpecular: { value: config.specular },
-      uExposure: { value: config.exposure },
-    },
+    uniforms,
+    defines,
     vertexShader: PI_GLSL + vertexShader(order, channels),
     fragmentShader: PROBE_GLSL + FRAGMENT,
-    vertexColors: true,
+    vertexColors: g === undefined || g.vertexAlbedo,
     toneMapped: false,
   });
 }

@@ -48,20 +48,28 @@ export function checkPrt(asset: unknown, meshes: THREE.Mesh[], attributes = true
   if (prt.sh !== undefined && (prt.sh.convention !== "probelight" || prt.sh.kind !== "radiance")) {
     throw new Error(`/scene.glb's transfer is dotted with ${prt.sh.convention} ${prt.sh.kind} SH; this client streams probelight radiance`);
   }
-  const attrs = transferAttributeCount(prt.order, prt.channels);
-  // the glTF materials' file: the PRT shader does not draw it, a plain primitive has no COLOR_0
+  // the glTF materials' file: checked by checkTransfer where the PRT shader draws it
+  // (a plain primitive has no COLOR_0: its albedo is the base colour factor)
   if (!attributes) return prt;
+  checkTransfer(prt, meshes);
   for (const m of meshes) {
-    for (let k = 0; k < attrs; k++) {
-      if (m.geometry.getAttribute(`_prt_${k}`) === undefined) {
-        throw new Error(`/scene.glb mesh "${m.name}" lacks the transfer attribute _PRT_${k}`);
-      }
-    }
     if (m.geometry.getAttribute("color") === undefined) {
       throw new Error(`/scene.glb mesh "${m.name}" lacks COLOR_0 (the albedo)`);
     }
   }
   return prt;
+}
+
+/** Checks that every mesh carries the `_prt_k` attributes of the transfer `prt`. */
+export function checkTransfer(prt: PrtExtras, meshes: THREE.Mesh[]): void {
+  const attrs = transferAttributeCount(prt.order, prt.channels);
+  for (const m of meshes) {
+    for (let k = 0; k < attrs; k++) {
+      if (m.geometry.getAttribute(`_prt_${k}`) === undefined) {
+        throw new Error(`the scene's mesh "${m.name}" lacks the transfer attribute _PRT_${k}`);
+      }
+    }
+  }
 }
 
 /**
