@@ -9,7 +9,8 @@
 // `env=0` (materials: the LightProbe alone, no environment updates),
 // `dpr=R` (a fixed pixel ratio instead of the capped, adapted one: view.ts),
 // `probeBudget=BYTES_PER_S` (the probe images' traffic budget, default
-// 150000; 0: none).
+// 150000; 0: none), `envSize=N`, `envSamples=K` (the environment cube's face
+// and GGX samples, default 64 and 16: probelightLighting.ts).
 //
 // Scenes with materials (the description's `materials` > 0) are drawn with
 // three's MeshStandardMaterial from `/scene-materials.glb`, tone mapped with
@@ -21,7 +22,7 @@ import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
 
 import { Connection, resourceUrl, socketUrl, type ConnectionState } from "./connection";
 import { Panel, RateMeter, latencyMs } from "./panel";
-import { ProbePoller } from "./probeImage";
+import { ProbePoller, type ProbeImage } from "./probeImage";
 import { ProbelightLighting } from "./probelightLighting";
 import type { FrameMessage } from "./protocol";
 import { createBackdrop, createPrtMaterial, glossyFromStandard, setLighting, setProbe } from "./prtMaterial";
@@ -108,12 +109,14 @@ function start(): void {
   // for the tests: whether probe images update the environment, and the frame of the last that did
   let environmentUpdates = true;
   let environmentFrame: number | null = null;
+  let lastImage: ProbeImage | null = null;
   const poller = new ProbePoller(
     resourceUrl(page, "/probe"),
     (t, img) => {
       probe = t;
       setProbe(backdrop.material as THREE.ShaderMaterial, t);
       prtMaterials.forEach((m) => setProbe(m, t));
+      lastImage = img;
       if (environmentUpdates && lighting !== null) {
         lighting.setProbe(t, img, poller.bytes - probeBytes);
         environmentFrame = img.frameIndex;
@@ -142,7 +145,13 @@ function start(): void {
       if (s.materials) {
         // the glTF's materials lit by the stream (probelightLighting.ts): three's
         // MeshStandardMaterials, or with material=prt the PRT shader's glossy term
-        lighting = new ProbelightLighting({ renderer, scene: scene3, environment: useEnvironment || forcePrt });
+        lighting = new ProbelightLighting({
+          renderer,
+          scene: scene3,
+          environment: useEnvironment || forcePrt,
+          size: numberParam(page, "envSize", 64),
+          samples: numberParam(page, "envSamples", 16),
+        });
         if (shown !== null) lighting.setCoefficients(shown.coefficients);
         const env = lighting.prefilter;
         if (forcePrt && env !== null) {
@@ -288,10 +297,37 @@ function start(): void {
     probeBytes: poller.bytes,
     probeImages: poller.images,
     frameBytes,
+    /** three's counts of GPU textures, geometries and programs (an update must add none). */
+    gpu: [renderer.info.memory.textures, renderer.info.memory.geometries, renderer.info.programs?.length ?? 0],
   });
 
   const setEnvironmentUpdates = (on: boolean) => (environmentUpdates = on);
-  (window as unknown as { probelight: unknown }).probelight = { measure, capture, view, setEnvironmentUpdates, connection: conn };
+  /**
+   * The cost of an environment update against a frame, ms, each finished on
+   * the GPU (a 1-pixel read after it): `k` updates from the last probe image,
+   * then `k` renders. Null before the environment's first image.
+   */
+  const updateCost = (k = 3) => {
+    if (lighting === null || probe === null || lastImage === null) return null;
+    const gl = renderer.getContext();
+    const px = new Uint8Array(4);
+    const finish = () => gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
+    render();
+    finish();
+    let t = performance.now();
+    for (let i = 0; i < k; i++) {
+      lighting.setProbe(probe, lastImage);
+      finish();
+    }
+    const updateMs = (performance.now() - t) / k;
+    t = performance.now();
+    for (let i = 0; i < k; i++) {
+      render();
+      finish();
+    }
+    return { updateMs, frameMs: (performance.now() - t) / k };
+  };
+  (window as unknown as { probelight: unknown }).probelight = { measure, capture, view, setEnvironmentUpdates, updateCost, connection: conn };
 
   window.addEventListener("resize", () => {
     camera.aspect = window.innerWidth / window.innerHeight;

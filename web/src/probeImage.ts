@@ -51,9 +51,13 @@ export function decodeProbe(buffer: ArrayBuffer): { width: number; height: numbe
  * significant bits, clamped at 65504), bilinear, repeating in longitude (s)
  * and clamped at the poles (t), row 0 (the top, +Y) at t = 0 (no flip).
  */
-export function probeTexture(width: number, height: number, rgba: Float32Array): THREE.DataTexture {
-  const half = new Uint16Array(rgba.length);
+function fillHalf(half: Uint16Array, rgba: Float32Array): Uint16Array {
   for (let k = 0; k < rgba.length; k++) half[k] = THREE.DataUtils.toHalfFloat(Math.min(rgba[k], 65504));
+  return half;
+}
+
+export function probeTexture(width: number, height: number, rgba: Float32Array): THREE.DataTexture {
+  const half = fillHalf(new Uint16Array(rgba.length), rgba);
   const t = new THREE.DataTexture(half, width, height, THREE.RGBAFormat, THREE.HalfFloatType);
   t.colorSpace = THREE.LinearSRGBColorSpace;
   t.minFilter = THREE.LinearFilter;
@@ -149,9 +153,15 @@ export class ProbePoller {
       this.bytes += body.byteLength;
       this.images += 1;
       const old = this.texture;
-      this.texture = probeTexture(img.width, img.height, img.rgba);
-      this.onTexture(this.texture, { ...img, frameIndex: etagFrame(this.etag) });
-      old?.dispose();
+      if (old !== null && old.image.width === img.width && old.image.height === img.height) {
+        // the same size: new texels into the same texture (one GPU texture for the whole run)
+        fillHalf(old.image.data as Uint16Array, img.rgba);
+        old.needsUpdate = true;
+      } else {
+        this.texture = probeTexture(img.width, img.height, img.rgba);
+        old?.dispose();
+      }
+      this.onTexture(this.texture!, { ...img, frameIndex: etagFrame(this.etag) });
       return body.byteLength;
     } catch (e) {
       this.onError(e as Error);

@@ -14,7 +14,7 @@
 // The prefilter (`EnvironmentPrefilter`) is ours, not three's
 // `PMREMGenerator`, whose faces are at least 256² with 256 GGX samples per
 // texel of the sharp levels (10⁸ texture reads per update): a 64² cube with
-// 32 samples reads ~2·10⁵. Level 0 (roughness 0) is the probe itself;
+// 16 samples reads ~1.5·10⁵. Level 0 (roughness 0) is the probe itself;
 // levels 0 < k < K integrate the GGX lobe of their roughness `r` (α = r²)
 // with V = N = R by importance sampling (Karis, "Real Shading in Unreal
 // Engine 4", SIGGRAPH 2013, `PrefilterEnvMap`: H from
@@ -22,17 +22,20 @@
 // each sample read from the mip of the source cube whose texel matches the
 // sample's solid angle (Colbert & Křivánek, "GPU-Based Importance Sampling",
 // GPU Gems 3, ch. 20: `lod = ½ log₂(Ω_s/Ω_p) + 1`, `Ω_s = 1/(N·pdf)`,
-// `pdf = D(H)/4` at V = N, `Ω_p = 4π/(6 S²)`).
+// `pdf = D(H)/4` at V = N, `Ω_p = 4π/(6 S²)`, clamped to [0, log₂ S]).
 //
 // The last level K (roughness 1, which three's materials also read as the
 // diffuse irradiance: `getIBLIrradiance = π · env(n, K)`) holds E_env(n)/π,
 // the order-3 SH irradiance of the probe image itself (projected here on
 // the CPU, `projectLatLong`), so that the diffuse light of the environment
-// is exactly that SH; the `LightProbe` then carries the difference between
-// the streamed frame's SH and the image's, `L_now − L_env`, and the two sum
-// to the streamed irradiance E_now (30 fps) while the reflections follow
-// the image (its refresh rate). Without the environment the LightProbe
-// carries L_now.
+// is that SH; the `LightProbe` then carries the difference between the
+// streamed frame's SH and the image's, `L_now − L_env`, so the diffuse light
+// is counted once and sums to the streamed irradiance E_now (30 fps) while
+// the reflections follow the image (its refresh rate). (three weights the
+// two parts a little differently: its multiple-scattering compensation
+// scales the environment's diffuse by 1 − F_ss − F_ms, the LightProbe's not;
+// the difference is that factor times E_now − E_env.) Without the
+// environment the LightProbe carries L_now.
 //
 // Coordinates: the coefficients are probelight (= three.js, PROTOCOL.md)
 // radiance SH in world axes; the image is probelight's lat-long (row 0 =
@@ -49,7 +52,7 @@ import type { Description, FrameMessage } from "./protocol";
 export interface EnvironmentPrefilterConfig {
   /** Face size of the cube, a power of two in [16, 512] (default 64). */
   size?: number;
-  /** GGX samples per texel of the rough levels (default 32). */
+  /** GGX samples per texel of the rough levels (default 16). */
   samples?: number;
 }
 
@@ -116,7 +119,9 @@ export function sampleLod(r: number, noh: number, samples: number, size: number)
   const d = a2 / (Math.PI * q * q);
   const omegaS = 4 / (samples * d);
   const omegaP = (4 * Math.PI) / (6 * size * size);
-  return Math.max(0, 0.5 * Math.log2(omegaS / omegaP) + 1);
+  const lod = 0.5 * Math.log2(omegaS / omegaP) + 1;
+  // the source's 1×1 level at most (a zero-width lobe, r = 0, is read at level 0 by the shader)
+  return Number.isFinite(lod) ? Math.min(Math.log2(size), Math.max(0, lod)) : 0;
 }
 
 const CUBE_VERTEX = /* glsl */ `
@@ -130,7 +135,12 @@ void main() {
 
 const PI_GLSL = "#define PL_PI 3.14159265358979\n";
 
-/** Source cube from the probelight lat-long: four sub-pixel reads per texel (as three's equirect-to-cube). */
+/**
+ * Source cube from the probelight lat-long, one bilinear read per texel: the
+ * server's image is already area-averaged (probe_image.rs) at about the
+ * cube's texel size (256×128: 1.4° a pixel; a 64² face: 1.4° a texel at its
+ * centre).
+ */
 const FROM_LATLONG = PI_GLSL + /* glsl */ `
 uniform sampler2D uProbe;
 varying vec3 vDir;
@@ -141,11 +151,7 @@ vec3 latLong(vec3 d) {
   return textureLod(uProbe, vec2(u, v), 0.0).rgb;
 }
 void main() {
-  vec3 d = normalize(vDir);
-  vec3 dx = dFdx(d) * 0.25;
-  vec3 dy = dFdy(d) * 0.25;
-  vec3 c = latLong(d - dx - dy) + latLong(d + dx - dy) + latLong(d - dx + dy) + latLong(d + dx + dy);
-  gl_FragColor = vec4(0.25 * c, 1.0);
+  gl_FragColor = vec4(latLong(vDir), 1.0);
 }
 `;
 
@@ -165,6 +171,11 @@ float radicalInverse(uint b) {
 }
 void main() {
   vec3 n = normalize(vDir);
+  // level 0, roughness 0: the source itself (the lobe is a delta, D = 0/0 below)
+  if (uRoughness <= 0.0) {
+    gl_FragColor = vec4(textureLod(uSource, n, 0.0).rgb, 1.0);
+    return;
+  }
   vec3 up = abs(n.y) < 0.999 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0);
   vec3 tx = normalize(cross(up, n));
   vec3 ty = cross(n, tx);
@@ -186,7 +197,7 @@ void main() {
     float q = ct * ct * (a2 - 1.0) + 1.0;
     float d = a2 / (PL_PI * q * q);
     float omegaS = 4.0 / (float(PL_SAMPLES) * d);
-    float lod = max(0.0, 0.5 * log2(omegaS / omegaP) + 1.0);
+    float lod = clamp(0.5 * log2(omegaS / omegaP) + 1.0, 0.0, log2(uSize));
     sum += textureLod(uSource, l, lod).rgb * nol;
     weight += nol;
   }
@@ -268,7 +279,7 @@ export class EnvironmentPrefilter {
     if (!Number.isInteger(Math.log2(size)) || size < 16 || size > 512) {
       throw new Error(`environment size ${size}: a power of two in [16, 512]`);
     }
-    const samples = Math.round(config.samples ?? 32);
+    const samples = Math.round(config.samples ?? 16);
     if (!(samples >= 1 && samples <= 1024)) throw new Error(`environment samples ${config.samples}: 1 to 1024`);
     this.size = size;
     this.maxLod = Math.log2(size) - 3;

@@ -69,6 +69,8 @@ test("PMREM levels: lodToRoughness is the inverse of three's roughnessToMip; a G
   close(sampleLod(r, 1, n, size), 0.5 * Math.log2((4 * Math.PI * r ** 4) / n / ((4 * Math.PI) / (6 * size * size))) + 1, 1e-9, "sampleLod");
   assert.ok(sampleLod(0.9, 1, n, size) > sampleLod(0.4, 1, n, size));
   assert.equal(sampleLod(0.01, 1, n, size), 0, "a near-mirror reads level 0");
+  assert.equal(sampleLod(0, 1, n, size), 0, "a mirror (D = 0/0) reads level 0");
+  assert.ok(sampleLod(1, 0.05, 1, size) <= Math.log2(size), "at most the 1×1 level");
 });
 
 test("the LightProbe takes the stream's first 27 floats (order 4 truncated, non-finite → 0)", () => {

@@ -191,7 +191,6 @@ impl Server {
         // may lack COLOR_0 there, which a client of before requires of /scene.glb
         let file = probelight_transfer::PrtFile { scene, surface };
         let materials_glb = Bytes::from(gltf_file_bytes(&file, GltfContainer::Glb));
-        let scene = file.scene;
         let listener = tokio::net::TcpListener::bind(config.addr).await.map_err(|e| ServerError::Bind { addr: config.addr, source: e })?;
         let bound = listener.local_addr().map_err(ServerError::LocalAddr)?;
         let (shutdown, shutdown_rx) = watch::channel(false);
