@@ -342,3 +342,182 @@ fn browser_renders_the_streamed_lighting_and_survives_a_restart() {
         assert!(n <= 200_000, "docs/serve.png is {n} bytes (at most 200 KB)");
     }
 }
+
+/// The lamp's reflection in probelight's render: the centroid of the covered
+/// pixels (alpha 255) whose R − B exceeds half the largest R − B among them
+/// (the criterion of `web/test/gloss.mjs`'s `lampSpot`), and their count.
+fn lamp_spot(w: usize, px: &[u8]) -> (f64, f64, usize) {
+    let score = |p: &[u8]| p[0] as i32 - p[2] as i32;
+    let covered = || px.chunks_exact(4).enumerate().filter(|(_, p)| p[3] == 255);
+    let best = covered().map(|(_, p)| score(p)).max().unwrap_or(0);
+    let (mut n, mut sx, mut sy) = (0usize, 0.0, 0.0);
+    for (k, p) in covered() {
+        if score(p) as f64 > 0.5 * best as f64 {
+            n += 1;
+            sx += (k % w) as f64;
+            sy += (k / w) as f64;
+        }
+    }
+    (sx / n.max(1) as f64, sy / n.max(1) as f64, n)
+}
+
+#[test]
+fn browser_chrome_sphere_fps_and_phone() {
+    if !node_ready() || !serve_available() {
+        return;
+    }
+    if !Path::new("/usr/bin/chromium").is_file() {
+        probelight_testkit::skip("chromium", "install Debian's chromium (apt-get install chromium)");
+        return;
+    }
+    let bin = env!("CARGO_BIN_EXE_probelight");
+    let dir = tempfile::tempdir().unwrap();
+    let obj = dir.path().join("chrome.obj");
+    std::fs::write(&obj, sphere_obj(48)).unwrap();
+    let prt = dir.path().join("chrome.prt");
+    // a chrome sphere: white base colour, metallic, roughness 0 (a mirror), as glTF materials
+    let bake = Command::new(bin)
+        .args(["bake", obj.to_str().unwrap(), "-q", "--transfer", "unshadowed", "--order", "3"])
+        .args(["--base-color", "1", "--metallic", "1", "--roughness", "0", "-o", prt.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(bake.status.success(), "bake: {}", String::from_utf8_lossy(&bake.stderr));
+    // the sequence of the other browser test (80 frames at 4 fps, the lamp on at frames 12–35
+    // and 48–67); the environment's image is one exact frame, so every lamp-on frame serves
+    let synth = SynthParams { frames: 80, fps: 4.0, ..SynthParams::default() };
+    let lamp = lamp_frames(&synth, true, 0);
+    let (eye, target, fov) = ("0,1.6,4.5", "0,1,0", "40");
+    // exposure −5: the lamp (20, 9, 2) lands on the tone curve's shoulder without clipping
+    // red to white, the sun (1000, 950, 850) is white, the sky dark blue
+    let query = format!("dpr=1&exposure=-5&eye={eye}&target={target}&fov={fov}");
+    let q = |s: &str| format!("{s:?}");
+    let serve_args = ["--fps", "4", "--synth-frames", "80", "--synth-size", "128x64", "--projection", "cpu"];
+    let cfg = format!(
+        "{{\"bin\":{},\"prt\":{},\"serveArgs\":[{}],\"lampFrames\":[{}],\"len\":{},\"query\":{},\"timeoutMs\":120000,\"fpsWindowMs\":750,\"trafficWindowMs\":3000}}",
+        q(bin),
+        q(prt.to_str().unwrap()),
+        serve_args.map(q).join(","),
+        list(&lamp),
+        synth.frames,
+        q(&query),
+    );
+    let out = node(&["test/gloss.mjs", &cfg], &[]);
+    eprintln!("{out}");
+    let r = results(&out);
+    let get = |k: &str| r.get(k).unwrap_or_else(|| panic!("no {k} in the script's output:\n{out}")).clone();
+
+    // 1. the lamp's reflection where probelight's renderer puts it: the same frame (the one the
+    // environment was built from), camera and display transform; `probelight render` with
+    // k_s = 1 adds the mirror reflection probe(reflect(−v, n)) (render.wgsl), the web page's
+    // metal of roughness 0 reads the environment's level 0 along the same reflection. The
+    // centroids differ by the filtering (a 64² cube face of 1.4° texels from the 256×128 /probe
+    // image, against the 128×64 frame), by the two rasterisations and by the threshold's cut
+    // through the lamp's soft edge: a few pixels; a mirrored or rotated environment (a wrong
+    // axis, a quarter turn of longitude) moves the spot across the sphere's face, ≥ 30 px here.
+    // The same holds for the PRT shader's glossy term (material=prt: the split sum of
+    // crates/render/src/glossy.rs over the same environment cube).
+    const TOLERANCE_PX: f64 = 6.0;
+    let synth_cmd = Command::new(bin)
+        .args(["probe", "synth", "-q", "-o", dir.path().join("f_%04d.pfm").to_str().unwrap(), "--size", "128x64"])
+        .args(["--frames", "80", "--fps", "4"])
+        .output()
+        .unwrap();
+    assert!(synth_cmd.status.success(), "probe synth: {}", String::from_utf8_lossy(&synth_cmd.stderr));
+    for (what, spot, frame) in
+        [("MeshStandardMaterial", "web_spot", "environment_frame"), ("the PRT shader's glossy term", "prt_spot", "prt_environment_frame")]
+    {
+        let frame = get(frame)[0] as usize % synth.frames;
+        let probe = dir.path().join(format!("f_{frame:04}.pfm"));
+        let reference_png = dir.path().join(format!("chrome_{frame}.png"));
+        let render = Command::new(bin)
+            .args(["render", prt.to_str().unwrap(), "--probe", probe.to_str().unwrap()])
+            .args(["--camera", &format!("eye={eye}:target={target}:fov={fov}"), "--size", "480x360", "--specular", "1"])
+            .args([
+                "--exposure",
+                "-5",
+                "--tonemap",
+                "filmic",
+                "--backdrop",
+                "none",
+                "--projection",
+                "cpu",
+                "-o",
+                reference_png.to_str().unwrap(),
+            ])
+            .output()
+            .unwrap();
+        assert!(render.status.success(), "render: {}", String::from_utf8_lossy(&render.stderr));
+        let (w, _h, px) = probelight_testkit::compare::read_png_rgba8(&reference_png).unwrap();
+        let (nx, ny, nn) = lamp_spot(w, &px);
+        let web = get(spot);
+        eprintln!(
+            "{what}, frame {frame}: lamp reflection, web ({:.1}, {:.1}) over {} px, probelight render ({nx:.1}, {ny:.1}) over {nn} px",
+            web[0], web[1], web[2]
+        );
+        assert!(nn >= 20 && web[2] >= 20.0, "{what}: the lamp's reflection covers {nn} (render) and {} (web) pixels", web[2]);
+        let off = (web[0] - nx).hypot(web[1] - ny);
+        assert!(
+            off <= TOLERANCE_PX,
+            "{what}, frame {frame}: the lamp's reflection is {off:.1} px from probelight render's ({:?} vs ({nx:.1}, {ny:.1}))",
+            &web[..2]
+        );
+    }
+
+    // 2. traffic per client at the default probe image (256×128 RGBE) under the default budget
+    // (150 000 B/s of images) plus the frame messages: ≤ 200 KB/s
+    let t = get("traffic");
+    eprintln!("traffic: {:.0} B/s of probe images ({:.2} images/s), {:.0} B/s of frames, over {:.1} s", t[0], t[2], t[1], t[3]);
+    assert!(t[0] + t[1] <= 200_000.0, "the page takes {:.0} B/s", t[0] + t[1]);
+    assert!(t[2] > 0.0, "no probe image in the traffic window");
+
+    // 3. the #19498 trap: an environment update allocates nothing (three's counts of textures,
+    // geometries and programs are the same after the updates of the measured windows), and the
+    // page's frame rate with environment updates is ≥ 0.9 of the rate without. On SwiftShader
+    // (~5 fps here) the rate of alternating windows swings with the machine's load (0.7–1.1
+    // between runs on the shared VM), so the bound is asserted on what that rate is made of,
+    // measured back to back and finished on the GPU: a compute-bound page renders
+    // (1000 − u·t_update)/t_frame frames a second instead of 1000/t_frame, a ratio of
+    // 1 − u·t_update/1000 at the u images per second it takes; the windows' ratio is printed.
+    let g = get("gpu_objects");
+    assert_eq!(g[..3], g[3..], "GPU textures, geometries, programs before and after the updates: {g:?}");
+    let f = get("fps");
+    let c = get("update_cost");
+    let predicted = 1.0 - t[2] * c[0] / 1000.0;
+    eprintln!(
+        "fps with environment updates {:.1}, without {:.1} ({} updates; ratio {:.2}); an update {:.1} ms, a frame {:.1} ms: at {:.2} images/s, {predicted:.3}",
+        f[0],
+        f[1],
+        f[2],
+        f[0] / f[1],
+        c[0],
+        c[1],
+        t[2]
+    );
+    assert!(f[2] >= 1.0, "no environment update during the measured windows");
+    assert!(
+        predicted >= 0.9,
+        "environment updates take {:.1} % of the page's time ({:.1} ms each at {:.2}/s)",
+        100.0 * (1.0 - predicted),
+        c[0],
+        t[2]
+    );
+
+    // 4. the phone (Chromium's Pixel 7: 412×839 CSS px at 2.625): the pixel ratio capped at 2 (then
+    // adapted down while the rate is short), the canvas the CSS size times it, the sphere framed
+    // across the portrait view (the bounds' corners fitted to the narrow horizontal field:
+    // ~75 % of the width for this sphere; the bounding sphere of before gave ~52 %) and centred
+    let v = get("phone_view");
+    assert!(v[0] <= 2.0 && v[0] < v[1], "pixel ratio {} of the device's {}", v[0], v[1]);
+    assert!((v[2] - (v[4] * v[0]).round()).abs() <= 1.0, "canvas {v:?}");
+    let b = get("phone_box");
+    let (bw, cw) = (b[2] - b[0] + 1.0, b[4]);
+    let cx = (b[0] + b[2]) / 2.0;
+    assert!(bw >= 0.65 * cw && bw <= 0.95 * cw, "the sphere spans {bw} of {cw} pixels across: {b:?}");
+    assert!((cx - cw / 2.0).abs() <= 0.05 * cw, "the sphere is off centre: {b:?}");
+    // pinch out (two fingers 60 → 260 px apart) zooms in; one finger across orbits at the same distance
+    let p = get("phone_pinch");
+    assert!(p[1] < 0.85 * p[0], "the pinch left the camera distance at {} of {}", p[1], p[0]);
+    let d = get("phone_drag");
+    assert!((d[1] - d[0]).abs() <= 0.02 * d[0], "the drag changed the distance {} → {}", d[0], d[1]);
+    assert!((d[3] - d[2]).abs() >= 10.0, "the drag turned the camera {}° → {}°", d[2], d[3]);
+}
