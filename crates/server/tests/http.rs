@@ -53,7 +53,7 @@ async fn body(r: Response) -> String {
     String::from_utf8_lossy(&axum::body::to_bytes(r.into_body(), 1 << 20).await.unwrap()).into_owned()
 }
 
-const GUARDED: [&str; 6] = ["/scene.json", "/scene.glb", "/probe", "/metrics", "/", "/index.html"];
+const GUARDED: [&str; 7] = ["/scene.json", "/scene.glb", "/scene-materials.glb", "/probe", "/metrics", "/", "/index.html"];
 
 /// The handshake headers of a WebSocket upgrade (RFC 6455 §4.1).
 const UPGRADE: [(&str, &str); 4] = [
@@ -154,7 +154,7 @@ async fn the_origin_is_checked_before_the_upgrade() {
 async fn methods_status_codes_and_headers() {
     let a = app(|_| {}).await;
     let host = a.host.clone();
-    for path in ["/scene.json", "/scene.glb", "/metrics", "/ws", "/", "/client.js", "/no-such-file"] {
+    for path in ["/scene.json", "/scene.glb", "/scene-materials.glb", "/metrics", "/ws", "/", "/client.js", "/no-such-file"] {
         for m in [Method::POST, Method::PUT, Method::DELETE] {
             let r = a.send(m.clone(), path, Some(&host), &[]).await;
             assert_eq!(r.status(), StatusCode::METHOD_NOT_ALLOWED, "{m} {path}");
@@ -167,6 +167,14 @@ async fn methods_status_codes_and_headers() {
     assert_eq!(d["protocol"], 1);
     let glb = a.get("/scene.glb", &[]).await;
     assert_eq!(glb.headers()[header::CONTENT_TYPE], "model/gltf-binary");
+    // a scene without materials: no `materials` in the description, and /scene-materials.glb
+    // is /scene.glb byte for byte (export.rs: a version-1 scene is written as gltf_bytes does)
+    assert!(d.get("materials").is_none(), "{d}");
+    let with = a.get("/scene-materials.glb", &[]).await;
+    assert_eq!(with.headers()[header::CONTENT_TYPE], "model/gltf-binary");
+    let (plain, with) =
+        (axum::body::to_bytes(glb.into_body(), 1 << 24).await.unwrap(), axum::body::to_bytes(with.into_body(), 1 << 24).await.unwrap());
+    assert!(!plain.is_empty() && plain == with, "/scene.glb {} bytes, /scene-materials.glb {}", plain.len(), with.len());
     // the 404 does not echo the path (a page cannot make the server say its words)
     let path = format!("/%3Cscript%3Ealert(1)%3C/script%3E{}", "x".repeat(5000));
     let r = a.get(&path, &[]).await;
