@@ -97,7 +97,8 @@ async fn the_token_is_needed_everywhere_but_health() {
     let r = a.send(Method::GET, &format!("/scene.json?token={TOKEN}"), Some("probe.example.org"), &[]).await;
     assert_eq!(r.status(), StatusCode::OK);
     let m = body(a.get(&format!("/metrics?token={TOKEN}"), &[]).await).await;
-    assert_eq!(common::metric(&m, "probelight_rejected_total{reason=\"unauthorized\"}"), 25.0, "{m}");
+    // 4 per guarded path, and the upgrade
+    assert_eq!(common::metric(&m, "probelight_rejected_total{reason=\"unauthorized\"}"), (4 * GUARDED.len() + 1) as f64, "{m}");
 }
 
 /// Without a token, a request must name the server: DNS rebinding (Host
@@ -122,7 +123,8 @@ async fn without_a_token_only_the_servers_own_names_pass() {
         assert_eq!(a.send(Method::GET, "/scene.json", Some(&host), &[]).await.status(), StatusCode::FORBIDDEN, "{host}");
     }
     let m = body(a.get("/metrics", &[]).await).await;
-    assert_eq!(common::metric(&m, "probelight_rejected_total{reason=\"host\"}"), 18.0, "{m}");
+    // 2 per guarded path and /ws, the absolute-form target, 3 wrong hosts
+    assert_eq!(common::metric(&m, "probelight_rejected_total{reason=\"host\"}"), (2 * (GUARDED.len() + 1) + 1 + 3) as f64, "{m}");
 }
 
 /// The Origin check and the client place come before the handshake: a
