@@ -127,7 +127,8 @@ fn load_scene(a: &ServeArgs) -> Result<PrtFile> {
         .load_or_bake(kind, &dir, &mut |k| eprintln!("baking the demo scene: {} transfer, {verts} vertices …", k.name()))
         .with_context(|| format!("baking the {} demo scene into {}", kind.name(), dir.display()))?;
     eprintln!("scene: the demo scene, {} transfer ({})", kind.name(), c.path.display());
-    Ok(PrtFile { scene: c.scene, surface: None })
+    // the demo scene with its materials (gold, chrome, plastic): /scene-materials.glb
+    Ok(c.scene)
 }
 
 /// Waits for SIGINT or SIGTERM.

@@ -284,6 +284,35 @@ impl Environment {
         Some(LightSample { dir, radiance, pdf })
     }
 
+    /// [`sample`](Self::sample) of each of `u` into `out` (resized to
+    /// `u.len()`), the same values: the batch goes through the alias
+    /// table, then the cell entries, then the directions, each step a loop
+    /// of its own so that a batch's scattered table reads overlap
+    /// ([`Distribution2D::sample_cells`]).
+    pub fn sample_batch(&self, u: &[[f64; 2]], out: &mut Vec<Option<LightSample>>) {
+        out.clear();
+        let Some(d) = self.distribution.as_ref() else {
+            out.resize(u.len(), None);
+            return;
+        };
+        let g = &self.geometry;
+        let w = g.fast.size().0;
+        let mut cells = [(0usize, [0.0f64; 2]); 64];
+        let mut entries = [[0.0f32; 4]; 64];
+        for u in u.chunks(64) {
+            let cells = &mut cells[..u.len()];
+            d.sample_cells(u, cells);
+            for (e, &(c, _)) in entries.iter_mut().zip(cells.iter()) {
+                *e = self.cells[c];
+            }
+            out.extend(cells.iter().zip(&entries).map(|(&(c, o), &[r, gr, b, pdf])| {
+                let dir = g.fast.direction(c % w, c / w, o);
+                let radiance = if g.own_grid { [r, gr, b] } else { self.radiance(dir) };
+                Some(LightSample { dir, radiance, pdf })
+            }));
+        }
+    }
+
     /// [`sample`](Self::sample)'s slow reference: the cell by inverting
     /// the cumulative sums, the direction by the grid's own
     /// [`Mapping::direction`] in `f64`, `L` and the density by
@@ -323,6 +352,24 @@ impl Environment {
         let g = &self.geometry;
         let [r, gr, b, pdf] = self.cells[g.fast.index(dir)];
         (if g.own_grid { [r, gr, b] } else { self.radiance(dir) }, pdf)
+    }
+
+    /// [`eval`](Self::eval) of each of `dirs` into `out` (resized to
+    /// `dirs.len()`), the same values: a batch's cell indices first, then
+    /// their (scattered) reads in a loop of their own, so that they overlap.
+    pub fn eval_batch(&self, dirs: &[[f32; 3]], out: &mut Vec<([f32; 3], f32)>) {
+        out.clear();
+        let g = &self.geometry;
+        let mut index = [0usize; 64];
+        for dirs in dirs.chunks(64) {
+            for (k, d) in index.iter_mut().zip(dirs) {
+                *k = g.fast.index(*d);
+            }
+            out.extend(index.iter().zip(dirs).map(|(&k, &d)| {
+                let [r, gr, b, pdf] = self.cells[k];
+                (if g.own_grid { [r, gr, b] } else { self.radiance(d) }, pdf)
+            }));
+        }
     }
 
     /// `E_u(n) = Σ_p L_p max(0, n·ω_p) Ω_p` per channel (module docs), `n` unit.

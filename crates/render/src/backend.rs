@@ -18,6 +18,20 @@
 //!   where the adapter needs one, except silhouette pixels (a sample
 //!   within rounding of an edge: the rasteriser's tie rule against the
 //!   BVH's) and texel-edge lookups, each at most 1 % of the frame.
+//! * **The same glossy frame.** With materials and glossy lighting set
+//!   ([`set_materials`](RenderBackend::set_materials),
+//!   [`set_glossy_lighting`](RenderBackend::set_glossy_lighting)) the objects
+//!   are shaded as [`crate::glossy`] specifies, within the same tolerance:
+//!   the GPU reads the textures (RGBA8, decoded through the CPU's tables),
+//!   the GGX chain and the DFG table from storage buffers in f32 and repeats
+//!   the CPU's filtering (wrap modes, `NEAREST`, face clamping, the level
+//!   blend), so the texel-edge allowance also covers a `NEAREST` texel or a
+//!   face edge decided by a rasterised UV against the BVH's barycentrics.
+//!   `set_materials(None)` or `set_glossy_lighting(None)` gives the diffuse
+//!   frame bit for bit as before. A backend may refuse a surface it cannot
+//!   hold ([`RenderError::TooLarge`]: the GPU holds all textures in one
+//!   storage-buffer binding, at least 128 MiB), never one the CPU would
+//!   shade differently.
 //! * **The same checks.** Settings, probes and plates are refused by the
 //!   same rules with the same [`RenderError`] variants (a probe whose size
 //!   does not fit its mapping is [`RenderError::Mapping`], an empty image
@@ -48,9 +62,10 @@ use probelight_gpu::GpuContext;
 use probelight_probe::mapping::{MappingSpec, ProbeAxes};
 use probelight_probe::HdrImage;
 use probelight_sh::RadianceSh;
-use probelight_transfer::PrtScene;
+use probelight_transfer::{PrtScene, Surface};
 
 use crate::camera::{Camera, CameraSpec};
+use crate::glossy::GlossyLighting;
 use crate::output::RgbaImage;
 use crate::scene::PreparedScene;
 use crate::{Backdrop, CpuRenderer, RenderError, RenderSettings, Renderer};
@@ -95,6 +110,23 @@ pub trait RenderBackend: Send {
 
     /// Changes the backdrop.
     fn set_backdrop(&mut self, backdrop: Backdrop);
+
+    /// Shades the objects with the scene's materials (`surface`, as a
+    /// version-2 `.prt` file holds them: [`probelight_transfer::PrtFile`])
+    /// once glossy lighting is set too ([`crate::glossy`]); `None` returns to
+    /// the diffuse PRT + `k_s` reflection shading. A surface that does not
+    /// fit the scene (or that the backend cannot hold) is an error and
+    /// changes nothing.
+    fn set_materials(&mut self, surface: Option<&Surface>) -> Result<(), RenderError>;
+
+    /// Sets the frame's GGX chain and the DFG table of the glossy path
+    /// (`None`: the diffuse shading), shared, not copied.
+    fn set_glossy_lighting(&mut self, lighting: Option<GlossyLighting>) -> Result<(), RenderError>;
+
+    /// Whether the objects are shaded with their materials (both
+    /// [`set_materials`](Self::set_materials) and
+    /// [`set_glossy_lighting`](Self::set_glossy_lighting) set).
+    fn glossy(&self) -> bool;
 
     /// The camera `spec` gives for this scene and output aspect.
     fn camera(&self, spec: &CameraSpec) -> Camera {

@@ -11,7 +11,13 @@
 //!
 //! All of them answer for **batches of rays from one origin** (a vertex
 //! casts all its sample rays from the same point): the packet backends use
-//! that for coherence, and the trait cost is paid once per batch.
+//! that for coherence, and the trait cost is paid once per batch. Batches
+//! of rays with **an origin each** ([`RaySegment`]: a wavefront of camera or
+//! shadow rays of many samples) go through
+//! [`RayCaster::occluded_segments`] / [`RayCaster::intersect_segments`],
+//! whose provided methods (one single-origin call per ray) are the slow
+//! reference the backends' overrides (Embree: 16-wide packets with
+//! per-lane origins) are tested against.
 //!
 //! Rays are segments `origin + t·dir`, `t ∈ [tnear, ∞)`; triangles are
 //! two-sided (no back-face culling: an occluder blocks light whichever way
@@ -38,6 +44,18 @@ pub struct Hit {
     pub v: f32,
 }
 
+/// One ray of a batch whose rays have origins of their own: the segment
+/// `origin + t·dir`, `t ∈ [tnear, ∞)`, `dir` a unit vector.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RaySegment {
+    /// Origin.
+    pub origin: [f32; 3],
+    /// Unit direction.
+    pub dir: [f32; 3],
+    /// Start of the segment along `dir`.
+    pub tnear: f32,
+}
+
 /// Visibility queries against a fixed triangle scene.
 pub trait RayCaster: Send + Sync {
     /// Short backend name (`"obvhs"`, `"embree"`, `"brute-force"`).
@@ -47,6 +65,26 @@ pub trait RayCaster: Send + Sync {
     fn occluded(&self, origin: [f32; 3], dirs: &[[f32; 3]], tnear: f32, out: &mut [bool]);
     /// `out[i]` = the closest hit of ray `i`, if any.
     fn intersect(&self, origin: [f32; 3], dirs: &[[f32; 3]], tnear: f32, out: &mut [Option<Hit>]);
+    /// `out[i]` = whether segment `rays[i]` hits any triangle;
+    /// `out.len() == rays.len()`. Provided: one [`RayCaster::occluded`]
+    /// call per ray (the reference of the overrides).
+    fn occluded_segments(&self, rays: &[RaySegment], out: &mut [bool]) {
+        for (r, o) in rays.iter().zip(out.iter_mut()) {
+            let mut one = [false];
+            self.occluded(r.origin, &[r.dir], r.tnear, &mut one);
+            *o = one[0];
+        }
+    }
+    /// `out[i]` = the closest hit of segment `rays[i]`, if any. Provided:
+    /// one [`RayCaster::intersect`] call per ray (the reference of the
+    /// overrides).
+    fn intersect_segments(&self, rays: &[RaySegment], out: &mut [Option<Hit>]) {
+        for (r, o) in rays.iter().zip(out.iter_mut()) {
+            let mut one = [None];
+            self.intersect(r.origin, &[r.dir], r.tnear, &mut one);
+            *o = one[0];
+        }
+    }
 }
 
 /// Which fast backend to build.
