@@ -53,7 +53,7 @@ async fn body(r: Response) -> String {
     String::from_utf8_lossy(&axum::body::to_bytes(r.into_body(), 1 << 20).await.unwrap()).into_owned()
 }
 
-const GUARDED: [&str; 6] = ["/scene.json", "/scene.glb", "/probe", "/metrics", "/", "/index.html"];
+const GUARDED: [&str; 7] = ["/scene.json", "/scene.glb", "/scene-materials.glb", "/probe", "/metrics", "/", "/index.html"];
 
 /// The handshake headers of a WebSocket upgrade (RFC 6455 §4.1).
 const UPGRADE: [(&str, &str); 4] = [
@@ -97,7 +97,8 @@ async fn the_token_is_needed_everywhere_but_health() {
     let r = a.send(Method::GET, &format!("/scene.json?token={TOKEN}"), Some("probe.example.org"), &[]).await;
     assert_eq!(r.status(), StatusCode::OK);
     let m = body(a.get(&format!("/metrics?token={TOKEN}"), &[]).await).await;
-    assert_eq!(common::metric(&m, "probelight_rejected_total{reason=\"unauthorized\"}"), 25.0, "{m}");
+    // 4 per guarded path, and the upgrade
+    assert_eq!(common::metric(&m, "probelight_rejected_total{reason=\"unauthorized\"}"), (4 * GUARDED.len() + 1) as f64, "{m}");
 }
 
 /// Without a token, a request must name the server: DNS rebinding (Host
@@ -122,7 +123,8 @@ async fn without_a_token_only_the_servers_own_names_pass() {
         assert_eq!(a.send(Method::GET, "/scene.json", Some(&host), &[]).await.status(), StatusCode::FORBIDDEN, "{host}");
     }
     let m = body(a.get("/metrics", &[]).await).await;
-    assert_eq!(common::metric(&m, "probelight_rejected_total{reason=\"host\"}"), 18.0, "{m}");
+    // 2 per guarded path and /ws, the absolute-form target, 3 wrong hosts
+    assert_eq!(common::metric(&m, "probelight_rejected_total{reason=\"host\"}"), (2 * (GUARDED.len() + 1) + 1 + 3) as f64, "{m}");
 }
 
 /// The Origin check and the client place come before the handshake: a
@@ -154,7 +156,7 @@ async fn the_origin_is_checked_before_the_upgrade() {
 async fn methods_status_codes_and_headers() {
     let a = app(|_| {}).await;
     let host = a.host.clone();
-    for path in ["/scene.json", "/scene.glb", "/metrics", "/ws", "/", "/client.js", "/no-such-file"] {
+    for path in ["/scene.json", "/scene.glb", "/scene-materials.glb", "/metrics", "/ws", "/", "/client.js", "/no-such-file"] {
         for m in [Method::POST, Method::PUT, Method::DELETE] {
             let r = a.send(m.clone(), path, Some(&host), &[]).await;
             assert_eq!(r.status(), StatusCode::METHOD_NOT_ALLOWED, "{m} {path}");
@@ -167,6 +169,14 @@ async fn methods_status_codes_and_headers() {
     assert_eq!(d["protocol"], 1);
     let glb = a.get("/scene.glb", &[]).await;
     assert_eq!(glb.headers()[header::CONTENT_TYPE], "model/gltf-binary");
+    // a scene without materials: no `materials` in the description, and /scene-materials.glb
+    // is /scene.glb byte for byte (export.rs: a version-1 scene is written as gltf_bytes does)
+    assert!(d.get("materials").is_none(), "{d}");
+    let with = a.get("/scene-materials.glb", &[]).await;
+    assert_eq!(with.headers()[header::CONTENT_TYPE], "model/gltf-binary");
+    let (plain, with) =
+        (axum::body::to_bytes(glb.into_body(), 1 << 24).await.unwrap(), axum::body::to_bytes(with.into_body(), 1 << 24).await.unwrap());
+    assert!(!plain.is_empty() && plain == with, "/scene.glb {} bytes, /scene-materials.glb {}", plain.len(), with.len());
     // the 404 does not echo the path (a page cannot make the server say its words)
     let path = format!("/%3Cscript%3Ealert(1)%3C/script%3E{}", "x".repeat(5000));
     let r = a.get(&path, &[]).await;
