@@ -230,6 +230,6 @@ mod tests {
     fn the_valid_mask_is_64_byte_aligned() {
         assert_eq!(std::mem::align_of::<super::Valid16>(), 64);
         let masks: Vec<super::Valid16> = (0..3).map(|_| super::Valid16([0; 16])).collect();
-        assert!(masks.iter().all(|m| m.as_ptr() as usize % 64 == 0));
+        assert!(masks.iter().all(|m| (m.as_ptr() as usize).is_multiple_of(64)));
     }
 }
