@@ -4,6 +4,7 @@ use std::sync::Arc;
 use std::time::Instant;
 
 use probelight_gpu::GpuContext;
+use probelight_live::lighting::prefilter::PrefilterConfig;
 use probelight_live::{Backend, LivePipeline, LiveSettings, Scheduling, UploadFormat};
 use probelight_render::{Backdrop, ToneCurve};
 use probelight_sh::Window as ShWindow;
@@ -62,6 +63,8 @@ pub struct App {
     framing: f32,
     /// Settings edited by the UI (applied between frames).
     edit: LiveSettings,
+    /// The glossy path's prefilter, kept while the panel switches it off.
+    glossy: PrefilterConfig,
     message: Option<String>,
     drag: Option<(f64, f64)>,
     cursor: (f64, f64),
@@ -100,6 +103,7 @@ impl App {
             error: None,
             framing: 1.0,
             edit: LiveSettings::default(),
+            glossy: PrefilterConfig::default(),
             message: None,
             drag: None,
             cursor: (0.0, 0.0),
@@ -162,6 +166,7 @@ impl App {
         let build = self.build.take().expect("init runs once");
         let pipeline = build(Arc::clone(&ctx), self.render_size(size.width, size.height))?;
         self.edit = pipeline.settings().clone();
+        self.glossy = self.edit.lighting.specular.unwrap_or_default();
         let ps = pipeline.renderer().ok_or_else(|| ViewerError::Adapter("the pipeline was built without the window's GPU".into()))?.scene();
         let aspect = size.width.max(1) as f32 / size.height.max(1) as f32;
         self.framing = probelight_render::camera::framing_distance(ps.object_sphere.radius, self.orbit.fov_y_deg, aspect);
@@ -239,6 +244,7 @@ impl App {
         let raw = gfx.egui_state.take_egui_input(&gfx.window);
         let mut ui_state = UiState {
             edit: &mut self.edit,
+            glossy: self.glossy,
             orbit: &mut self.orbit,
             initial_orbit: self.options.orbit,
             tone: &mut self.options.tone,
@@ -368,6 +374,7 @@ impl App {
 
 struct UiState<'a> {
     edit: &'a mut LiveSettings,
+    glossy: PrefilterConfig,
     orbit: &'a mut Orbit,
     initial_orbit: Orbit,
     tone: &'a mut ToneCurve,
@@ -466,6 +473,14 @@ fn controls(ui: &mut egui::Ui, pipeline: &mut LivePipeline, s: &mut UiState) {
             ui.label("Shading");
             for (i, n) in s.names.iter().enumerate() {
                 ui.radio_value(&mut s.edit.transfer, i, n.as_str());
+            }
+            if pipeline.scenes().iter().any(|f| f.surface.is_some()) {
+                let mut on = s.edit.lighting.specular.is_some();
+                let hover = "the scene's glTF metallic-roughness materials lit by each frame's GGX prefilter (split sum); \
+                             off: albedo + the k_s mirror term";
+                if ui.checkbox(&mut on, "materials (glossy, metallic)").on_hover_text(hover).changed() {
+                    s.edit.lighting.specular = on.then_some(s.glossy);
+                }
             }
             ui.add(egui::Slider::new(&mut s.edit.specular, 0.0..=1.0).text("k_s"));
             let mut backdrop = s.edit.backdrop != Backdrop::Transparent;
