@@ -14,9 +14,44 @@
 //!   chosen lobe's times the choice probability, which is what MIS must
 //!   weigh with.
 //!
-//! A glossy lobe (GGX with visible-normal sampling, Heitz 2018) implements
-//! the same trait: `eval`/`pdf` of its smooth part, `sample` drawing its
-//! visible normals.
+//! * [`Ggx`]: the GGX (Trowbridge–Reitz) microfacet reflection lobe with
+//!   Schlick's Fresnel per channel and the height-correlated Smith
+//!   masking-shadowing (Heitz, *Understanding the Masking-Shadowing
+//!   Function in Microfacet-Based BRDFs*, JCGT 3(2), 2014, eq. 99),
+//!   sampled through its visible normals with their exact density (Heitz,
+//!   *Sampling the GGX Distribution of Visible Normals*, JCGT 7(4), 2018):
+//!
+//!   ```text
+//!   h = normalize(wo + wi),  D(h) = α² / (π ((h_z)²(α² − 1) + 1)²)
+//!   Λ(w) = (√(1 + α² tan²θ_w) − 1)/2,  G1(w) = 1/(1 + Λ(w)),  G2 = 1/(1 + Λ(wo) + Λ(wi))
+//!   F(x) = F0 + (1 − F0)(1 − x)⁵  (per channel, x = wo·h = wi·h)
+//!   f    = F(wo·h) D(h) G2 / (4 wo_z wi_z)
+//!   pdf  = D_wo(h) / (4 wo·h) = G1(wo) D(h) / (4 wo_z)      (D_wo = G1(wo) max(0, wo·h) D(h) / wo_z)
+//!   ```
+//!
+//!   so `f·cos θ_i/pdf = F G2/G1(wo)`. `α` is clamped to [`MIN_ALPHA`]
+//!   (a perceptual roughness 0 is a near-mirror, not a delta).
+//! * [`MetallicRoughness`]: the glTF 2.0 metallic-roughness material as the
+//!   glTF specification's own reference BRDF (Appendix B,
+//!   `mix(dielectric_brdf, metal_brdf, metallic)` with
+//!   `dielectric_brdf = fresnel_mix(ior 1.5, diffuse, specular)`):
+//!
+//!   ```text
+//!   f = (1 − metallic)(1 − F_d(wo·h)) baseColor/π + F(wo·h; F0) D G2/(4 wo_z wi_z)
+//!   F0 = mix(0.04, baseColor, metallic),  F_d(x) = 0.04 + 0.96 (1 − x)⁵
+//!   ```
+//!
+//!   (the specular terms of both mixed lobes add up to Schlick's Fresnel
+//!   of the mixed `F0`, since Schlick is linear in `F0`). The diffuse lobe
+//!   is *weighted* by `1 − F_d` of the half vector rather than summed: that
+//!   is the glTF material's definition (what the real-time `kD = (1 −
+//!   metallic)(1 − FssEss − FmsEms)` of `probelight_render::glossy`
+//!   approximates by directional albedos), it keeps `f` reciprocal
+//!   (`wo·h = wi·h`) and never reflects more than a plain sum would; what
+//!   the real-time formula changes (its multiple-scattering compensation,
+//!   the averaged `kD`) then shows up as the measured error. Sampled by
+//!   choosing the cosine lobe or the visible normals with probability
+//!   ∝ their [`weight`](Bsdf::weight)s; the density is the mixture's.
 //!
 //! # Conventions
 //!
@@ -182,6 +217,215 @@ impl<A: Bsdf, B: Bsdf> Bsdf for LobeSum<A, B> {
 
     fn weight(&self) -> f32 {
         self.a.weight() + self.b.weight()
+    }
+}
+
+/// Smallest GGX roughness `α` used (module docs): below it `D`'s peak
+/// `1/(π α²)` would lose `f32` precision.
+pub const MIN_ALPHA: f32 = 1e-3;
+
+/// The GGX microfacet reflection lobe (module docs).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Ggx {
+    /// Roughness `α` (perceptual roughness squared), clamped to `MIN_ALPHA ..= 1`.
+    pub alpha: f32,
+    /// Fresnel reflectance at normal incidence, per channel.
+    pub f0: [f32; 3],
+}
+
+impl Ggx {
+    /// The lobe of perceptual roughness `roughness` (`α = roughness²`, glTF) and `f0`.
+    pub fn new(roughness: f32, f0: [f32; 3]) -> Self {
+        Self { alpha: (roughness * roughness).clamp(MIN_ALPHA, 1.0), f0 }
+    }
+
+    /// `D(h)` (module docs), `h` a unit vector of the upper hemisphere.
+    #[inline]
+    pub fn d(&self, h: [f32; 3]) -> f32 {
+        let a2 = self.alpha * self.alpha;
+        let t = h[2] * h[2] * (a2 - 1.0) + 1.0;
+        a2 / (std::f32::consts::PI * t * t)
+    }
+
+    /// Smith's `Λ(w)` (module docs).
+    #[inline]
+    pub fn lambda(&self, w: [f32; 3]) -> f32 {
+        let z2 = w[2] * w[2];
+        let tan2 = ((1.0 - z2).max(0.0)) / z2;
+        0.5 * ((1.0 + self.alpha * self.alpha * tan2).sqrt() - 1.0)
+    }
+
+    /// Schlick's `F(x)` per channel.
+    #[inline]
+    fn fresnel(&self, x: f32) -> [f32; 3] {
+        let c = (1.0 - x).clamp(0.0, 1.0).powi(5);
+        self.f0.map(|f| f + (1.0 - f) * c)
+    }
+
+    /// A visible normal of `wo` (Heitz 2018, listing 1), `wo_z > 0`.
+    pub fn sample_visible_normal(&self, wo: [f32; 3], u: [f32; 2]) -> [f32; 3] {
+        let a = self.alpha;
+        let vh = norm3([a * wo[0], a * wo[1], wo[2]]);
+        let lensq = vh[0] * vh[0] + vh[1] * vh[1];
+        let t1 = if lensq > 0.0 {
+            let il = 1.0 / lensq.sqrt();
+            [-vh[1] * il, vh[0] * il, 0.0]
+        } else {
+            [1.0, 0.0, 0.0]
+        };
+        let t2 = [vh[1] * t1[2] - vh[2] * t1[1], vh[2] * t1[0] - vh[0] * t1[2], vh[0] * t1[1] - vh[1] * t1[0]];
+        let r = u[0].sqrt();
+        let phi = 2.0 * std::f32::consts::PI * u[1];
+        let (p1, p2) = (r * phi.cos(), r * phi.sin());
+        let s = 0.5 * (1.0 + vh[2]);
+        let p2 = (1.0 - s) * (1.0 - p1 * p1).max(0.0).sqrt() + s * p2;
+        let p3 = (1.0 - p1 * p1 - p2 * p2).max(0.0).sqrt();
+        let nh = [0, 1, 2].map(|k| p1 * t1[k] + p2 * t2[k] + p3 * vh[k]);
+        norm3([a * nh[0], a * nh[1], nh[2].max(0.0)])
+    }
+}
+
+#[inline]
+fn norm3(v: [f32; 3]) -> [f32; 3] {
+    let l = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    v.map(|c| c / l)
+}
+
+/// The unit half vector of `wo` and `wi`, `None` where it is undefined.
+#[inline]
+fn half_vector(wo: [f32; 3], wi: [f32; 3]) -> Option<[f32; 3]> {
+    let h = [wo[0] + wi[0], wo[1] + wi[1], wo[2] + wi[2]];
+    let l = (h[0] * h[0] + h[1] * h[1] + h[2] * h[2]).sqrt();
+    (l > 0.0 && l.is_finite()).then(|| h.map(|c| c / l))
+}
+
+impl Bsdf for Ggx {
+    fn eval(&self, wo: [f32; 3], wi: [f32; 3]) -> [f32; 3] {
+        if wo[2] <= 0.0 || wi[2] <= 0.0 {
+            return [0.0; 3];
+        }
+        let Some(h) = half_vector(wo, wi) else { return [0.0; 3] };
+        let g2 = 1.0 / (1.0 + self.lambda(wo) + self.lambda(wi));
+        let s = self.d(h) * g2 / (4.0 * wo[2] * wi[2]);
+        let voh = wo[0] * h[0] + wo[1] * h[1] + wo[2] * h[2];
+        self.fresnel(voh).map(|f| f * s)
+    }
+
+    fn pdf(&self, wo: [f32; 3], wi: [f32; 3]) -> f32 {
+        if wo[2] <= 0.0 || wi[2] <= 0.0 {
+            return 0.0;
+        }
+        let Some(h) = half_vector(wo, wi) else { return 0.0 };
+        let g1 = 1.0 / (1.0 + self.lambda(wo));
+        g1 * self.d(h) / (4.0 * wo[2])
+    }
+
+    fn sample(&self, wo: [f32; 3], _uc: f32, u: [f32; 2]) -> Option<BsdfSample> {
+        if wo[2] <= 0.0 {
+            return None;
+        }
+        let h = self.sample_visible_normal(wo, u);
+        let voh = wo[0] * h[0] + wo[1] * h[1] + wo[2] * h[2];
+        let wi = [0, 1, 2].map(|k| 2.0 * voh * h[k] - wo[k]);
+        if wi[2] <= 0.0 {
+            return None;
+        }
+        let pdf = self.pdf(wo, wi);
+        if !(pdf > 0.0 && pdf.is_finite()) {
+            return None;
+        }
+        let f = self.eval(wo, wi);
+        let c = wi[2] / pdf;
+        Some(BsdfSample { wi, weight: f.map(|x| x * c), pdf, delta: false })
+    }
+
+    fn has_smooth_part(&self) -> bool {
+        true
+    }
+
+    fn weight(&self) -> f32 {
+        // Schlick's hemispherical average F0 + (1 − F0)/21, max channel
+        self.f0.iter().map(|&f| f + (1.0 - f) / 21.0).fold(0.0, f32::max)
+    }
+}
+
+/// The glTF 2.0 metallic-roughness material (module docs).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MetallicRoughness {
+    /// `baseColor·(1 − metallic)`, the diffuse lobe's albedo.
+    pub diffuse: [f32; 3],
+    /// The specular lobe (`F0 = mix(0.04, baseColor, metallic)`).
+    pub specular: Ggx,
+}
+
+impl MetallicRoughness {
+    /// The material of `base_color`, `metallic` and perceptual `roughness` (glTF).
+    pub fn new(base_color: [f32; 3], metallic: f32, roughness: f32) -> Self {
+        let f0 = base_color.map(|c| 0.04 + metallic * (c - 0.04));
+        Self { diffuse: base_color.map(|c| c * (1.0 - metallic)), specular: Ggx::new(roughness, f0) }
+    }
+
+    /// Probability of sampling the diffuse lobe.
+    fn choose_diffuse(&self) -> f32 {
+        let wd = self.diffuse.iter().copied().fold(0.0, f32::max);
+        let ws = self.specular.weight();
+        if wd + ws > 0.0 {
+            wd / (wd + ws)
+        } else {
+            0.0
+        }
+    }
+}
+
+impl Bsdf for MetallicRoughness {
+    fn eval(&self, wo: [f32; 3], wi: [f32; 3]) -> [f32; 3] {
+        if wo[2] <= 0.0 || wi[2] <= 0.0 {
+            return [0.0; 3];
+        }
+        let Some(h) = half_vector(wo, wi) else { return [0.0; 3] };
+        let voh = wo[0] * h[0] + wo[1] * h[1] + wo[2] * h[2];
+        let fd = 0.04 + 0.96 * (1.0 - voh).clamp(0.0, 1.0).powi(5);
+        let s = self.specular.eval(wo, wi);
+        [0, 1, 2].map(|k| (1.0 - fd) * self.diffuse[k] * std::f32::consts::FRAC_1_PI + s[k])
+    }
+
+    fn pdf(&self, wo: [f32; 3], wi: [f32; 3]) -> f32 {
+        if wo[2] <= 0.0 || wi[2] <= 0.0 {
+            return 0.0;
+        }
+        let p = self.choose_diffuse();
+        p * wi[2] * std::f32::consts::FRAC_1_PI + (1.0 - p) * self.specular.pdf(wo, wi)
+    }
+
+    fn sample(&self, wo: [f32; 3], uc: f32, u: [f32; 2]) -> Option<BsdfSample> {
+        if wo[2] <= 0.0 {
+            return None;
+        }
+        let wi = if uc < self.choose_diffuse() {
+            cosine_hemisphere(u)
+        } else {
+            let h = self.specular.sample_visible_normal(wo, u);
+            let voh = wo[0] * h[0] + wo[1] * h[1] + wo[2] * h[2];
+            [0, 1, 2].map(|k| 2.0 * voh * h[k] - wo[k])
+        };
+        if wi[2] <= 0.0 {
+            return None;
+        }
+        let pdf = self.pdf(wo, wi);
+        if !(pdf > 0.0 && pdf.is_finite()) {
+            return None;
+        }
+        let f = self.eval(wo, wi);
+        let c = wi[2] / pdf;
+        Some(BsdfSample { wi, weight: f.map(|x| x * c), pdf, delta: false })
+    }
+
+    fn has_smooth_part(&self) -> bool {
+        true
+    }
+
+    fn weight(&self) -> f32 {
+        self.diffuse.iter().copied().fold(0.0, f32::max) + self.specular.weight()
     }
 }
 

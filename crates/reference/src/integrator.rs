@@ -26,6 +26,14 @@
 //! At each surface vertex (at most `1 + bounces` of them) the material is
 //! the renderer's: `LobeSum<Lambert, Mirror>` with the interpolated vertex
 //! albedo and `k_s` (objects), Lambert alone (the ground as a reflector).
+//! With the scene's materials set ([`FrameContext::materials`]) an object
+//! vertex is instead its glTF metallic-roughness material
+//! ([`MetallicRoughness`]: base colour, metallic and roughness read as the
+//! renderer's glossy path reads them,
+//! [`PreparedSurface::sample`]), without `k_s` (as the renderer: the
+//! material's own specular replaces it), and its emission is added
+//! (`β·L_e`, reached by BSDF sampling only: emitters are not light-sampled);
+//! the ground stays the shadow catcher and a Lambertian reflector.
 //! Direct light is estimated by both strategies combined with the power
 //! heuristic (Veach & Guibas, *Optimally Combining Sampling Techniques for
 //! Monte Carlo Rendering*, SIGGRAPH 1995; β = 2):
@@ -64,7 +72,9 @@ use probelight_render::{plate_texel, Backdrop, Camera};
 use probelight_sh::linalg::f32::{cross, dot, normalize, sub};
 use probelight_transfer::trace::{Hit, RayCaster};
 
-use crate::bsdf::{Bsdf, Lambert, LobeSum, Mirror, ShadingFrame};
+use probelight_render::glossy::PreparedSurface;
+
+use crate::bsdf::{Bsdf, BsdfSample, Lambert, LobeSum, MetallicRoughness, Mirror, ShadingFrame};
 use crate::environment::Environment;
 use crate::rng::SampleRng;
 
@@ -76,6 +86,53 @@ pub fn power_heuristic(a: f32, b: f32) -> f32 {
         1.0
     } else {
         a2 / (a2 + b2)
+    }
+}
+
+/// The BSDF of one path vertex (module docs).
+#[derive(Debug, Clone, Copy)]
+pub enum VertexBsdf {
+    /// The renderer's diffuse + mirror (no materials, the ground, the catcher).
+    Classic(LobeSum<Lambert, Mirror>),
+    /// A glTF metallic-roughness material.
+    Material(MetallicRoughness),
+}
+
+impl Bsdf for VertexBsdf {
+    #[inline]
+    fn eval(&self, wo: [f32; 3], wi: [f32; 3]) -> [f32; 3] {
+        match self {
+            Self::Classic(b) => b.eval(wo, wi),
+            Self::Material(b) => b.eval(wo, wi),
+        }
+    }
+    #[inline]
+    fn pdf(&self, wo: [f32; 3], wi: [f32; 3]) -> f32 {
+        match self {
+            Self::Classic(b) => b.pdf(wo, wi),
+            Self::Material(b) => b.pdf(wo, wi),
+        }
+    }
+    #[inline]
+    fn sample(&self, wo: [f32; 3], uc: f32, u: [f32; 2]) -> Option<BsdfSample> {
+        match self {
+            Self::Classic(b) => b.sample(wo, uc, u),
+            Self::Material(b) => b.sample(wo, uc, u),
+        }
+    }
+    #[inline]
+    fn has_smooth_part(&self) -> bool {
+        match self {
+            Self::Classic(b) => b.has_smooth_part(),
+            Self::Material(b) => b.has_smooth_part(),
+        }
+    }
+    #[inline]
+    fn weight(&self) -> f32 {
+        match self {
+            Self::Classic(b) => b.weight(),
+            Self::Material(b) => b.weight(),
+        }
     }
 }
 
@@ -116,6 +173,8 @@ pub struct FrameContext<'a> {
     pub plate: Option<&'a HdrImage>,
     /// `k_s`.
     pub specular: f32,
+    /// The scene's materials, when objects are shaded with them (module docs).
+    pub materials: Option<&'a PreparedSurface>,
     /// Indirect bounces after the first vertex.
     pub bounces: u32,
     /// The camera.
@@ -143,6 +202,21 @@ impl FrameContext<'_> {
         let vi = self.scene.triangles[s.triangle].map(|k| k as usize);
         let (x, y, z) = (f(vi[0]), f(vi[1]), f(vi[2]));
         [0, 1, 2].map(|c| s.b[0] * x[c] + s.b[1] * y[c] + s.b[2] * z[c])
+    }
+
+    /// The BSDF of vertex `s` and its emission (`None`: none), `catcher`:
+    /// it is the shadow catcher's camera vertex, white Lambert (module docs).
+    pub(crate) fn vertex_bsdf(&self, s: &Surface, catcher: bool) -> (VertexBsdf, Option<[f32; 3]>) {
+        if let Some(m) = self.materials.filter(|_| !s.ground && !catcher) {
+            let albedo = self.lerp(s, |v| self.scene.albedo[v]);
+            let corners = self.scene.triangles[s.triangle].map(|k| k as usize);
+            let (base, metallic, roughness, emissive) = m.sample(corners, s.b, albedo);
+            let e = emissive.iter().any(|&x| x > 0.0).then_some(emissive);
+            return (VertexBsdf::Material(MetallicRoughness::new(base, metallic, roughness)), e);
+        }
+        let albedo = if catcher { [1.0; 3] } else { self.lerp(s, |v| self.scene.albedo[v]) };
+        let ks = if s.ground || catcher { 0.0 } else { self.specular };
+        (VertexBsdf::Classic(LobeSum { a: Lambert { albedo }, b: Mirror { weight: ks } }), None)
     }
 
     /// The origin of a ray leaving `s` towards `dir` (module docs).
@@ -217,9 +291,10 @@ impl FrameContext<'_> {
         let (mut s, mut wo, mut camera_chain) = (first, wo, true);
         let env = self.env;
         for depth in 0..=self.bounces {
-            let albedo = if catcher && depth == 0 { [1.0; 3] } else { self.lerp(&s, |v| self.scene.albedo[v]) };
-            let ks = if s.ground || (catcher && depth == 0) { 0.0 } else { self.specular };
-            let bsdf = LobeSum { a: Lambert { albedo }, b: Mirror { weight: ks } };
+            let (bsdf, emission) = self.vertex_bsdf(&s, catcher && depth == 0);
+            if let Some(e) = emission {
+                (0..3).for_each(|c| l[c] += beta[c] * e[c]);
+            }
             let frame = ShadingFrame::new(s.ns);
             let mut wo_l = frame.to_local(wo);
             if depth == 0 {

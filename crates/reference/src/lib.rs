@@ -14,7 +14,9 @@
 //!   table; inversion as its reference); [`latlong`]: the sampling grid's
 //!   direction ↔ cell maps in the hot loop.
 //! * [`bsdf`]: scattering behind the [`Bsdf`] trait (Lambert, the
-//!   renderer's mirror term, their sum).
+//!   renderer's mirror term, their sum; GGX with visible-normal sampling
+//!   and the glTF metallic-roughness material the scene's materials are
+//!   shaded with, [`ReferenceRenderer::set_materials`]).
 //! * [`integrator`]: one camera sample — the renderer's outcome per hit
 //!   (object, shadow-catching ground, backdrop), next-event estimation and
 //!   BSDF sampling combined by the power heuristic, optional bounces.

@@ -38,10 +38,11 @@ use std::sync::Arc;
 use probelight_probe::mapping::{MappingSpec, ProbeAxes};
 use probelight_probe::HdrImage;
 use probelight_render::cpu::MAX_TARGET_SIDE;
+use probelight_render::glossy::PreparedSurface;
 use probelight_render::scene::PreparedScene;
 use probelight_render::{check_specular, Backdrop, Camera, CameraSpec, RgbaImage};
 use probelight_transfer::trace::{Backend, RayCaster};
-use probelight_transfer::PrtScene;
+use probelight_transfer::{PrtScene, Surface};
 use rayon::prelude::*;
 
 use crate::environment::{Environment, EnvironmentConfig, ProbeGeometry};
@@ -175,6 +176,7 @@ pub struct ReferenceRenderer {
     ground_eu: Vec<[f32; 3]>,
     l00: [f32; 3],
     plate: Option<Arc<HdrImage>>,
+    materials: Option<PreparedSurface>,
 }
 
 impl ReferenceRenderer {
@@ -185,7 +187,34 @@ impl ReferenceRenderer {
         let scene = PreparedScene::new(scene)?;
         let caster = settings.backend.build(&scene.positions, &scene.triangles)?;
         let epsilon = 2e-4 * scene.extent_sphere.radius;
-        Ok(Self { settings, scene, caster, epsilon, geometry: None, env: None, ground_eu: Vec::new(), l00: [0.0; 3], plate: None })
+        Ok(Self {
+            settings,
+            scene,
+            caster,
+            epsilon,
+            geometry: None,
+            env: None,
+            ground_eu: Vec::new(),
+            l00: [0.0; 3],
+            plate: None,
+            materials: None,
+        })
+    }
+
+    /// Shades the objects with the scene's materials (`surface`, as a
+    /// version-2 `.prt` file holds them, [`probelight_transfer::PrtFile`]):
+    /// each object vertex is its glTF metallic-roughness material
+    /// ([`crate::bsdf::MetallicRoughness`], read as the renderer's glossy
+    /// path reads it) and `k_s` no longer applies to it; `None` returns to
+    /// the albedo + `k_s` mirror shading (what a scene without materials
+    /// always gets). A surface that does not fit the scene is an error and
+    /// changes nothing.
+    pub fn set_materials(&mut self, surface: Option<&Surface>) -> Result<(), ReferenceError> {
+        self.materials = match surface {
+            Some(s) => Some(PreparedSurface::new(s, self.scene.num_vertices(), &self.scene.triangles)?),
+            None => None,
+        };
+        Ok(())
     }
 
     /// The settings.
@@ -308,6 +337,7 @@ impl ReferenceRenderer {
             backdrop: s.backdrop,
             plate: self.plate.as_deref(),
             specular: s.specular,
+            materials: self.materials.as_ref(),
             bounces: s.bounces,
             camera,
             size: (s.width, s.height),

@@ -44,7 +44,7 @@
 use probelight_sh::linalg::f32::{dot, normalize};
 use probelight_transfer::trace::{Hit, RaySegment};
 
-use crate::bsdf::{Bsdf, Lambert, LobeSum, Mirror, ShadingFrame};
+use crate::bsdf::{Bsdf, ShadingFrame};
 use crate::environment::LightSample;
 use crate::integrator::{power_heuristic, FrameContext, Surface};
 use crate::rng::SampleRng;
@@ -225,10 +225,10 @@ impl FrameContext<'_> {
     /// all paths together, [`Environment::sample_batch`](crate::Environment::sample_batch)).
     fn scatter(&self, p: &mut Path, light: Option<LightSample>, occ: &mut Vec<RaySegment>, rays: &mut Vec<RaySegment>) {
         let s = &p.s;
-        let first = p.catcher && p.depth == 0;
-        let albedo = if first { [1.0; 3] } else { self.lerp(s, |v| self.scene.albedo[v]) };
-        let ks = if s.ground || first { 0.0 } else { self.specular };
-        let bsdf = LobeSum { a: Lambert { albedo }, b: Mirror { weight: ks } };
+        let (bsdf, emission) = self.vertex_bsdf(s, p.catcher && p.depth == 0);
+        if let Some(e) = emission {
+            (0..3).for_each(|c| p.l[c] += p.beta[c] * e[c]);
+        }
         let frame = ShadingFrame::new(s.ns);
         let mut wo_l = frame.to_local(p.wo);
         if p.depth == 0 {

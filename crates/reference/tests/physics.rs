@@ -557,3 +557,277 @@ fn batched_environment_queries_are_the_single_ones() {
     black.sample_batch(&u[..3], &mut out);
     assert_eq!(out, vec![None; 3]);
 }
+
+// ---------------------------------------------------------------------
+// GGX and the glTF metallic-roughness materials
+// ---------------------------------------------------------------------
+
+use probelight_reference::bsdf::{Bsdf, Ggx, MetallicRoughness};
+use probelight_transfer::{Material, Surface};
+
+/// A unit vector at polar angle `theta` from +Z, azimuth `phi`.
+fn dir(theta: f64, phi: f64) -> [f32; 3] {
+    [(theta.sin() * phi.cos()) as f32, (theta.sin() * phi.sin()) as f32, theta.cos() as f32]
+}
+
+/// The GGX lobe's and the glTF material's sampling against their `pdf`:
+/// * `∫ pdf dω ≤ 1` over the hemisphere by the midpoint rule in
+///   `(cos θ, φ)` (1024 × 512 cells, refined 8× for `cos θ > 0.99` where a
+///   rough α = 0.09 lobe peaks), within 1 %, and equal to the fraction of
+///   draws that give a direction (visible normals of `wo` reflect below
+///   the horizon with probability `1 − ∫ pdf`: 13 % at α = 0.49, θ_o =
+///   1.2; none for a normal `wo` and a smooth lobe, where `∫ pdf = 1`)
+///   within 5 binomial σ + 0.5 %;
+/// * a histogram of 200 000 samples over 8 × 16 cells in `(cos θ, φ)`
+///   against `N ∫_cell pdf` (each cell's integral by 16 × 16 midpoints):
+///   every cell within 5 √expected + 1 % of expected (a chi-square-like
+///   per-cell bound), so a sampler that draws from another density than
+///   `pdf` states fails;
+/// * each sample's `weight = f cos θ / pdf` with the lobe's own `eval`/`pdf`.
+#[test]
+fn ggx_sampling_matches_its_pdf() {
+    let wo_of = |theta: f64| dir(theta, 0.4);
+    let lobes: Vec<(&str, Box<dyn Bsdf>, f64)> = vec![
+        ("ggx r0.3", Box::new(Ggx::new(0.3, [0.9, 0.6, 0.3])), 0.5),
+        ("ggx r0.7", Box::new(Ggx::new(0.7, [1.0; 3])), 1.2),
+        ("ggx r1", Box::new(Ggx::new(1.0, [0.04; 3])), 0.1),
+        ("material", Box::new(MetallicRoughness::new([0.8, 0.5, 0.2], 0.3, 0.5)), 0.9),
+    ];
+    for (name, lobe, theta_o) in &lobes {
+        let wo = wo_of(*theta_o);
+        // ∫ pdf dω, ω = (θ, φ), dω = d(cos θ) dφ
+        let (nz, nphi) = (1024usize, 512usize);
+        let mut total = 0.0f64;
+        for i in 0..nz {
+            let (z0, z1) = (i as f64 / nz as f64, (i + 1) as f64 / nz as f64);
+            let sub = if z1 > 0.99 { 8 } else { 1 };
+            for k in 0..sub {
+                let z = z0 + (k as f64 + 0.5) * (z1 - z0) / sub as f64;
+                for j in 0..nphi {
+                    let phi = (j as f64 + 0.5) * 2.0 * PI / nphi as f64;
+                    total += lobe.pdf(wo, dir(z.acos(), phi)) as f64 * (z1 - z0) / sub as f64 * 2.0 * PI / nphi as f64;
+                }
+            }
+        }
+        assert!(total <= 1.01, "{name}: ∫ pdf = {total}");
+        // histogram
+        let (bz, bphi, n) = (8usize, 16usize, 200_000u64);
+        let mut counts = vec![0u64; bz * bphi];
+        for k in 0..n {
+            let mut r = SampleRng::new(21, 0, k, 0);
+            let uc = r.uniform();
+            let Some(s) = lobe.sample(wo, uc, r.uniform2()) else { continue };
+            let f = lobe.eval(wo, s.wi);
+            for (w, f) in s.weight.iter().zip(f) {
+                assert!((w - f * s.wi[2] / s.pdf).abs() <= 1e-4 * (1.0 + w.abs()), "{name}: weight");
+            }
+            assert!((s.pdf - lobe.pdf(wo, s.wi)).abs() <= 1e-4 * s.pdf, "{name}: pdf");
+            let z = (s.wi[2] as f64).clamp(0.0, 1.0 - 1e-12);
+            let phi = (s.wi[1] as f64).atan2(s.wi[0] as f64).rem_euclid(2.0 * PI);
+            let (i, j) = (((z * bz as f64) as usize).min(bz - 1), ((phi / (2.0 * PI) * bphi as f64) as usize).min(bphi - 1));
+            counts[i * bphi + j] += 1;
+        }
+        let drawn = counts.iter().sum::<u64>() as f64 / n as f64;
+        let sd = (drawn * (1.0 - drawn) / n as f64).sqrt();
+        assert!((drawn - total).abs() <= 5.0 * sd + 0.005, "{name}: {drawn} of the draws give a direction, ∫ pdf = {total}");
+        if *theta_o < 0.6 && !name.contains("r1") {
+            assert!((total - 1.0).abs() < 0.01, "{name}: ∫ pdf = {total}");
+        }
+        for i in 0..bz {
+            for j in 0..bphi {
+                let m = 16usize;
+                let (dz, dphi) = (1.0 / bz as f64, 2.0 * PI / bphi as f64);
+                let mut p = 0.0f64;
+                for a in 0..m {
+                    for b in 0..m {
+                        let z = (i as f64 + (a as f64 + 0.5) / m as f64) * dz;
+                        let phi = (j as f64 + (b as f64 + 0.5) / m as f64) * dphi;
+                        p += lobe.pdf(wo, dir(z.acos(), phi)) as f64 * dz * dphi / (m * m) as f64;
+                    }
+                }
+                let expected = p * n as f64;
+                let got = counts[i * bphi + j] as f64;
+                assert!(
+                    (got - expected).abs() <= 5.0 * expected.sqrt() + 0.01 * expected + 3.0,
+                    "{name}: cell ({i}, {j}) has {got} samples, pdf says {expected}"
+                );
+            }
+        }
+    }
+}
+
+/// Reciprocity `f(wo, wi) = f(wi, wo)` of the GGX lobe and the glTF
+/// material, per channel, relative 1e-5, at scattered direction pairs; and
+/// nothing below the horizon.
+#[test]
+fn ggx_is_reciprocal() {
+    let m = MetallicRoughness::new([0.9, 0.4, 0.1], 0.4, 0.35);
+    let g = Ggx::new(0.5, [0.95, 0.64, 0.54]);
+    for k in 0..200u64 {
+        let mut r = SampleRng::new(22, 0, k, 0);
+        let (a, b) = (r.uniform2(), r.uniform2());
+        let wo = dir((a[0] as f64 * 0.499 * PI).min(1.55), a[1] as f64 * 2.0 * PI);
+        let wi = dir((b[0] as f64 * 0.499 * PI).min(1.55), b[1] as f64 * 2.0 * PI);
+        for (x, y) in [(m.eval(wo, wi), m.eval(wi, wo)), (g.eval(wo, wi), g.eval(wi, wo))] {
+            for c in 0..3 {
+                assert!((x[c] - y[c]).abs() <= 1e-5 * x[c].abs().max(1e-6), "{wo:?} {wi:?}: {x:?} vs {y:?}");
+                assert!(x[c] >= 0.0);
+            }
+        }
+    }
+    assert_eq!(m.eval([0.0, 0.6, 0.8], [0.0, 0.6, -0.8]), [0.0; 3]);
+}
+
+/// One material for every vertex of `scene`.
+fn uniform_surface(scene: &PrtScene, base: [f32; 3], metallic: f32, roughness: f32) -> Surface {
+    let mut m = Material::diffuse("m", base);
+    (m.metallic, m.roughness) = (metallic, roughness);
+    Surface::uniform(scene.num_vertices(), m)
+}
+
+/// `(n, v)` at the hit of the ray through pixel centre `(x, y)`: the
+/// interpolated normal and the unit vector to the eye (brute force).
+fn normal_and_view(
+    scene: &PrtScene,
+    cam: &probelight_render::Camera,
+    x: usize,
+    y: usize,
+    size: (u32, u32),
+) -> Option<([f64; 3], [f64; 3])> {
+    let n = mesh_normal(scene, cam, x, y, size)?;
+    let d = cam.ray_direction(x as f32 + 0.5, y as f32 + 0.5, size.0, size.1);
+    let v = [0, 1, 2].map(|c| -(d[c] as f64));
+    Some((n, v))
+}
+
+/// White furnace of GGX: a white metal sphere (base colour 1, metallic 1,
+/// so `F = 1`) under a constant environment of radiance 1 returns at each
+/// pixel its directional albedo `E(μ) = ∫ D G2 /(4 μ) dω = A + B` of the
+/// split sum's DFG table ([`DfgLut::standard`], same height-correlated
+/// Smith G2) at the pixel's `μ = n·v` and roughness: within 5 of the
+/// pixel's σ + 0.01 (the 128² table's bilinear error and its own
+/// integration error, and the tessellated sphere's facets) for `μ > 0.2`;
+/// and with 2 bounces the same (a convex sphere sees nothing of itself).
+#[test]
+fn ggx_white_furnace_is_the_directional_albedo() {
+    use probelight_lighting::prefilter::dfg::DfgLut;
+    let size = (24u32, 24u32);
+    let dfg = DfgLut::standard();
+    let scene = sphere([1.0; 3]);
+    let camera = CameraSpec::LookAt { eye: [0.0, 0.5, 3.5], target: [0.0; 3], up: [0.0, 1.0, 0.0], fov_y_deg: 40.0 };
+    for (roughness, bounces) in [(0.3f32, 0u32), (0.7, 0), (0.7, 2)] {
+        let s = ReferenceSettings { width: size.0, height: size.1, spp: 64, bounces, filter: PixelFilter::Point, ..Default::default() };
+        let mut r = ReferenceRenderer::new(&scene, s).unwrap();
+        r.set_materials(Some(&uniform_surface(&scene, [1.0; 3], 1.0, roughness))).unwrap();
+        r.set_probe_frame(Arc::new(cap_sky(64, 1.0, 0, 1.0)), &latlong(), &ProbeAxes::Default).unwrap();
+        let cam = r.camera(&camera);
+        let img = r.render(&cam, 0, &|_| {}, None).unwrap();
+        let mut checked = 0;
+        for y in 0..size.1 as usize {
+            for x in 0..size.0 as usize {
+                let k = y * size.0 as usize + x;
+                let (p, v) = (img.color.pixels[k], img.variance.pixels[k]);
+                let Some((n, view)) = normal_and_view(&scene, &cam, x, y, size) else { continue };
+                let mu = n[0] * view[0] + n[1] * view[1] + n[2] * view[2];
+                if mu <= 0.2 {
+                    continue;
+                }
+                let [a, b] = dfg.sample(mu as f32, roughness);
+                let e = (a + b) as f64;
+                for c in 0..3 {
+                    let sd = (v[c] as f64).sqrt();
+                    assert!(
+                        (p[c] as f64 - e).abs() <= 5.0 * sd + 0.01,
+                        "r {roughness} bounces {bounces} μ {mu:.3}: {} vs E {e:.4} ± {sd:.4}",
+                        p[c]
+                    );
+                }
+                checked += 1;
+            }
+        }
+        assert!(checked > 150, "{checked} pixels checked");
+    }
+}
+
+/// The scene of `wavefront_image_is_the_scalar_image` with materials: a
+/// gold-ish rough metal sphere, an emissive glossy dielectric one, the
+/// ground diffuse: the wavefront image is the scalar one bit for bit,
+/// with bounces and without, and differs from the diffuse shading.
+#[test]
+fn wavefront_image_is_the_scalar_image_with_materials() {
+    let meshes = [uv_sphere([0.0, 0.6, 0.0], 0.5, 12, 24, None), uv_sphere([0.55, 0.3, 0.6], 0.3, 8, 16, None)];
+    let n0 = meshes[0].positions.len();
+    let n1 = meshes[1].positions.len();
+    let scene = unshadowed(&Scene::build(&meshes, None, [0.7, 0.55, 0.4], Some(GroundPlane { cells: 8, scale: 4.0 })));
+    let mut gold = Material::diffuse("gold", [1.0, 0.8, 0.35]);
+    (gold.metallic, gold.roughness) = (1.0, 0.35);
+    let mut plastic = Material::diffuse("plastic", [0.2, 0.4, 0.9]);
+    (plastic.roughness, plastic.emissive) = (0.15, [0.3, 0.1, 0.0]);
+    let vertex_materials = (0..scene.num_vertices())
+        .map(|v| {
+            if v < n0 {
+                0
+            } else if v < n0 + n1 {
+                1
+            } else {
+                2
+            }
+        })
+        .collect();
+    let surface = Surface {
+        uvs: vec![[0.0; 2]; scene.num_vertices()],
+        vertex_materials,
+        materials: vec![gold, plastic, Material::diffuse("ground", [1.0; 3])],
+        textures: Vec::new(),
+    };
+    for (bounces, backdrop) in [(0u32, Backdrop::Environment), (2, Backdrop::Environment), (1, Backdrop::Transparent)] {
+        let s = ReferenceSettings { width: 24, height: 18, spp: 3, bounces, specular: 0.3, backdrop, ..Default::default() };
+        let mut r = ReferenceRenderer::new(&scene, s).unwrap();
+        r.set_probe_frame(Arc::new(cap_sky(64, 0.3, 5, 30.0)), &latlong(), &ProbeAxes::Default).unwrap();
+        let cam = r.camera(&CameraSpec::default());
+        let diffuse = r.render_with(Tracing::Scalar, &cam, 3, &|_| {}, None).unwrap();
+        r.set_materials(Some(&surface)).unwrap();
+        let wavefront = r.render_with(Tracing::Wavefront, &cam, 3, &|_| {}, None).unwrap();
+        let scalar = r.render_with(Tracing::Scalar, &cam, 3, &|_| {}, None).unwrap();
+        assert!(wavefront == scalar, "bounces {bounces}, {backdrop:?}: the wavefront image differs from the scalar one");
+        assert!(scalar != diffuse, "the materials change nothing");
+    }
+    // a surface that does not fit the scene is an error
+    let mut r = ReferenceRenderer::new(&scene, ReferenceSettings { width: 8, height: 8, spp: 1, ..Default::default() }).unwrap();
+    assert!(r.set_materials(Some(&Surface::uniform(3, Material::diffuse("x", [1.0; 3])))).is_err());
+}
+
+/// A smooth metal sphere (roughness 0.2) under a small bright lamp (a cap
+/// of angular radius ≈ 0.1 rad about +Y, 1000× a dim sky of 0.01): the
+/// brightest pixel is where the mirror direction `reflect(−v, n)` points
+/// at the lamp (within 0.25 rad: the lobe's width and the pixel grid),
+/// and pixels whose mirror direction is > 0.8 rad from it are under 2 %
+/// of the peak.
+#[test]
+fn metal_sphere_reflects_a_lamp_at_the_mirror_direction() {
+    let size = (40u32, 40u32);
+    let scene = sphere([1.0; 3]);
+    let s = ReferenceSettings { width: size.0, height: size.1, spp: 16, filter: PixelFilter::Point, ..Default::default() };
+    let mut r = ReferenceRenderer::new(&scene, s).unwrap();
+    r.set_materials(Some(&uniform_surface(&scene, [0.95, 0.95, 0.95], 1.0, 0.2))).unwrap();
+    r.set_probe_frame(Arc::new(cap_sky(128, 0.01, 2, 10.0)), &latlong(), &ProbeAxes::Default).unwrap();
+    let cam = r.camera(&CameraSpec::LookAt { eye: [0.0, 0.0, 3.5], target: [0.0; 3], up: [0.0, 1.0, 0.0], fov_y_deg: 40.0 });
+    let img = r.render(&cam, 0, &|_| {}, None).unwrap();
+    let mut pixels = Vec::new();
+    for y in 0..size.1 as usize {
+        for x in 0..size.0 as usize {
+            let Some((n, v)) = normal_and_view(&scene, &cam, x, y, size) else { continue };
+            let nv = n[0] * v[0] + n[1] * v[1] + n[2] * v[2];
+            let refl = [0, 1, 2].map(|c| 2.0 * nv * n[c] - v[c]);
+            let angle = refl[1].clamp(-1.0, 1.0).acos();
+            pixels.push((img.color.pixels[y * size.0 as usize + x][1], angle));
+        }
+    }
+    let &(peak, peak_angle) = pixels.iter().max_by(|a, b| a.0.total_cmp(&b.0)).unwrap();
+    assert!(peak_angle < 0.25, "the brightest pixel ({peak}) mirrors {peak_angle} rad away from the lamp");
+    for &(c, a) in &pixels {
+        if a > 0.8 {
+            assert!(c < 0.02 * peak, "{c} at {a} rad from the mirror direction (peak {peak})");
+        }
+    }
+}

@@ -202,6 +202,19 @@ impl PreparedSurface {
         &self.materials
     }
 
+    /// `(baseColor, metallic, roughness, emissive)` at barycentric weights
+    /// `b` of the triangle of vertices `corners` whose interpolated albedo
+    /// there is `albedo` (module docs: the UV interpolated, the first
+    /// corner's material, its textures sampled): what the shading reads,
+    /// and what the path tracer of `probelight-reference` shades with.
+    pub fn sample(&self, corners: [usize; 3], b: [f32; 3], albedo: [f32; 3]) -> ([f32; 3], f32, f32, [f32; 3]) {
+        let [i0, i1, i2] = corners;
+        let (u0, u1, u2) = (self.uvs[i0], self.uvs[i1], self.uvs[i2]);
+        let uv = [0, 1].map(|k| b[0] * u0[k] + b[1] * u1[k] + b[2] * u2[k]);
+        let m = &self.materials[self.vertex_materials[i0] as usize];
+        self.at(m, uv, albedo)
+    }
+
     /// `(baseColor, metallic, roughness, emissive)` of a sample of
     /// material `m` at `uv` whose interpolated albedo is `albedo` (module docs).
     fn at(&self, m: &Material, uv: [f32; 2], albedo: [f32; 3]) -> ([f32; 3], f32, f32, [f32; 3]) {
@@ -244,12 +257,7 @@ pub(crate) struct GlossySample {
 impl GlossyFrame<'_> {
     /// Outgoing radiance of one sample (module docs).
     pub(crate) fn shade(&self, s: &GlossySample) -> [f32; 3] {
-        let surf = self.surface;
-        let [i0, i1, i2] = s.corners;
-        let (u0, u1, u2) = (surf.uvs[i0], surf.uvs[i1], surf.uvs[i2]);
-        let uv = [0, 1].map(|k| s.b[0] * u0[k] + s.b[1] * u1[k] + s.b[2] * u2[k]);
-        let m = &surf.materials[surf.vertex_materials[i0] as usize];
-        let (base, metallic, roughness, emissive) = surf.at(m, uv, s.albedo);
+        let (base, metallic, roughness, emissive) = self.surface.sample(s.corners, s.b, s.albedo);
         let (n, v) = (s.normal, s.to_eye);
         let nv = n[0] * v[0] + n[1] * v[1] + n[2] * v[2];
         let r = [0, 1, 2].map(|k| 2.0 * nv * n[k] - v[k]);
