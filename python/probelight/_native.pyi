@@ -196,6 +196,7 @@ def reference(
     compensation: bool = True,
     backend: Literal["auto", "obvhs", "embree"] = "auto",
     frame_index: int = 0,
+    shading: Optional[Literal["materials", "diffuse"]] = None,
 ) -> Tuple[_F32, _F32]: ...
 
 class sh:

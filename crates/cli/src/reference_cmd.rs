@@ -24,9 +24,9 @@ use probelight_probe::sequence::FramePattern;
 use probelight_reference::{PixelFilter, ReferenceError, ReferenceRenderer, ReferenceSettings, Tracing, MAX_BOUNCES, MAX_SPP};
 use probelight_render::output::{write_exr_rgba, write_png};
 use probelight_render::{Backdrop, CameraSpec, DisplayTransform, ToneCurve};
-use probelight_transfer::{Backend, PrtScene};
+use probelight_transfer::{Backend, PrtFile};
 
-use crate::args::{named, ProbeArgs};
+use crate::args::{named, ProbeArgs, Shading};
 use crate::render_cmd::BackdropArg;
 use crate::util::{MappingArgs, Size};
 
@@ -79,7 +79,8 @@ impl std::str::FromStr for FrameRange {
     }
 }
 
-/// Arguments of `probelight reference`.
+/// Arguments of `probelight reference` (`--shading` as `render`'s:
+/// materials where the scene has more than plain diffuse ones).
 #[derive(Args, Debug)]
 pub struct ReferenceArgs {
     /// The baked scene (`probelight bake`): its meshes, albedo and ground plane.
@@ -107,6 +108,13 @@ pub struct ReferenceArgs {
     /// Camera, as for `render`: AZ,EL[,DIST] or eye=X,Y,Z:target=X,Y,Z[:up=X,Y,Z], with :fov=DEGREES.
     #[arg(long)]
     pub camera: Option<String>,
+    /// materials: a scene baked with materials (a version-2 .prt) has each object shaded with its
+    /// glTF metallic-roughness material (GGX specular with the glTF reference BRDF's diffuse;
+    /// --specular does not apply to them); diffuse: albedo and the --specular mirror only, as a
+    /// version-1 file always is; auto: materials unless every material is plain diffuse (as for
+    /// `render`).
+    #[arg(long, value_enum, default_value_t = Shading::Auto)]
+    pub shading: Shading,
     /// Specular reflection weight k_s of the objects (a mirror of that weight, as `render`'s).
     #[arg(long, default_value_t = 0.0)]
     pub specular: f32,
@@ -199,7 +207,12 @@ pub fn reference(a: ReferenceArgs) -> Result<()> {
     crate::util::set_threads(a.threads)?;
     let backend = a.backend.unwrap_or_else(Backend::best_available);
 
-    let scene = PrtScene::read(&a.scene).with_context(|| format!("reading scene {}", a.scene.display()))?;
+    let PrtFile { scene, surface } = PrtFile::read(&a.scene).with_context(|| format!("reading scene {}", a.scene.display()))?;
+    let surface = surface.filter(|s| match a.shading {
+        Shading::Diffuse => false,
+        Shading::Materials => true,
+        Shading::Auto => !s.is_plain_diffuse(),
+    });
     let crate::source::FrameSpan { mut source, spec, frame, end } = crate::source::open_span(&a.probe, &a.map, a.frames)?;
     let count = end.saturating_sub(a.frames.start);
     if count > 1 && (!out_pattern.is_numbered() || !var_pattern.is_numbered()) {
@@ -225,6 +238,7 @@ pub fn reference(a: ReferenceArgs) -> Result<()> {
         backend,
     };
     let mut r = ReferenceRenderer::new(&scene, settings).with_context(|| format!("preparing {}", a.scene.display()))?;
+    r.set_materials(surface.as_ref()).with_context(|| format!("materials of {}", a.scene.display()))?;
     let cam = r.camera(&camera);
     let display = DisplayTransform { exposure: a.exposure, curve: tone };
 

@@ -192,3 +192,62 @@ fn reference_bad_inputs() {
         assert!(!out.exists());
     }
 }
+
+/// `--shading`: a white metal sphere (metallic 1, roughness 0.5) is path
+/// traced with its material by default (`auto` = `materials`) and differs
+/// from `--shading diffuse` (albedo 1: the white Lambertian furnace, every
+/// covered pixel `c` within 5σ + 1e-3); under the constant sky `c` the
+/// metal reflects `c·E(μ)` with `E` its single-scattering albedo (< 1:
+/// the mean over the sphere is within 0.80c .. 0.99c, no pixel above
+/// `c` by more than 5σ); a plain diffuse material under `auto` is drawn
+/// as `diffuse`, bit for bit.
+#[test]
+fn reference_shading_materials() {
+    use probelight_transfer::{Material, PrtFile, SceneMaterials, Surface};
+    let d = tempfile::tempdir().unwrap();
+    let bake_with = |name: &str, m: Material| {
+        let mesh = uv_sphere([0.0; 3], 1.0, 48, 96, None);
+        let n = mesh.positions.len();
+        let scene = Scene::build_with_materials(&[(mesh, Surface::uniform(n, m))], &SceneMaterials::default(), None).unwrap();
+        let opts = BakeOptions { kind: TransferKind::Unshadowed, order: 2, ..BakeOptions::default() };
+        let t = probelight_transfer::bake(&scene, None, &opts, &Progress::default()).unwrap();
+        let path = d.path().join(name);
+        PrtFile::new(&scene, t, "{}".into()).write(&path).unwrap();
+        path
+    };
+    let metal = bake_with("metal.prt", Material { metallic: 1.0, roughness: 0.5, ..Material::diffuse("m", [1.0; 3]) });
+    let plain = bake_with("plain.prt", Material::diffuse("p", [0.6, 0.5, 0.4]));
+    let c = 1.5f32;
+    let probe = constant_exr(&d.path().join("probe.exr"), 64, 32, [c; 3]);
+    let run = |prt: &Path, shading: &str, out: &str| {
+        let o = bin()
+            .arg("reference")
+            .arg(prt)
+            .arg("--probe")
+            .arg(&probe)
+            .args(["--shading", shading, "--size", "20x16", "--spp", "32", "--pixel-filter", "point", "--backend", "obvhs", "-q", "-o"])
+            .arg(d.path().join(out))
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let var = d.path().join(out.replace(".exr", ".variance.exr"));
+        (probelight_render::output::read_exr_rgba(&d.path().join(out)).unwrap(), probelight_render::output::read_exr_rgba(&var).unwrap())
+    };
+    let (auto, _) = run(&metal, "auto", "a.exr");
+    let (materials, var) = run(&metal, "materials", "m.exr");
+    let (diffuse, dvar) = run(&metal, "diffuse", "d.exr");
+    assert!(auto.pixels == materials.pixels, "auto is materials for a metal");
+    let (mut sum, mut n) = (0.0f64, 0);
+    for ((p, v), (q, w)) in materials.pixels.iter().zip(&var.pixels).zip(diffuse.pixels.iter().zip(&dvar.pixels)) {
+        if p[3] == 1.0 {
+            assert!(p[1] <= c + 5.0 * v[1].sqrt() + 1e-3, "{p:?} ± {v:?}");
+            assert!((q[1] - c).abs() <= 5.0 * w[1].sqrt() + 1e-3 * c, "diffuse {q:?} ± {w:?}");
+            sum += p[1] as f64;
+            n += 1;
+        }
+    }
+    assert!(n > 80, "{n} covered pixels");
+    let mean = sum / n as f64 / c as f64;
+    assert!((0.80..0.99).contains(&mean), "the metal's mean albedo {mean}");
+    assert!(run(&plain, "auto", "pa.exr").0.pixels == run(&plain, "diffuse", "pd.exr").0.pixels, "plain diffuse: auto is diffuse");
+}

@@ -41,9 +41,14 @@ type ImagePair<'py> = (Bound<'py, PyArray3<f32>>, Bound<'py, PyArray3<f32>>);
 /// supersampling); ``compensation``: MIS compensation of the environment's
 /// sampling; ``backend``: ``"auto"``, ``"obvhs"`` or ``"embree"``; ``seed``
 /// and ``frame_index`` key the random streams (same key, same bytes,
-/// whatever the thread count). The GIL is released while rendering.
+/// whatever the thread count). ``shading``: ``"materials"`` shades each
+/// object with the transfer's glTF metallic-roughness materials (a
+/// version-2 ``.prt``; GGX specular, ``specular`` does not apply to them),
+/// ``"diffuse"`` with the albedo and ``specular`` mirror only, ``None``
+/// (default): materials unless they are all plain diffuse, as the CLI's
+/// ``--shading auto``. The GIL is released while rendering.
 #[pyfunction]
-#[pyo3(signature = (transfer, probe, *, camera=None, size=(640, 480), spp=64, bounces=None, seed=0, specular=0.0, backdrop="environment", mapping=None, ball=None, frame="default", pixel_filter="box", compensation=true, backend="auto", frame_index=0))]
+#[pyo3(signature = (transfer, probe, *, camera=None, size=(640, 480), spp=64, bounces=None, seed=0, specular=0.0, backdrop="environment", mapping=None, ball=None, frame="default", pixel_filter="box", compensation=true, backend="auto", frame_index=0, shading=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn reference<'py>(
     py: Python<'py>,
@@ -63,7 +68,18 @@ pub fn reference<'py>(
     compensation: bool,
     backend: &str,
     frame_index: u64,
+    shading: Option<&str>,
 ) -> PyResult<ImagePair<'py>> {
+    let surface = transfer.file.surface.as_ref();
+    let surface = match shading {
+        Some("diffuse") => None,
+        Some("materials") if surface.is_none() => {
+            return Err(config("shading=\"materials\": this transfer has no materials (a version-1 .prt, or baked from arrays)"))
+        }
+        Some("materials") => surface,
+        None => surface.filter(|s| !s.is_plain_diffuse()),
+        Some(other) => return Err(config(format!("shading {other:?}: expected \"materials\" or \"diffuse\""))),
+    };
     let backdrop = cv::backdrop(backdrop)?;
     let filter = match pixel_filter {
         "box" => PixelFilter::Box,
@@ -100,6 +116,7 @@ pub fn reference<'py>(
     let out = py
         .detach(|| -> Result<_, ReferenceError> {
             let mut r = ReferenceRenderer::new(scene, settings)?;
+            r.set_materials(surface)?;
             r.set_probe_frame(Arc::new(image), &spec, &frame)?;
             let cam = r.camera(&camera);
             r.render(&cam, frame_index, &|_| {}, None)
