@@ -831,3 +831,34 @@ fn metal_sphere_reflects_a_lamp_at_the_mirror_direction() {
         }
     }
 }
+
+/// The base-colour texture reaches the path tracer (sampled as the
+/// renderer's glossy path samples it): a white dielectric sphere
+/// (metallic 0, roughness 0.6) with a 1 × 1 sRGB texture (255, 0, 0)
+/// under a constant sky is red — its diffuse lobe `(1 − F_d)·(1, 0, 0)/π`
+/// only in R; G and B keep the specular lobe alone (F0 = 0.04: a few %),
+/// so every covered pixel has R > 5 G and G = B within noise.
+#[test]
+fn base_color_texture_reaches_the_path_tracer() {
+    use probelight_transfer::material::{Sampler, Texture};
+    let scene = sphere([1.0; 3]);
+    let mut surface = uniform_surface(&scene, [1.0; 3], 0.0, 0.6);
+    surface.textures.push(Texture {
+        name: "red".into(),
+        image: probelight_probe::io::texture::Rgba8 { width: 1, height: 1, pixels: vec![255, 0, 0, 255] },
+        sampler: Sampler::default(),
+    });
+    surface.materials[0].base_color_texture = Some(0);
+    let s = ReferenceSettings { width: 12, height: 12, spp: 16, filter: PixelFilter::Point, ..Default::default() };
+    let mut r = ReferenceRenderer::new(&scene, s).unwrap();
+    r.set_materials(Some(&surface)).unwrap();
+    r.set_probe_frame(Arc::new(cap_sky(64, 1.0, 0, 1.0)), &latlong(), &ProbeAxes::Default).unwrap();
+    let cam = r.camera(&CameraSpec::LookAt { eye: [0.0, 0.0, 3.5], target: [0.0; 3], up: [0.0, 1.0, 0.0], fov_y_deg: 40.0 });
+    let img = r.render(&cam, 0, &|_| {}, None).unwrap();
+    let covered: Vec<_> = img.color.pixels.iter().zip(&img.variance.pixels).filter(|(p, _)| p[3] == 1.0).collect();
+    assert!(covered.len() > 40, "{} covered pixels", covered.len());
+    for (p, v) in covered {
+        assert!(p[0] > 5.0 * p[1] && p[1] > 0.0, "{p:?}");
+        assert!((p[1] - p[2]).abs() <= 5.0 * (v[1] + v[2]).sqrt() + 1e-6, "{p:?} ± {v:?}");
+    }
+}
