@@ -224,6 +224,28 @@ impl<A: Bsdf, B: Bsdf> Bsdf for LobeSum<A, B> {
 /// `1/(π α²)` would lose `f32` precision.
 pub const MIN_ALPHA: f32 = 1e-3;
 
+/// `wo` mirrored about the unit half vector `h`: `2(wo·h)h − wo`.
+fn reflect(wo: [f32; 3], h: [f32; 3]) -> [f32; 3] {
+    let voh = wo[0] * h[0] + wo[1] * h[1] + wo[2] * h[2];
+    [0, 1, 2].map(|k| 2.0 * voh * h[k] - wo[k])
+}
+
+/// A direction `wi` drawn from `bsdf`'s smooth part as a [`BsdfSample`]:
+/// its density [`Bsdf::pdf`] and weight `f·cos θ_i / pdf`; `None` below
+/// the surface or where the density vanishes.
+fn smooth_sample(bsdf: &impl Bsdf, wo: [f32; 3], wi: [f32; 3]) -> Option<BsdfSample> {
+    if wi[2] <= 0.0 {
+        return None;
+    }
+    let pdf = bsdf.pdf(wo, wi);
+    if !(pdf > 0.0 && pdf.is_finite()) {
+        return None;
+    }
+    let f = bsdf.eval(wo, wi);
+    let c = wi[2] / pdf;
+    Some(BsdfSample { wi, weight: f.map(|x| x * c), pdf, delta: false })
+}
+
 /// The GGX microfacet reflection lobe (module docs).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Ggx {
@@ -324,19 +346,7 @@ impl Bsdf for Ggx {
         if wo[2] <= 0.0 {
             return None;
         }
-        let h = self.sample_visible_normal(wo, u);
-        let voh = wo[0] * h[0] + wo[1] * h[1] + wo[2] * h[2];
-        let wi = [0, 1, 2].map(|k| 2.0 * voh * h[k] - wo[k]);
-        if wi[2] <= 0.0 {
-            return None;
-        }
-        let pdf = self.pdf(wo, wi);
-        if !(pdf > 0.0 && pdf.is_finite()) {
-            return None;
-        }
-        let f = self.eval(wo, wi);
-        let c = wi[2] / pdf;
-        Some(BsdfSample { wi, weight: f.map(|x| x * c), pdf, delta: false })
+        smooth_sample(self, wo, reflect(wo, self.sample_visible_normal(wo, u)))
     }
 
     fn has_smooth_part(&self) -> bool {
@@ -401,23 +411,8 @@ impl Bsdf for MetallicRoughness {
         if wo[2] <= 0.0 {
             return None;
         }
-        let wi = if uc < self.choose_diffuse() {
-            cosine_hemisphere(u)
-        } else {
-            let h = self.specular.sample_visible_normal(wo, u);
-            let voh = wo[0] * h[0] + wo[1] * h[1] + wo[2] * h[2];
-            [0, 1, 2].map(|k| 2.0 * voh * h[k] - wo[k])
-        };
-        if wi[2] <= 0.0 {
-            return None;
-        }
-        let pdf = self.pdf(wo, wi);
-        if !(pdf > 0.0 && pdf.is_finite()) {
-            return None;
-        }
-        let f = self.eval(wo, wi);
-        let c = wi[2] / pdf;
-        Some(BsdfSample { wi, weight: f.map(|x| x * c), pdf, delta: false })
+        let wi = if uc < self.choose_diffuse() { cosine_hemisphere(u) } else { reflect(wo, self.specular.sample_visible_normal(wo, u)) };
+        smooth_sample(self, wo, wi)
     }
 
     fn has_smooth_part(&self) -> bool {
