@@ -158,6 +158,10 @@ struct ChainBuffers {
     dfg_size: usize,
     /// The table last written to `dfg` (not written again while unchanged).
     dfg_source: Arc<DfgLut>,
+    /// The chain last written to `level0` and `rest` (`None` for an
+    /// external chain): a frame whose chain the lighting stage reused (the
+    /// change detector's same `Arc`) is not uploaded again.
+    cube_source: Option<Arc<SpecularCube>>,
 }
 
 /// The face size and level count of `cube`, checked: every level `ℓ` of
@@ -324,14 +328,17 @@ impl GlossyBinding {
         }
         let (offsets, rest_len) = level_offsets(face, levels);
         let rest_texels = || lighting.cube.levels[1..].iter().flat_map(|c| c.texels.iter().map(|t| [t[0], t[1], t[2], 0.0]));
-        to_vec4(&lighting.cube.levels[0].texels, &mut self.scratch);
         match &mut self.chain {
             Some(c) if c.face == face && c.levels == levels && !c.external => {
-                queue.write_buffer(&c.level0, 0, bytemuck::cast_slice(&self.scratch));
-                if rest_len > 0 {
-                    self.scratch.clear();
-                    self.scratch.extend(rest_texels());
-                    queue.write_buffer(&c.rest, 0, bytemuck::cast_slice(&self.scratch));
+                if !c.cube_source.as_ref().is_some_and(|held| Arc::ptr_eq(held, &lighting.cube)) {
+                    to_vec4(&lighting.cube.levels[0].texels, &mut self.scratch);
+                    queue.write_buffer(&c.level0, 0, bytemuck::cast_slice(&self.scratch));
+                    if rest_len > 0 {
+                        self.scratch.clear();
+                        self.scratch.extend(rest_texels());
+                        queue.write_buffer(&c.rest, 0, bytemuck::cast_slice(&self.scratch));
+                    }
+                    c.cube_source = Some(Arc::clone(&lighting.cube));
                 }
                 if !Arc::ptr_eq(&c.dfg_source, dfg) {
                     if c.dfg_size == dfg_size {
@@ -345,13 +352,23 @@ impl GlossyBinding {
                 }
             }
             _ => {
+                to_vec4(&lighting.cube.levels[0].texels, &mut self.scratch);
                 let level0 = storage_buffer(device, "glossy chain level 0", bytemuck::cast_slice(&self.scratch));
                 self.scratch.clear();
                 self.scratch.extend(rest_texels());
                 let rest = storage_buffer(device, "glossy chain levels 1…", bytemuck::cast_slice(&self.scratch));
                 let (dfg_buf, _) = self.dfg_buffer((device, queue), dfg);
-                self.chain =
-                    Some(ChainBuffers { level0, rest, external: false, dfg: dfg_buf, face, levels, dfg_size, dfg_source: Arc::clone(dfg) });
+                self.chain = Some(ChainBuffers {
+                    level0,
+                    rest,
+                    external: false,
+                    dfg: dfg_buf,
+                    face,
+                    levels,
+                    dfg_size,
+                    dfg_source: Arc::clone(dfg),
+                    cube_source: Some(Arc::clone(&lighting.cube)),
+                });
                 self.bind_group = None;
             }
         }
@@ -422,6 +439,7 @@ impl GlossyBinding {
             levels,
             dfg_size,
             dfg_source: Arc::clone(dfg),
+            cube_source: None,
         });
         self.params.face = face as u32;
         self.params.levels = levels as u32;
