@@ -119,6 +119,19 @@ pub enum Shading {
     Diffuse,
 }
 
+impl Shading {
+    /// Whether scenes are shaded with their materials, given whether one
+    /// has more than plain diffuse ones (`glossy`;
+    /// [`Surface::is_plain_diffuse`](probelight_transfer::Surface::is_plain_diffuse)).
+    pub fn uses_materials(self, glossy: bool) -> bool {
+        match self {
+            Shading::Auto => glossy,
+            Shading::Materials => true,
+            Shading::Diffuse => false,
+        }
+    }
+}
+
 impl ShadingArgs {
     /// The GGX prefilter of the glossy path for `scenes` (`None` for
     /// `--shading diffuse`, and for `auto` where no scene has more than
@@ -130,7 +143,7 @@ impl ShadingArgs {
     /// [`prefilter`](Self::prefilter) for scenes of which `glossy` says
     /// whether one has more than plain diffuse materials.
     pub fn prefilter_for(&self, glossy: bool) -> Result<Option<PrefilterConfig>> {
-        if self.shading == Shading::Diffuse || (self.shading == Shading::Auto && !glossy) {
+        if !self.shading.uses_materials(glossy) {
             return Ok(None);
         }
         let n = self.specular_size;
@@ -138,9 +151,7 @@ impl ShadingArgs {
             n.is_power_of_two() && (8..=1024).contains(&n),
             "--specular-size {n}: the face size must be a power of two in 8 ..= 1024"
         );
-        let config = PrefilterConfig { face_size: n, levels: (n.trailing_zeros() as usize - 1).min(5), ..PrefilterConfig::default() };
-        config.check().map_err(|e| anyhow::anyhow!("--specular-size {n}: {e}"))?;
-        Ok(Some(config))
+        Ok(Some(PrefilterConfig::with_face_size(n).map_err(|e| anyhow::anyhow!("--specular-size {n}: {e}"))?))
     }
 }
 

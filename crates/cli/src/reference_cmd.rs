@@ -208,11 +208,7 @@ pub fn reference(a: ReferenceArgs) -> Result<()> {
     let backend = a.backend.unwrap_or_else(Backend::best_available);
 
     let PrtFile { scene, surface } = PrtFile::read(&a.scene).with_context(|| format!("reading scene {}", a.scene.display()))?;
-    let surface = surface.filter(|s| match a.shading {
-        Shading::Diffuse => false,
-        Shading::Materials => true,
-        Shading::Auto => !s.is_plain_diffuse(),
-    });
+    let surface = surface.filter(|s| a.shading.uses_materials(!s.is_plain_diffuse()));
     let crate::source::FrameSpan { mut source, spec, frame, end } = crate::source::open_span(&a.probe, &a.map, a.frames)?;
     let count = end.saturating_sub(a.frames.start);
     if count > 1 && (!out_pattern.is_numbered() || !var_pattern.is_numbered()) {

@@ -123,11 +123,7 @@ pub fn render<'py>(
         if !(specular_size.is_power_of_two() && (8..=1024).contains(&specular_size)) {
             return Err(config(format!("specular_size {specular_size}: a power of two in 8 ..= 1024")));
         }
-        Some(PrefilterConfig {
-            face_size: specular_size,
-            levels: (specular_size.trailing_zeros() as usize - 1).min(5),
-            ..Default::default()
-        })
+        Some(PrefilterConfig::with_face_size(specular_size).map_err(config)?)
     } else {
         None
     };

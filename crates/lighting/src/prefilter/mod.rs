@@ -70,6 +70,16 @@ impl Default for PrefilterConfig {
 }
 
 impl PrefilterConfig {
+    /// The default chain at face size `n` (`render --specular-size`): 5
+    /// levels, fewer below 64 so that the smallest face stays 4 texels;
+    /// checked ([`check`](Self::check)).
+    pub fn with_face_size(n: usize) -> Result<Self, LightingError> {
+        let levels = (n.max(1).trailing_zeros() as usize).saturating_sub(1).min(5);
+        let config = PrefilterConfig { face_size: n, levels, ..PrefilterConfig::default() };
+        config.check()?;
+        Ok(config)
+    }
+
     /// Checks the sizes.
     pub fn check(&self) -> Result<(), LightingError> {
         let n = self.face_size;
